@@ -1,0 +1,38 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+cmake_minimum_required(VERSION 3.20)
+project(MedialABC VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(MEDIALABC_BUILD_TESTING "Build the tests" ON)
+
+add_compile_options(-Wall -Wextra)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(OpenMesh REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersModeling FiltersSources
+  ImagingCore IOGeometry IOLegacy IOPLY IOXML RenderingCore RenderingOpenGL2
+  RenderingFreeType InteractionStyle IOImage)
+find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
+find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
+
+add_subdirectory(Logic)
+add_subdirectory(CLI)
+add_subdirectory(Testing/Data)
+
+if(MEDIALABC_BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(Testing/Cxx)
+endif()
