@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 cmake_minimum_required(VERSION 3.20)
-project(MedialABC VERSION 0.1.0 LANGUAGES CXX)
+project(MedialABC VERSION 0.1.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -18,8 +18,9 @@ add_compile_options(-Wall -Wextra)
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
-find_package(OpenMesh REQUIRED)
+find_package(OpenMesh CONFIG REQUIRED)
 find_package(nlohmann_json REQUIRED)
+find_package(MPI COMPONENTS C) # Debian's VTK links VTK::mpi to MPI::MPI_C
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersModeling FiltersSources
   ImagingCore IOGeometry IOLegacy IOPLY IOXML RenderingCore RenderingOpenGL2

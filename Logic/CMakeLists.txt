@@ -1,1 +1,34 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
+# The Medial-ABC core: plain C++17 on CGAL, TetGen and Eigen, one pipeline stage per file, no VTK.
+add_library(MedialABCCore STATIC
+  Core/AdjacencyGraph.cxx
+  Core/ArteryPipeline.cxx
+  Core/ArterySegmentation.cxx
+  Core/AxisSegmentation.cxx
+  Core/BackwardTree.cxx
+  Core/ForwardTree.cxx
+  Core/HairShaving.cxx
+  Core/LogNormalFit.cxx
+  Core/MeshCheck.cxx
+  Core/OutrageousRemoval.cxx
+  Core/Recentering.cxx
+  Core/SpurPruning.cxx
+  Core/Straightening.cxx
+  Core/SurfaceQuery.cxx
+  Core/Tetrahedralization.cxx
+  Core/TreeUtils.cxx
+)
+target_include_directories(MedialABCCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Core)
+target_include_directories(MedialABCCore SYSTEM PRIVATE ${TETGEN_INCLUDE_DIR})
+target_compile_definitions(MedialABCCore PRIVATE TETLIBRARY)
+target_link_libraries(MedialABCCore PUBLIC CGAL::CGAL Eigen3::Eigen PRIVATE ${TETGEN_LIBRARY})
+set_target_properties(MedialABCCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+# The VTK-facing logic: mesh reading, result files, the vtkObject facade.
+add_library(vtkSlicerMedialABCModuleLogic STATIC
+  MedialABCIO.cxx
+  ResultWriter.cxx
+)
+target_include_directories(vtkSlicerMedialABCModuleLogic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vtkSlicerMedialABCModuleLogic PUBLIC MedialABCCore ${VTK_LIBRARIES} OpenMeshCore nlohmann_json::nlohmann_json)
+set_target_properties(vtkSlicerMedialABCModuleLogic PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,181 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "ArteryPipeline.h"
+
+#include "ArterySegmentation.h"
+#include "BackwardTree.h"
+#include "OutrageousRemoval.h"
+#include "Recentering.h"
+#include "SpurPruning.h"
+#include "Tetrahedralization.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace medialabc {
+
+const char* StageName(Stage stage)
+{
+  static const char* names[kStageCount] = {"check",      "cdt",     "graph",      "forward",
+                                           "backward",   "outrageous", "shave", "straighten",
+                                           "prune",      "recenter",   "segment-axis", "segment-artery"};
+  return names[int(stage)];
+}
+
+ArteryPipeline::ArteryPipeline(std::string name, std::string file, SurfaceMesh raw)
+  : name_(std::move(name)), file_(std::move(file)), raw_(std::move(raw))
+{
+}
+
+ArteryPipeline::~ArteryPipeline() = default;
+
+void ArteryPipeline::SetParameters(const ArteryParameters& p)
+{
+  Stage from = Stage::Count;
+  auto stale = [&](Stage s) { from = std::min(from, s); };
+  if (p.rootPoints != parameters_.rootPoints)
+    stale(Stage::Forward);
+  if (p.deltaMin != parameters_.deltaMin)
+    stale(Stage::Shave);
+  if (p.thetaMaxDegrees != parameters_.thetaMaxDegrees || p.thetaMaxPercentile != parameters_.thetaMaxPercentile)
+    stale(Stage::Straighten);
+  if (p.prune != parameters_.prune)
+    stale(Stage::Prune);
+  if (p.recenter != parameters_.recenter)
+    stale(Stage::Recenter);
+  if (p.splitPoints != parameters_.splitPoints)
+    stale(Stage::SegmentAxis);
+  parameters_ = p;
+  firstStale_ = std::min(firstStale_, int(from));
+}
+
+void ArteryPipeline::Update()
+{
+  for (auto& r : records_)
+    r.ran = false;
+  if (parameters_.rootPoints.empty())
+    throw Error(file_ + ": no root point given for this artery");
+  for (int s = firstStale_; s < kStageCount; ++s)
+  {
+    const auto start = std::chrono::steady_clock::now();
+    Run(Stage(s));
+    records_[s].ran = true;
+    records_[s].milliseconds =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    firstStale_ = s + 1;
+  }
+}
+
+void ArteryPipeline::Run(Stage stage)
+{
+  ArteryResult& r = result_;
+  long long& size = records_[int(stage)].size;
+  switch (stage)
+  {
+    case Stage::Check:
+    {
+      MeshDiagnostics diag;
+      r.surface = CleanMesh(raw_, diag);
+      r.diagnostics = Diagnose(r.surface, diag);
+      RequireUsable(r.diagnostics, file_);
+      if (r.diagnostics.volume < 0)
+      {
+        r.surface = Flipped(r.surface);
+        r.diagnostics = Diagnose(r.surface, r.diagnostics);
+        r.diagnostics.warnings.push_back("triangles faced inward (negative volume); orientation reversed");
+      }
+      query_ = std::make_unique<SurfaceQuery>(r.surface);
+      size = r.diagnostics.faces;
+      break;
+    }
+    case Stage::Cdt:
+      r.tets = ConstrainedDelaunay(r.surface, file_);
+      size = (long long)r.tets.tets.size();
+      break;
+    case Stage::Graph:
+      r.graph = BuildAdjacencyGraph(r.tets);
+      r.faceTet = BoundaryFaceTets(r.tets, r.surface);
+      size = r.graph.LinkCount();
+      break;
+    case Stage::Forward:
+    {
+      r.rootNodes.clear();
+      for (const Vec3& p : parameters_.rootPoints)
+      {
+        const int node = FindRootNode(r.graph, *query_, p, file_);
+        if (std::find(r.rootNodes.begin(), r.rootNodes.end(), node) == r.rootNodes.end())
+          r.rootNodes.push_back(node);
+      }
+      r.forward = ForwardDijkstra(r.graph, r.rootNodes);
+      size = (long long)r.forward.tree.Size();
+      break;
+    }
+    case Stage::Backward:
+      r.backward = BackwardDijkstra(r.graph, r.forward);
+      size = (long long)r.backward.Size();
+      break;
+    case Stage::Outrageous:
+      r.outrageous = RemoveOutrageous(r.backward, r.graph.position, *query_);
+      size = (long long)r.outrageous.Size();
+      break;
+    case Stage::Shave:
+      r.contributions = ComputeHairContributions(r.outrageous, LinkLengths(r.outrageous, r.graph.position));
+      r.deltaMin = parameters_.deltaMin.value_or(r.contributions.MeanDelta());
+      r.shaved = ShaveHairs(r.outrageous, r.contributions, r.deltaMin);
+      size = (long long)r.shaved.Size();
+      break;
+    case Stage::Straighten:
+      r.nodalAngles = ComputeNodalAngles(r.shaved, r.graph.position);
+      if (parameters_.thetaMaxDegrees)
+      {
+        r.thetaMax = *parameters_.thetaMaxDegrees;
+        r.angleFit = r.nodalAngles.degrees.size() >= 2 ? FitLogNormal(r.nodalAngles.degrees) : LogNormal{};
+      }
+      else if (r.nodalAngles.degrees.size() >= 2)
+      {
+        r.angleFit = FitLogNormal(r.nodalAngles.degrees);
+        r.thetaMax = LogNormalPercentile(r.angleFit, parameters_.thetaMaxPercentile);
+      }
+      else
+        r.thetaMax = 180.0; // too few chain nodes to fit: nothing is bumpy
+      r.straightened = Straighten(r.shaved, r.graph.position, r.thetaMax);
+      size = (long long)r.straightened.Size();
+      break;
+    case Stage::Prune:
+      r.axis = parameters_.prune ? PruneSpurs(r.straightened, r.graph.position, *query_) : r.straightened;
+      size = (long long)r.axis.Size();
+      break;
+    case Stage::Recenter:
+      r.axisPosition = parameters_.recenter ? Recenter(r.axis, r.graph.position, *query_) : r.graph.position;
+      r.radius.assign(r.axisPosition.size(), 0.0);
+      for (std::size_t n = 0; n < r.axis.parent.size(); ++n)
+        if (r.axis.Contains(int(n)))
+          r.radius[n] = query_->WallDistance(r.axisPosition[n]);
+      size = (long long)r.axis.Size();
+      break;
+    case Stage::SegmentAxis:
+    {
+      std::vector<int> axisNodes;
+      for (std::size_t n = 0; n < r.axis.parent.size(); ++n)
+        if (r.axis.Contains(int(n)))
+          axisNodes.push_back(int(n));
+      const std::vector<int> splits = NearestNodes(parameters_.splitPoints, axisNodes, r.axisPosition);
+      r.segments = SegmentAxis(r.axis, splits);
+      size = r.segments.Count();
+      break;
+    }
+    case Stage::SegmentArtery:
+    {
+      std::vector<int> axisNodes;
+      for (std::size_t n = 0; n < r.axis.parent.size(); ++n)
+        if (r.axis.Contains(int(n)))
+          axisNodes.push_back(int(n));
+      r.tetNode = AssignTetsToNearestNode(r.tets, axisNodes, r.axisPosition);
+      size = (long long)r.tetNode.size();
+      break;
+    }
+    case Stage::Count:
+      break;
+  }
+}
+
+} // namespace medialabc

@@ -1,0 +1,113 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The stages of one artery, `check` through `segment-artery`, with a stage cache: changing a
+// parameter marks only the stages after it stale (a root: from `forward`; delta_min: from `shave`;
+// theta_max: from `straighten`), so the CDT and the graph are never rebuilt for a threshold.
+#pragma once
+
+#include "AdjacencyGraph.h"
+#include "AxisSegmentation.h"
+#include "ForwardTree.h"
+#include "HairShaving.h"
+#include "LogNormalFit.h"
+#include "MeshCheck.h"
+#include "Straightening.h"
+#include "SurfaceQuery.h"
+#include "Types.h"
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace medialabc {
+
+enum class Stage
+{
+  Check,
+  Cdt,
+  Graph,
+  Forward,
+  Backward,
+  Outrageous,
+  Shave,
+  Straighten,
+  Prune,
+  Recenter,
+  SegmentAxis,
+  SegmentArtery,
+  Count
+};
+constexpr int kStageCount = int(Stage::Count);
+const char* StageName(Stage stage);
+
+struct ArteryParameters
+{
+  std::vector<Vec3> rootPoints;             // picked points, mm, in the mesh frame
+  std::optional<double> deltaMin;           // mm; unset: the mean of the delta_i (Appendix A)
+  std::optional<double> thetaMaxDegrees;    // set: used as is; unset: the percentile below
+  double thetaMaxPercentile = 95.0;         // of the log-normal fit of the nodal angles (Appendix B)
+  bool prune = true;                        // the extra `prune` stage
+  bool recenter = true;                     // the extra `recenter` stage
+  std::vector<Vec3> splitPoints;            // manual split points (§5.1), snapped to the nearest axis node
+};
+
+struct StageRecord
+{
+  bool ran = false;      // recomputed by the last Update()
+  double milliseconds = 0.0;
+  long long size = 0;    // what the stage produced: faces, tets, links, tree nodes, segments
+};
+
+/// Everything the stages produced, as flat arrays indexed by node (= tet) ids.
+struct ArteryResult
+{
+  SurfaceMesh surface;             // cleaned, outward oriented
+  MeshDiagnostics diagnostics;
+  TetMesh tets;
+  AdjacencyGraph graph;
+  std::vector<int> rootNodes;
+  ForwardTree forward;
+  Tree backward, outrageous, shaved, straightened;
+  HairContributions contributions;
+  double deltaMin = 0.0;
+  NodalAngles nodalAngles;
+  LogNormal angleFit;
+  double thetaMax = 0.0;
+  Tree axis;                       // the medial axis: straightened, then pruned
+  std::vector<Vec3> axisPosition;  // node positions after `recenter` (circumcentres where it is off)
+  std::vector<double> radius;      // per node: distance to the wall, mm (0 off the axis)
+  AxisSegments segments;
+  std::vector<int> tetNode;        // per tet: the axis node it is assigned to
+  std::vector<int> faceTet;        // per surface triangle: its tet
+};
+
+class ArteryPipeline
+{
+public:
+  ArteryPipeline(std::string name, std::string file, SurfaceMesh raw);
+  ~ArteryPipeline();
+
+  void SetParameters(const ArteryParameters& parameters);
+  const ArteryParameters& Parameters() const { return parameters_; }
+
+  /// Runs the stale stages; throws Error (naming the file) on bad input.
+  void Update();
+
+  const std::string& Name() const { return name_; }
+  const std::string& File() const { return file_; }
+  const ArteryResult& Result() const { return result_; }
+  const StageRecord& Record(Stage stage) const { return records_[int(stage)]; }
+  const SurfaceQuery& Surface() const { return *query_; }
+
+private:
+  void Run(Stage stage);
+
+  std::string name_, file_;
+  SurfaceMesh raw_;
+  ArteryParameters parameters_;
+  ArteryResult result_;
+  std::unique_ptr<SurfaceQuery> query_;
+  StageRecord records_[kStageCount];
+  int firstStale_ = 0;
+};
+
+} // namespace medialabc

@@ -1,0 +1,60 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "SpurPruning.h"
+
+#include "TreeUtils.h"
+
+#include <algorithm>
+
+namespace medialabc {
+
+Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const SurfaceQuery& surface, double factor)
+{
+  Tree out = tree;
+  for (bool changed = true; changed;)
+  {
+    changed = false;
+    const Children children = BuildChildren(out);
+    std::vector<std::pair<double, int>> spurs; // (extent, first node below the junction)
+    for (std::size_t leaf = 0; leaf < out.parent.size(); ++leaf)
+    {
+      if (out.parent[leaf] < 0 || children.Count(int(leaf)) != 0)
+        continue;
+      int below = int(leaf), j = out.parent[leaf];
+      while (out.parent[j] >= 0 && children.Count(j) == 1)
+      {
+        below = j;
+        j = out.parent[j];
+      }
+      const double extent = Distance(position[leaf], position[j]);
+      if (children.Count(j) >= 2 && extent < factor * surface.WallDistance(position[j]))
+        spurs.push_back({extent, below});
+    }
+    std::sort(spurs.begin(), spurs.end());
+    // Drop the shortest spurs first: two spurs of one junction must not both go when the junction
+    // has nothing else (that would turn a real end into nothing).
+    for (const auto& [extent, b] : spurs)
+    {
+      const int j = out.parent[b];
+      int siblings = 0;
+      for (const int* c = children.begin(j); c != children.end(j); ++c)
+        siblings += out.Contains(*c);
+      if (siblings < 2)
+        continue;
+      std::vector<int> path;
+      for (int v = b; v >= 0;)
+      {
+        path.push_back(v);
+        int next = -1;
+        for (const int* c = children.begin(v); c != children.end(v); ++c)
+          next = *c;
+        v = next;
+      }
+      for (int v : path)
+        out.parent[v] = Tree::kAbsent;
+      changed = true;
+    }
+  }
+  return out;
+}
+
+} // namespace medialabc

@@ -1,0 +1,18 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Stage `prune` (an addition to the paper, switchable): remove spurs that survive shaving.
+// A spur is a terminal branch that never leaves the bulge around its junction: shaving keeps it
+// when many hairs hang from it (its delta_i adds up their lengths), yet it is no vessel.
+#pragma once
+
+#include "SurfaceQuery.h"
+#include "Types.h"
+
+namespace medialabc {
+
+/// Removes, repeatedly until none is left, every terminal branch (junction or root -> leaf) whose
+/// leaf lies closer to the junction than `factor` x the junction's wall distance. A branch whose
+/// removal would leave its root with nothing is kept. O(|N|) per round, few rounds.
+Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const SurfaceQuery& surface,
+                double factor = 3.0);
+
+} // namespace medialabc

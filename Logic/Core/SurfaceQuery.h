@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Inside tests, wall distances and ray hits against one closed surface (CGAL's AABB tree).
+#pragma once
+
+#include "Types.h"
+
+#include <memory>
+#include <optional>
+
+namespace medialabc {
+
+class SurfaceQuery
+{
+public:
+  /// Builds the AABB tree once, O(F log F); the surface must be a closed manifold for Inside().
+  explicit SurfaceQuery(const SurfaceMesh& surface);
+  ~SurfaceQuery();
+  SurfaceQuery(const SurfaceQuery&) = delete;
+  SurfaceQuery& operator=(const SurfaceQuery&) = delete;
+
+  bool Inside(const Vec3& p) const;             // strictly inside or on the surface
+  double WallDistance(const Vec3& p) const;     // unsigned distance to the surface, mm
+  Vec3 ClosestPoint(const Vec3& p) const;
+  /// Distance along the unit direction `d` from `p` to the first surface hit, if any.
+  std::optional<double> RayHit(const Vec3& p, const Vec3& d) const;
+  /// Whether the segment a-b crosses the surface.
+  bool Crosses(const Vec3& a, const Vec3& b) const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace medialabc

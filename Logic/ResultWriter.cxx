@@ -1,0 +1,304 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "ResultWriter.h"
+
+#include "Tetrahedralization.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkFieldData.h>
+#include <vtkIdTypeArray.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkStringArray.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <unistd.h>
+
+namespace medialabc {
+namespace {
+
+vtkSmartPointer<vtkIntArray> IntArray(const char* name)
+{
+  auto a = vtkSmartPointer<vtkIntArray>::New();
+  a->SetName(name);
+  return a;
+}
+
+nlohmann::json ToJson(const Vec3& p) { return nlohmann::json::array({p[0], p[1], p[2]}); }
+
+} // namespace
+
+std::vector<int> SegmentOffsets(const std::vector<const ArteryPipeline*>& arteries)
+{
+  std::vector<int> offsets;
+  int next = 0;
+  for (const ArteryPipeline* a : arteries)
+  {
+    offsets.push_back(next);
+    next += a->Result().segments.Count();
+  }
+  return offsets;
+}
+
+std::vector<SegmentRow> BuildSegmentRows(const std::vector<const ArteryPipeline*>& arteries)
+{
+  std::vector<SegmentRow> rows;
+  const std::vector<int> offsets = SegmentOffsets(arteries);
+  for (std::size_t a = 0; a < arteries.size(); ++a)
+  {
+    const ArteryResult& r = arteries[a]->Result();
+    const std::size_t first = rows.size();
+    for (int s = 0; s < r.segments.Count(); ++s)
+    {
+      SegmentRow row;
+      row.segmentId = offsets[a] + s;
+      row.arteryId = int(a);
+      row.parentSegmentId = r.segments.parent[s] < 0 ? -1 : offsets[a] + r.segments.parent[s];
+      const auto& nodes = r.segments.nodes[s];
+      for (std::size_t k = 0; k < nodes.size(); ++k)
+      {
+        row.meanRadiusMm += r.radius[nodes[k]] / double(nodes.size());
+        if (k > 0)
+          row.lengthMm += Distance(r.axisPosition[nodes[k - 1]], r.axisPosition[nodes[k]]);
+      }
+      rows.push_back(row);
+    }
+    for (std::size_t t = 0; t < r.tetNode.size(); ++t)
+      rows[first + r.segments.segmentOfNode[r.tetNode[t]]].arteryVolumeMm3 += TetVolume(r.tets, int(t));
+    for (std::size_t f = 0; f < r.surface.triangles.size(); ++f)
+    {
+      if (r.faceTet[f] < 0)
+        continue;
+      const auto& tri = r.surface.triangles[f];
+      const Vec3 &p = r.surface.points[tri[0]], &q = r.surface.points[tri[1]], &w = r.surface.points[tri[2]];
+      rows[first + r.segments.segmentOfNode[r.tetNode[r.faceTet[f]]]].arteryAreaMm2 += 0.5 * Norm(Cross(q - p, w - p));
+    }
+  }
+  return rows;
+}
+
+vtkSmartPointer<vtkPolyData> CenterlinePolyData(const std::vector<const ArteryPipeline*>& arteries)
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkDoubleArray> radius;
+  radius->SetName("Radius");
+  auto nodeId = IntArray("NodeId");
+  auto segmentId = IntArray("SegmentId");
+  auto parentId = IntArray("ParentSegmentId");
+  auto arteryId = IntArray("ArteryId");
+  const std::vector<int> offsets = SegmentOffsets(arteries);
+  for (std::size_t a = 0; a < arteries.size(); ++a)
+  {
+    const ArteryResult& r = arteries[a]->Result();
+    std::vector<vtkIdType> pointOf(r.axis.parent.size(), -1);
+    for (int s = 0; s < r.segments.Count(); ++s)
+    {
+      const auto& nodes = r.segments.nodes[s];
+      lines->InsertNextCell(vtkIdType(nodes.size()));
+      for (int n : nodes)
+      {
+        if (pointOf[n] < 0)
+        {
+          pointOf[n] = points->InsertNextPoint(r.axisPosition[n].data());
+          radius->InsertNextValue(r.radius[n]);
+          nodeId->InsertNextValue(n);
+        }
+        lines->InsertCellPoint(pointOf[n]);
+      }
+      segmentId->InsertNextValue(offsets[a] + s);
+      parentId->InsertNextValue(r.segments.parent[s] < 0 ? -1 : offsets[a] + r.segments.parent[s]);
+      arteryId->InsertNextValue(int(a));
+    }
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetLines(lines);
+  poly->GetPointData()->AddArray(radius);
+  poly->GetPointData()->AddArray(nodeId);
+  poly->GetPointData()->SetActiveScalars("Radius");
+  poly->GetCellData()->AddArray(segmentId);
+  poly->GetCellData()->AddArray(parentId);
+  poly->GetCellData()->AddArray(arteryId);
+  return poly;
+}
+
+vtkSmartPointer<vtkPolyData> ArterySurfacesPolyData(const std::vector<const ArteryPipeline*>& arteries)
+{
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys;
+  auto segmentId = IntArray("SegmentId");
+  auto arteryId = IntArray("ArteryId");
+  const std::vector<int> offsets = SegmentOffsets(arteries);
+  for (std::size_t a = 0; a < arteries.size(); ++a)
+  {
+    const ArteryResult& r = arteries[a]->Result();
+    const vtkIdType base = points->GetNumberOfPoints();
+    for (const Vec3& p : r.surface.points)
+      points->InsertNextPoint(p.data());
+    for (std::size_t f = 0; f < r.surface.triangles.size(); ++f)
+    {
+      const auto& t = r.surface.triangles[f];
+      const vtkIdType ids[3] = {base + t[0], base + t[1], base + t[2]};
+      polys->InsertNextCell(3, ids);
+      const int tet = r.faceTet[f];
+      segmentId->InsertNextValue(tet < 0 ? -1 : offsets[a] + r.segments.segmentOfNode[r.tetNode[tet]]);
+      arteryId->InsertNextValue(int(a));
+    }
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetPolys(polys);
+  poly->GetCellData()->AddArray(segmentId);
+  poly->GetCellData()->AddArray(arteryId);
+  poly->GetCellData()->SetActiveScalars("SegmentId");
+  return poly;
+}
+
+nlohmann::json DiagnosticsJson(const MeshDiagnostics& d)
+{
+  return {{"vertices", d.vertices},
+  {"edges", d.edges},
+  {"faces", d.faces},
+  {"merged_vertices", d.mergedVertices},
+  {"degenerate_faces", d.degenerateFaces},
+  {"duplicate_faces", d.duplicateFaces},
+  {"components", d.components},
+  {"boundary_edges", d.boundaryEdges},
+  {"boundary_loops", d.boundaryLoops},
+  {"non_manifold_edges", d.nonManifoldEdges},
+  {"inconsistent_edges", d.inconsistentEdges},
+  {"self_intersections", d.selfIntersections},
+  {"genus", d.genus},
+  {"volume_mm3", d.volume},
+  {"area_mm2", d.area},
+  {"bounds_min", ToJson(d.boundsMin)},
+  {"bounds_max", ToJson(d.boundsMax)},
+  {"warnings", d.warnings}};
+}
+
+nlohmann::json ArterySummary(const ArteryPipeline& artery)
+{
+  const ArteryResult& r = artery.Result();
+  nlohmann::json j;
+  j["name"] = artery.Name();
+  j["file"] = artery.File();
+  j["diagnostics"] = DiagnosticsJson(r.diagnostics);
+  nlohmann::json roots = nlohmann::json::array();
+  for (std::size_t i = 0; i < artery.Parameters().rootPoints.size(); ++i)
+  {
+    nlohmann::json root = {{"picked", ToJson(artery.Parameters().rootPoints[i])}};
+    if (i < r.rootNodes.size())
+      root["node"] = r.rootNodes[i], root["position"] = ToJson(r.axisPosition[r.rootNodes[i]]);
+    roots.push_back(root);
+  }
+  j["roots"] = roots;
+  nlohmann::json stages = nlohmann::json::object();
+  for (int s = 0; s < kStageCount; ++s)
+  {
+    const StageRecord& rec = artery.Record(Stage(s));
+    stages[StageName(Stage(s))] = {{"size", rec.size}, {"ms", rec.milliseconds}, {"ran", rec.ran}};
+  }
+  j["stages"] = stages;
+  const ArteryParameters& p = artery.Parameters();
+  j["thresholds"] = {{"delta_min", r.deltaMin},
+                     {"delta_min_auto", !p.deltaMin.has_value()},
+                     {"theta_max_deg", r.thetaMax},
+                     {"theta_max_percentile", p.thetaMaxDegrees ? nlohmann::json() : nlohmann::json(p.thetaMaxPercentile)},
+                     {"lognormal_mu", r.angleFit.mu},
+                     {"lognormal_sigma", r.angleFit.sigma},
+                     {"nodal_angles", r.angleFit.samples}};
+  j["recenter"] = p.recenter;
+  int ends = 0;
+  {
+    std::vector<int> degree(r.axis.parent.size(), 0);
+    for (std::size_t n = 0; n < r.axis.parent.size(); ++n)
+      if (r.axis.parent[n] >= 0)
+        ++degree[n], ++degree[r.axis.parent[n]];
+    for (std::size_t n = 0; n < degree.size(); ++n)
+      ends += (r.axis.Contains(int(n)) && degree[n] == 1);
+  }
+  j["segments"] = r.segments.Count();
+  j["end_points"] = ends;
+  j["axis_nodes"] = r.axis.Size();
+  return j;
+}
+
+void WritePolyData(vtkPolyData* polyData, const std::string& path, const std::string& space)
+{
+  vtkNew<vtkStringArray> tag;
+  tag->SetName("SPACE");
+  tag->InsertNextValue(space);
+  polyData->GetFieldData()->AddArray(tag);
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(polyData);
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1)
+    throw Error(path + ": could not be written");
+}
+
+void WriteArteryResults(const std::string& dir, const std::vector<const ArteryPipeline*>& arteries,
+                        nlohmann::json summary)
+{
+  WritePolyData(CenterlinePolyData(arteries), dir + "/centerline.vtp");
+  WritePolyData(ArterySurfacesPolyData(arteries), dir + "/arteries.vtp");
+
+  std::ofstream tsv(dir + "/segments.tsv");
+  tsv << "SegmentId\tArteryId\tParentSegmentId\tLength_mm\tMeanRadius_mm\tArteryVolume_mm3\tArteryArea_mm2\n";
+  for (const SegmentRow& r : BuildSegmentRows(arteries))
+    tsv << r.segmentId << '\t' << r.arteryId << '\t' << r.parentSegmentId << '\t' << r.lengthMm << '\t'
+        << r.meanRadiusMm << '\t' << r.arteryVolumeMm3 << '\t' << r.arteryAreaMm2 << '\n';
+  std::ofstream schema(dir + "/segments.schema.tsv");
+  schema << "columnName\ttype\tunit\tdescription\n"
+         << "SegmentId\tint\t\tsegment of the medial axis, unique over all arteries\n"
+         << "ArteryId\tint\t\t0-based artery, in the order given\n"
+         << "ParentSegmentId\tint\t\tproximal segment, -1 at a root\n"
+         << "Length_mm\tdouble\tmm\tlength of the segment's polyline\n"
+         << "MeanRadius_mm\tdouble\tmm\tmean distance from the segment's nodes to the wall\n"
+         << "ArteryVolume_mm3\tdouble\tmm3\tvolume of the artery tets assigned to the segment\n"
+         << "ArteryArea_mm2\tdouble\tmm2\tarea of the artery wall assigned to the segment\n";
+
+  nlohmann::json list = nlohmann::json::array();
+  for (const ArteryPipeline* a : arteries)
+    list.push_back(ArterySummary(*a));
+  summary["arteries"] = list;
+  std::ofstream(dir + "/summary.json") << summary.dump(2) << '\n';
+  if (!tsv || !schema)
+    throw Error(dir + ": could not write segments.tsv");
+}
+
+void WriteFolderAtomically(const std::string& dir, const std::function<void(const std::string&)>& write)
+{
+  namespace fs = std::filesystem;
+  const fs::path target = fs::absolute(dir);
+  const fs::path tmp = target.string() + ".partial-" + std::to_string(getpid());
+  std::error_code ec;
+  fs::remove_all(tmp, ec);
+  if (!fs::create_directories(tmp, ec))
+    throw Error(dir + ": cannot create the output folder (" + ec.message() + ")");
+  try
+  {
+    write(tmp.string());
+    const fs::path old = target.string() + ".old-" + std::to_string(getpid());
+    if (fs::exists(target))
+      fs::rename(target, old);
+    fs::rename(tmp, target);
+    fs::remove_all(old, ec);
+  }
+  catch (...)
+  {
+    fs::remove_all(tmp, ec);
+    throw;
+  }
+}
+
+} // namespace medialabc

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The result folder of `medialabc run` (DESIGN.md's contract): centerline.vtp, arteries.vtp,
+// segments.tsv + segments.schema.tsv, summary.json.
+#pragma once
+
+#include "ArteryPipeline.h"
+
+#include <nlohmann/json.hpp>
+#include <vtkSmartPointer.h>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace medialabc {
+
+/// One row of segments.tsv. SegmentId is global over all arteries, in artery order.
+struct SegmentRow
+{
+  int segmentId = 0, arteryId = 0, parentSegmentId = -1;
+  double lengthMm = 0, meanRadiusMm = 0, arteryVolumeMm3 = 0, arteryAreaMm2 = 0;
+};
+
+/// First global SegmentId of each artery.
+std::vector<int> SegmentOffsets(const std::vector<const ArteryPipeline*>& arteries);
+
+std::vector<SegmentRow> BuildSegmentRows(const std::vector<const ArteryPipeline*>& arteries);
+
+/// One polyline cell per segment over one point per axis node, so segments meeting at a junction
+/// share its point. Point data Radius, NodeId; cell data SegmentId, ParentSegmentId, ArteryId.
+vtkSmartPointer<vtkPolyData> CenterlinePolyData(const std::vector<const ArteryPipeline*>& arteries);
+
+/// The artery surfaces with cell data SegmentId (of the tet behind each face) and ArteryId.
+vtkSmartPointer<vtkPolyData> ArterySurfacesPolyData(const std::vector<const ArteryPipeline*>& arteries);
+
+/// The `check` diagnostics as printed by `medialabc check` and stored in summary.json.
+nlohmann::json DiagnosticsJson(const MeshDiagnostics& diagnostics);
+
+/// summary.json's artery part: diagnostics, roots, stage sizes and times, thresholds.
+nlohmann::json ArterySummary(const ArteryPipeline& artery);
+
+/// Writes an XML PolyData file with the SPACE field-data tag; throws Error on failure.
+void WritePolyData(vtkPolyData* polyData, const std::string& path, const std::string& space = "LPS");
+
+/// Writes the result files into `dir` (which must exist).
+void WriteArteryResults(const std::string& dir, const std::vector<const ArteryPipeline*>& arteries,
+                        nlohmann::json summary);
+
+/// Runs `write(tmp)` in a fresh sibling folder of `dir` and renames it to `dir` only on success,
+/// so a failed run never leaves a folder that looks like a result.
+void WriteFolderAtomically(const std::string& dir, const std::function<void(const std::string&)>& write);
+
+} // namespace medialabc

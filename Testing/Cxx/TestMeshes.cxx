@@ -1,0 +1,77 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "TestMeshes.h"
+
+#include "MedialABCIO.h"
+
+#include <vtkFlyingEdges3D.h>
+#include <vtkFloatArray.h>
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkQuadricDecimation.h>
+
+#include <algorithm>
+#include <limits>
+
+namespace medialabc::testing {
+
+Vec3 Rotate(const Vec3& p)
+{
+  // Rz(0.7) * Ry(0.4) * Rx(0.3)
+  const double cx = std::cos(0.3), sx = std::sin(0.3), cy = std::cos(0.4), sy = std::sin(0.4);
+  const double cz = std::cos(0.7), sz = std::sin(0.7);
+  const Vec3 a{p[0], cx * p[1] - sx * p[2], sx * p[1] + cx * p[2]};
+  const Vec3 b{cy * a[0] + sy * a[2], a[1], -sy * a[0] + cy * a[2]};
+  return {cz * b[0] - sz * b[1], sz * b[0] + cz * b[1], b[2]};
+}
+
+SurfaceMesh CapsuleUnion(const std::vector<Capsule>& capsules, double h, double reduction)
+{
+  std::vector<Capsule> rotated;
+  Vec3 lo{1e9, 1e9, 1e9}, hi{-1e9, -1e9, -1e9};
+  for (const Capsule& c : capsules)
+  {
+    rotated.push_back({Rotate(c.a), Rotate(c.b), c.radius});
+    for (const Vec3& p : {rotated.back().a, rotated.back().b})
+      for (int k = 0; k < 3; ++k)
+      {
+        lo[k] = std::min(lo[k], p[k] - c.radius - 3 * h);
+        hi[k] = std::max(hi[k], p[k] + c.radius + 3 * h);
+      }
+  }
+  int dims[3];
+  for (int k = 0; k < 3; ++k)
+    dims[k] = int(std::ceil((hi[k] - lo[k]) / h)) + 1;
+  vtkNew<vtkImageData> image;
+  image->SetDimensions(dims);
+  image->SetOrigin(lo.data());
+  image->SetSpacing(h, h, h);
+  vtkNew<vtkFloatArray> values;
+  values->SetNumberOfValues(vtkIdType(dims[0]) * dims[1] * dims[2]);
+  vtkIdType id = 0;
+  for (int k = 0; k < dims[2]; ++k)
+    for (int j = 0; j < dims[1]; ++j)
+      for (int i = 0; i < dims[0]; ++i, ++id)
+      {
+        const Vec3 p{lo[0] + i * h, lo[1] + j * h, lo[2] + k * h};
+        double f = std::numeric_limits<double>::infinity();
+        for (const Capsule& c : rotated)
+        {
+          const Vec3 ab = c.b - c.a;
+          const double t = std::clamp(Dot(p - c.a, ab) / Dot(ab, ab), 0.0, 1.0);
+          f = std::min(f, Distance(p, c.a + t * ab) - c.radius);
+        }
+        values->SetValue(id, float(f));
+      }
+  image->GetPointData()->SetScalars(values);
+  vtkNew<vtkFlyingEdges3D> contour;
+  contour->SetInputData(image);
+  contour->SetValue(0, 0.0);
+  vtkNew<vtkQuadricDecimation> decimate;
+  decimate->SetInputConnection(contour->GetOutputPort());
+  decimate->SetTargetReduction(reduction);
+  decimate->Update();
+  return FromPolyData(decimate->GetOutput(), "test capsules");
+}
+
+} // namespace medialabc::testing

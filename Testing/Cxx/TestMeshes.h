@@ -1,0 +1,25 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Small closed test surfaces with a known medial axis: unions of capsules, marching-cubed and
+// decimated like a CT-derived mesh, in a rotated frame so no edge lies on a grid axis.
+#pragma once
+
+#include "Types.h"
+
+#include <vector>
+
+namespace medialabc::testing {
+
+struct Capsule
+{
+  Vec3 a, b;
+  double radius;
+};
+
+/// A rotation that puts no axis of the capsules on a coordinate axis (fixed, so tests repeat).
+Vec3 Rotate(const Vec3& p);
+
+/// Surface of the union of `capsules` (given in the unrotated frame; the mesh is rotated by Rotate),
+/// voxel `h` mm, decimated by `reduction` (0..1).
+SurfaceMesh CapsuleUnion(const std::vector<Capsule>& capsules, double h = 0.15, double reduction = 0.8);
+
+} // namespace medialabc::testing
