@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: AGPL-3.0-or-later
 """Render a medialabc result folder to a PNG: artery surfaces (translucent) and the centerline
-coloured by SegmentId. Usage: render_result.py RESULT_DIR OUT.png [--view x|y|z] [--zoom F]"""
+coloured by SegmentId. Usage: render_result.py RESULT_DIR OUT.png [--view x|y|z] [--zoom F] [--lv LV.stl]"""
 import argparse
 
 import vtk
@@ -35,6 +35,7 @@ def main():
     ap.add_argument("--view", default="z")
     ap.add_argument("--zoom", type=float, default=1.0)
     ap.add_argument("--size", default="1200x900")
+    ap.add_argument("--lv", help="an LV surface (STL) to draw translucent behind the arteries")
     a = ap.parse_args()
     cl = read(a.result + "/centerline.vtp")
     art = read(a.result + "/arteries.vtp")
@@ -54,6 +55,17 @@ def main():
     act.SetMapper(m)
     act.GetProperty().SetOpacity(0.25)
     ren.AddActor(act)
+
+    if a.lv:
+        lvr = vtk.vtkSTLReader()
+        lvr.SetFileName(a.lv)
+        lvm = vtk.vtkPolyDataMapper()
+        lvm.SetInputConnection(lvr.GetOutputPort())
+        lva = vtk.vtkActor()
+        lva.SetMapper(lvm)
+        lva.GetProperty().SetColor(0.85, 0.6, 0.55)
+        lva.GetProperty().SetOpacity(0.35)
+        ren.AddActor(lva)
 
     tube = vtk.vtkTubeFilter()
     tube.SetInputData(cl)

@@ -17,15 +17,16 @@ Tree RemoveOutrageous(const Tree& tree, const std::vector<Vec3>& position, const
       anchor[n] = n;
       continue;
     }
-    if (surface.Inside(position[n]))
+    const int a = anchor[p];
+    if (surface.Inside(position[n]) && !surface.Crosses(position[a], position[n]))
     {
-      out.parent[n] = anchor[p];
+      out.parent[n] = a;
       anchor[n] = n;
     }
     else
     {
       out.parent[n] = Tree::kAbsent;
-      anchor[n] = anchor[p];
+      anchor[n] = a;
     }
   }
   return out;

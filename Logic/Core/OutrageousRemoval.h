@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Stage `outrageous` (paper §4.1, Def. 7): drop tree nodes whose circumcentre lies outside the artery.
+// Stage `outrageous` (paper §4.1, Def. 7): drop tree nodes whose circumcentre lies outside the artery,
+// found as the paper does by a link that crosses the wall.
 #pragma once
 
 #include "SurfaceQuery.h"
@@ -7,8 +8,10 @@
 
 namespace medialabc {
 
-/// Removes every non-root node outside the surface; the children of a removed node hang from its
-/// nearest inside ancestor, so the result stays one tree per root. O(|N|) inside tests.
+/// Removes every non-root node outside the surface or whose link to its (kept) parent crosses the
+/// wall (a sliver's circumcentre can land inside another branch); the children of a removed node
+/// hang from its nearest kept ancestor, tested again, so the result stays one tree per root and no
+/// link leaves the artery. O(|N|) inside and segment tests on the AABB tree.
 Tree RemoveOutrageous(const Tree& tree, const std::vector<Vec3>& position, const SurfaceQuery& surface);
 
 } // namespace medialabc

@@ -8,3 +8,15 @@ target_link_libraries(MedialABCTestMeshes PUBLIC vtkSlicerMedialABCModuleLogic)
 add_executable(MedialABCCoreTests TestHairShaving.cxx TestLogNormal.cxx TestMedialAxis.cxx)
 target_link_libraries(MedialABCCoreTests PRIVATE MedialABCTestMeshes GTest::gtest_main)
 gtest_discover_tests(MedialABCCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
+
+# Phantom accuracy: the fixture makes the phantoms once, the tests read them.
+set(PHANTOM_DIR ${CMAKE_BINARY_DIR}/Testing/phantoms)
+foreach(seed 1 2 3)
+  add_test(NAME phantom.make.seed${seed}
+           COMMAND medialabc-phantom --seed ${seed} --out ${PHANTOM_DIR}/seed${seed})
+  set_tests_properties(phantom.make.seed${seed} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")
+endforeach()
+add_executable(MedialABCPhantomTests TestPhantom.cxx)
+target_link_libraries(MedialABCPhantomTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantomTruth GTest::gtest_main)
+gtest_discover_tests(MedialABCPhantomTests DISCOVERY_TIMEOUT 60 PROPERTIES
+  LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")

@@ -122,8 +122,9 @@ Point HeadingAt(const Point& foot, double psiDeg) {
 }
 
 // ---------------------------------------------------------------- centerline growth
-// Desired travel direction at a surface point after s mm of walking (zero vector: no preference).
-using Steer = std::function<Point(const Point& foot, double s)>;
+// Desired travel direction at a surface point, given the current heading and the s mm walked so far
+// (zero vector: no preference).
+using Steer = std::function<Point(const Point& foot, const Point& heading, double s)>;
 
 // An exact centre point a branch starts or ends at, its epicardium foot, and its height above it.
 struct Anchor {
@@ -159,7 +160,7 @@ GrowSpec BasicSpec(double length, double r0, double r1, std::mt19937& rng) {
 double TurnRate(const GrowSpec& g, const Point& foot, const Point& heading, const Point& n, double s) {
   double turn = g.wiggleAmp * std::sin(2.0 * kPi * s / g.wigglePeriod + g.wigglePhase);
   if (!g.steer) return turn;
-  const Point want = Tangential(g.steer(foot, s), n);
+  const Point want = Tangential(g.steer(foot, heading, s), n);
   if (Norm(want) < 1e-9) return turn;
   const double error = std::atan2(Dot(Cross(heading, want), n), Dot(heading, want));
   return turn + std::clamp(g.gain * error, -g.maxTurn, g.maxTurn);
@@ -262,18 +263,19 @@ void AddChild(std::vector<GrownBranch>& tree, int parent, int index, double angl
   tree.push_back(child);
 }
 
-// Steering toward a fixed point, released within 10 mm so the walk never turns back on itself.
+// Steering toward a fixed point while it lies ahead and more than 10 mm away; once passed the walk
+// goes straight on, so it never turns back on itself.
 Steer Toward(const Point& target) {
-  return [target](const Point& p, double) {
+  return [target](const Point& p, const Point& heading, double) {
     const Point d = Sub(target, p);
-    return Norm(d) > 10.0 ? d : Point{0.0, 0.0, 0.0};
+    return Norm(d) > 10.0 && Dot(d, heading) > 0.0 ? d : Point{0.0, 0.0, 0.0};
   };
 }
 
 // Steering along the atrioventricular groove: eastward (dir +1) or westward (-1), sinking linearly
 // from height z0 to z1 over `length` mm.
 Steer Groove(double dir, double z0, double z1, double length) {
-  return [=](const Point& p, double s) {
+  return [=](const Point& p, const Point&, double s) {
     const double zGoal = z0 + (z1 - z0) * std::min(s / length, 1.0);
     return Add(Scale(Eastward(p), dir), Scale(TowardApex(p), std::clamp(0.2 * (p[2] - zGoal), -0.7, 0.7)));
   };
@@ -291,25 +293,23 @@ GrowSpec SideSpec(const GrownBranch& parent, int index, double length, std::mt19
   return BasicSpec(length, fraction * parent.branch.radii[index], kMinRadius, rng);
 }
 
-// Left coronary tree: LM splitting into LAD (anterior, wrapping the apex) and LCX (left AV groove),
-// with 2-3 diagonals and 2 obtuse marginals. Ids: LM 0, LAD 1, LCX 2, then D1.., OM1, OM2.
+// Left coronary tree: LM splitting into LAD (down the anterior wall, over the apex onto the posterior
+// wall) and LCX (left AV groove), with 2-3 diagonals and 2 obtuse marginals. Ids: LM 0, LAD 1, LCX 2, then D1.., OM1, OM2.
 std::vector<GrownBranch> BuildLca(std::mt19937& rng) {
   const double theta = 74.0 + Uniform(rng, -1.5, 1.5);
-  const double phi = -75.0 + Uniform(rng, -5.0, 5.0);
+  const double phi = -88.0 + Uniform(rng, -5.0, 5.0);
   const Point ostium = EpicardiumAt(theta, phi);
-  const double lmHeading = 55.0 + Uniform(rng, -5.0, 5.0);
+  const double lmHeading = 45.0 + Uniform(rng, -5.0, 5.0);
   const double lmLength = 10.0 * Uniform(rng, 0.9, 1.1);
   GrowSpec lm = BasicSpec(lmLength, 2.0, 1.9, rng);
   std::vector<GrownBranch> tree{*Grow(ostium, HeadingAt(ostium, lmHeading), lm)};
   tree[0].branch.name = "LM";
   const int lmEnd = static_cast<int>(tree[0].branch.points.size()) - 1;
 
-  const double ladLength = 100.0 * Uniform(rng, 0.94, 1.06);
+  const double ladLength = 97.0 * Uniform(rng, 0.95, 1.05);
   GrowSpec lad = BasicSpec(ladLength, 0.0, 0.0, rng);
   MainRadii(lad, rng);
-  const double ladTheta = 120.0 + Uniform(rng, -5.0, 5.0);
-  const double ladPhi = phi + 180.0 + Uniform(rng, -10.0, 10.0);
-  lad.steer = Toward(EpicardiumAt(ladTheta, ladPhi));
+  lad.steer = Toward({0.0, 0.0, -kOuter[2]});
   lad.gain = 0.08;
   lad.maxTurn = 0.05;
   const double ladAngle = -45.0 + Uniform(rng, -5.0, 5.0);
@@ -322,7 +322,7 @@ std::vector<GrownBranch> BuildLca(std::mt19937& rng) {
   lcx.steer = Groove(+1.0, z0, z0 - 4.0, lcxLength);
   lcx.gain = 0.1;
   lcx.maxTurn = 0.06;
-  const double lcxAngle = 50.0 + Uniform(rng, -5.0, 5.0);
+  const double lcxAngle = 52.0 + Uniform(rng, -5.0, 5.0);
   AddChild(tree, 0, lmEnd, lcxAngle, lcx, "LCX");
 
   const int diagonals = Uniform(rng, 0.0, 1.0) < 0.5 ? 2 : 3;
@@ -347,7 +347,7 @@ std::vector<GrownBranch> BuildLca(std::mt19937& rng) {
 // posterior descending artery (PDA). Ids: RCA 0, AM 1, PDA 2.
 std::vector<GrownBranch> BuildRca(std::mt19937& rng) {
   const double theta = 74.0 + Uniform(rng, -1.5, 1.5);
-  const double phi = -112.0 + Uniform(rng, -5.0, 5.0);
+  const double phi = -135.0 + Uniform(rng, -5.0, 5.0);
   const Point ostium = EpicardiumAt(theta, phi);
   const double heading = -70.0 + Uniform(rng, -5.0, 5.0);
   const double length = 70.0 * Uniform(rng, 0.94, 1.06);
@@ -359,12 +359,12 @@ std::vector<GrownBranch> BuildRca(std::mt19937& rng) {
   std::vector<GrownBranch> tree{*Grow(ostium, HeadingAt(ostium, heading), rca)};
   tree[0].branch.name = "RCA";
 
-  const int amIndex = IndexAtArc(tree[0].branch, 26.0 + Uniform(rng, -3.0, 3.0));
+  const int amIndex = IndexAtArc(tree[0].branch, 20.0 + Uniform(rng, -3.0, 3.0));
   const double amAngle = 60.0 + Uniform(rng, -8.0, 8.0);
   const double amLength = Uniform(rng, 22.0, 32.0);
   AddChild(tree, 0, amIndex, amAngle, SideSpec(tree[0], amIndex, amLength, rng), "AM");
 
-  const int pdaIndex = IndexAtArc(tree[0].branch, 52.0 + Uniform(rng, -3.0, 3.0));
+  const int pdaIndex = IndexAtArc(tree[0].branch, 42.0 + Uniform(rng, -3.0, 3.0));
   const double pdaAngle = 65.0 + Uniform(rng, -8.0, 8.0);
   const double pdaLength = Uniform(rng, 38.0, 48.0);
   GrowSpec pda = SideSpec(tree[0], pdaIndex, pdaLength, rng);
@@ -455,7 +455,7 @@ LoopVessel BuildLoop(const std::vector<GrownBranch>& lca, std::mt19937& rng) {
     const int ib = static_cast<int>(std::lround(Uniform(rng, 0.30, 0.50) * (lca[b].branch.points.size() - 1)));
     const Anchor from = AnchorAt(lca[a], ia), to = AnchorAt(lca[b], ib);
     const Point target = to.foot;
-    const Steer straight = [target](const Point& p, double) { return Sub(target, p); };
+    const Steer straight = [target](const Point& p, const Point&, double) { return Sub(target, p); };
     const GrowSpec g{40.0, kMinRadius, kMinRadius, straight, 0.5, 0.3, 0.0, 1.0, 0.0, from, to};
     const Point n = EpicardiumNormal(g.start->foot);
     const std::optional<GrownBranch> path =
@@ -607,6 +607,7 @@ void RasteriseTube(const ph::Branch& tube, const GridGeometry& geo, float* g) {
     VoxelBox sb = BoxAround({std::min(a[0], b[0]) - reach, std::min(a[1], b[1]) - reach, std::min(a[2], b[2]) - reach},
                             {std::max(a[0], b[0]) + reach, std::max(a[1], b[1]) + reach, std::max(a[2], b[2]) + reach},
                             geo);
+    for (int k = 0; k < 3; ++k) sb.lo[k] = std::max(sb.lo[k], tb.lo[k]), sb.hi[k] = std::min(sb.hi[k], tb.hi[k]);
     for (int z = sb.lo[2]; z <= sb.hi[2]; ++z)
       for (int y = sb.lo[1]; y <= sb.hi[1]; ++y)
         for (int x = sb.lo[0]; x <= sb.hi[0]; ++x) {

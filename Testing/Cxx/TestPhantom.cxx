@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The medial axis of the phantom arteries against their ground truth (Testing/Data). The phantom
+// folders are made by the CTest fixture `phantoms` (medialabc-phantom --seed N --out DIR).
+#include "ArteryPipeline.h"
+#include "MedialABCIO.h"
+#include "PhantomTruth.h"
+#include "TreeUtils.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <iostream>
+
+using namespace medialabc;
+
+namespace {
+
+std::string PhantomDir(int seed)
+{
+  const char* base = std::getenv("MEDIALABC_PHANTOM_DIR");
+  return std::string(base ? base : "phantoms") + "/seed" + std::to_string(seed);
+}
+
+struct Case
+{
+  int seed;
+  int artery; // 0 LCA, 1 RCA
+};
+
+class PhantomAxis : public ::testing::TestWithParam<Case>
+{
+};
+
+} // namespace
+
+TEST_P(PhantomAxis, MatchesTruth)
+{
+  const Case c = GetParam();
+  const std::string dir = PhantomDir(c.seed);
+  const phantom::Truth truth = phantom::LoadTruth(dir + "/truth.json");
+  const phantom::ArteryTruth& t = truth.arteries.at(c.artery);
+  ArteryPipeline p(t.name, dir + "/" + t.file, ReadSurfaceMesh(dir + "/" + t.file));
+  ArteryParameters params;
+  params.rootPoints = {t.rootClick};
+  p.SetParameters(params);
+  p.Update();
+  const ArteryResult& r = p.Result();
+
+  std::vector<std::vector<phantom::Point>> ours;
+  for (const auto& nodes : r.segments.nodes)
+  {
+    ours.emplace_back();
+    for (int n : nodes)
+      ours.back().push_back(r.axisPosition[n]);
+  }
+  const phantom::CenterlineScore s = phantom::ScoreCenterline(t, ours);
+  const Children children = BuildChildren(r.axis);
+  int ends = 0;
+  for (int v = 0; v < int(r.axis.parent.size()); ++v)
+    ends += r.axis.Contains(v) && Degree(r.axis, children, v) == 1;
+  std::cout << "seed " << c.seed << " " << t.name << ": mean d/r " << s.meanOverRadius << ", p95 d/r "
+            << s.p95OverRadius << " over " << s.samples << " samples; branches " << s.branchesFound << "/"
+            << s.branchesTotal << "; end points " << ends << " (truth " << s.trueEndPoints << "); segments "
+            << r.segments.Count() << std::endl;
+  EXPECT_LE(s.meanOverRadius, 0.05);
+  EXPECT_LE(s.p95OverRadius, 0.15);
+  EXPECT_EQ(s.branchesFound, s.branchesTotal);
+  EXPECT_EQ(ends, s.trueEndPoints);
+  for (int v = 0; v < int(r.axis.parent.size()); ++v)
+  {
+    if (!r.axis.Contains(v))
+      continue;
+    ASSERT_TRUE(p.Surface().Inside(r.axisPosition[v])) << "axis node " << v << " outside";
+    if (r.axis.parent[v] >= 0)
+      ASSERT_FALSE(p.Surface().Crosses(r.axisPosition[r.axis.parent[v]], r.axisPosition[v]))
+        << "the link into node " << v << " leaves the artery";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Seeds, PhantomAxis,
+                         ::testing::Values(Case{1, 0}, Case{1, 1}, Case{2, 0}, Case{2, 1}, Case{3, 0}, Case{3, 1}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return "seed" + std::to_string(info.param.seed) + (info.param.artery ? "_RCA" : "_LCA");
+                         });
