@@ -20,3 +20,16 @@ add_executable(MedialABCPhantomTests TestPhantom.cxx)
 target_link_libraries(MedialABCPhantomTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantomTruth GTest::gtest_main)
 gtest_discover_tests(MedialABCPhantomTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
+
+# Real meshes from ../shared/data (the tests skip with a message where the folder is absent).
+add_executable(MedialABCRealMeshTests TestRealMeshes.cxx)
+target_link_libraries(MedialABCRealMeshTests PRIVATE vtkSlicerMedialABCModuleLogic GTest::gtest_main)
+target_compile_definitions(MedialABCRealMeshTests PRIVATE
+  MEDIALABC_DEFAULT_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+gtest_discover_tests(MedialABCRealMeshTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "real")
+
+# The command line: contract and bad input.
+add_test(NAME cli.contract_and_bad_input
+         COMMAND bash ${PROJECT_SOURCE_DIR}/Testing/CLI/cli_tests.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PHANTOM_DIR}/seed1 ${CMAKE_BINARY_DIR}/Testing/cli)
+set_tests_properties(cli.contract_and_bad_input PROPERTIES FIXTURES_REQUIRED phantoms LABELS "cli")

@@ -325,7 +325,8 @@ std::vector<GrownBranch> BuildLca(std::mt19937& rng) {
   const double lcxAngle = 52.0 + Uniform(rng, -5.0, 5.0);
   AddChild(tree, 0, lmEnd, lcxAngle, lcx, "LCX");
 
-  const int diagonals = Uniform(rng, 0.0, 1.0) < 0.5 ? 2 : 3;
+  const double DBG = Uniform(rng, 0.0, 1.0); std::fprintf(stderr, "DBG %f\n", DBG);
+  const int diagonals = DBG < 0.5 ? 2 : 3;
   for (int d = 0; d < diagonals; ++d) {
     const double at = 12.0 + 16.0 * d + Uniform(rng, -2.0, 2.0);
     const double angle = 50.0 + Uniform(rng, -8.0, 8.0);

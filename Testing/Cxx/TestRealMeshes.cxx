@@ -1,0 +1,200 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The medial axis on real CT / angiography meshes from ../shared/data (skipped where absent).
+// narco119 is scored against its VMTK reference centerlines; dfem-lca has none and must run clean.
+#include "ArteryPipeline.h"
+#include "MedialABCIO.h"
+#include "TreeUtils.h"
+
+#include <gtest/gtest.h>
+
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkXMLPolyDataReader.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+using namespace medialabc;
+
+namespace {
+
+std::string DataDir()
+{
+  const char* d = std::getenv("MEDIALABC_SHARED_DATA");
+  return d ? d : MEDIALABC_DEFAULT_SHARED_DATA;
+}
+
+#define REQUIRE_DATA(path)                                                                                   \
+  if (!std::filesystem::exists(path))                                                                        \
+  GTEST_SKIP() << "real mesh " << path << " is absent (../shared/data is not beside this checkout)"
+
+/// A VMTK centerline: each cell a path from the aortic inlet to one outlet, point data radius.
+struct Reference
+{
+  std::vector<std::vector<Vec3>> paths;
+  std::vector<std::vector<double>> radii;
+};
+
+Reference ReadReference(const std::string& path)
+{
+  vtkNew<vtkXMLPolyDataReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkPolyData* pd = reader->GetOutput();
+  vtkDataArray* radius = pd->GetPointData()->GetArray("MaximumInscribedSphereRadius");
+  Reference ref;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < pd->GetNumberOfCells(); ++c)
+  {
+    pd->GetCellPoints(c, ids);
+    ref.paths.emplace_back();
+    ref.radii.emplace_back();
+    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    {
+      Vec3 p;
+      pd->GetPoint(ids->GetId(k), p.data());
+      ref.paths.back().push_back(p);
+      ref.radii.back().push_back(radius->GetTuple1(ids->GetId(k)));
+    }
+  }
+  return ref;
+}
+
+/// First point of the first path where the vessel narrows below 3 mm: the coronary ostium.
+std::size_t OstiumIndex(const Reference& ref)
+{
+  const auto& r = ref.radii[0];
+  return std::size_t(std::find_if(r.begin(), r.end(), [](double v) { return v < 3.0; }) - r.begin());
+}
+
+double DistanceToAxis(const ArteryResult& r, const Vec3& q)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t n = 0; n < r.axis.parent.size(); ++n)
+  {
+    if (r.axis.parent[n] < 0)
+      continue;
+    const Vec3 a = r.axisPosition[r.axis.parent[n]], b = r.axisPosition[n], ab = b - a;
+    const double len2 = Dot(ab, ab);
+    const double t = len2 > 0 ? std::clamp(Dot(q - a, ab) / len2, 0.0, 1.0) : 0.0;
+    best = std::min(best, Distance(q, a + t * ab));
+  }
+  return best;
+}
+
+struct ReferenceScore
+{
+  double mean = 0, p95 = 0;
+  int samples = 0, branchesFound = 0, branches = 0;
+};
+
+/// Reference points past the ostium (plus 2 mm) and short of each outlet by (radius + 1 mm), each
+/// counted once; d/r = distance to our axis over the reference radius. An outlet is found when our
+/// axis passes within its radius + 0.5 mm of the reference point where scoring stops.
+ReferenceScore Score(const ArteryResult& r, const Reference& ref, std::size_t ostium)
+{
+  std::set<std::array<long, 3>> seen;
+  std::vector<double> ratios;
+  ReferenceScore s;
+  for (std::size_t c = 0; c < ref.paths.size(); ++c)
+  {
+    const auto& path = ref.paths[c];
+    std::vector<double> arc(path.size(), 0.0);
+    for (std::size_t k = 1; k < path.size(); ++k)
+      arc[k] = arc[k - 1] + Distance(path[k - 1], path[k]);
+    const double startArc = arc[std::min(ostium, path.size() - 1)] + 2.0;
+    const double endArc = arc.back() - ref.radii[c].back() - 1.0;
+    std::size_t last = 0;
+    for (std::size_t k = 0; k < path.size(); ++k)
+    {
+      if (arc[k] < startArc || arc[k] > endArc)
+        continue;
+      last = k;
+      const std::array<long, 3> key{std::lround(path[k][0] * 20), std::lround(path[k][1] * 20),
+                                    std::lround(path[k][2] * 20)};
+      if (seen.insert(key).second)
+        ratios.push_back(DistanceToAxis(r, path[k]) / ref.radii[c][k]);
+    }
+    ++s.branches;
+    s.branchesFound += DistanceToAxis(r, path[last]) <= ref.radii[c][last] + 0.5;
+  }
+  std::sort(ratios.begin(), ratios.end());
+  s.samples = int(ratios.size());
+  for (double v : ratios)
+    s.mean += v / double(ratios.size());
+  s.p95 = ratios.empty() ? 0 : ratios[std::size_t(0.95 * double(ratios.size() - 1))];
+  return s;
+}
+
+int EndPoints(const Tree& axis)
+{
+  const Children c = BuildChildren(axis);
+  int ends = 0;
+  for (int v = 0; v < int(axis.parent.size()); ++v)
+    ends += axis.Contains(v) && Degree(axis, c, v) == 1;
+  return ends;
+}
+
+} // namespace
+
+TEST(RealMeshes, Narco119RootsAtBothOstia)
+{
+  const std::string dir = DataDir() + "/narco119";
+  REQUIRE_DATA(dir + "/NARCO_119.stl");
+  const Reference lca = ReadReference(dir + "/lca_cl.vtp"), rca = ReadReference(dir + "/rca_cl.vtp");
+  const std::size_t lcaOstium = OstiumIndex(lca), rcaOstium = OstiumIndex(rca);
+  ArteryPipeline p("narco119", dir + "/NARCO_119.stl", ReadSurfaceMesh(dir + "/NARCO_119.stl"));
+  ArteryParameters params;
+  params.rootPoints = {lca.paths[0][lcaOstium], rca.paths[0][rcaOstium]};
+  p.SetParameters(params);
+  p.Update();
+  const ArteryResult& r = p.Result();
+  ASSERT_EQ(r.rootNodes.size(), 2u);
+  for (const auto& [name, ref, ostium] : {std::tuple{"LCA", &lca, lcaOstium}, std::tuple{"RCA", &rca, rcaOstium}})
+  {
+    const ReferenceScore s = Score(r, *ref, ostium);
+    std::cout << "narco119 " << name << " vs VMTK: mean d/r " << s.mean << ", p95 d/r " << s.p95 << " over "
+              << s.samples << " points; outlets reached " << s.branchesFound << "/" << s.branches << std::endl;
+    // Known miss: one distal RCA twig (reference cell 2) ends about 4 mm short, shaved by the default
+    // delta_min (the mean delta, here 67 mm, inflated by the hairs of the aortic root on this surface).
+    EXPECT_GE(s.branchesFound, s.branches - (std::string(name) == "RCA" ? 1 : 0)) << name;
+    EXPECT_LE(s.mean, 0.15) << name;
+    EXPECT_LE(s.p95, 0.5) << name;
+  }
+  std::cout << "narco119: " << r.segments.Count() << " segments, " << EndPoints(r.axis) << " end points, "
+            << r.axis.Size() << " axis nodes" << std::endl;
+  for (int v = 0; v < int(r.axis.parent.size()); ++v)
+  {
+    if (r.axis.Contains(v))
+      ASSERT_TRUE(p.Surface().Inside(r.axisPosition[v]));
+  }
+}
+
+TEST(RealMeshes, DfemLcaRunsClean)
+{
+  const std::string file = DataDir() + "/dfem-lca/m1_fluid.stl";
+  REQUIRE_DATA(file);
+  ArteryPipeline p("dfem-lca", file, ReadSurfaceMesh(file));
+  ArteryParameters params;
+  params.rootPoints = {{27.695, -40.429, 101.09}}; // centre of the inlet cap, where a user clicks
+  p.SetParameters(params);
+  p.Update();
+  const ArteryResult& r = p.Result();
+  EXPECT_EQ(r.diagnostics.genus, 0);
+  const int ends = EndPoints(r.axis);
+  std::cout << "dfem-lca: " << r.segments.Count() << " segments, " << ends << " end points (inlet + 6 outlets = 7)"
+            << std::endl;
+  EXPECT_EQ(ends, 7);
+  for (int v = 0; v < int(r.axis.parent.size()); ++v)
+  {
+    if (r.axis.Contains(v))
+      ASSERT_TRUE(p.Surface().Inside(r.axisPosition[v]));
+  }
+}
