@@ -48,7 +48,9 @@ TEST(HairShaving, FigA2ShavedTreeKeepsPaths135)
   for (int n = 0; n < 10; ++n)
   {
     if (shaved.Contains(n))
+    {
       EXPECT_EQ(shaved.parent[n], fig.tree.parent[n]);
+    }
   }
 }
 

@@ -34,8 +34,10 @@ void ExpectValidAxis(const ArteryPipeline& p)
       << "node " << v << " is not connected to a root";
     EXPECT_TRUE(p.Surface().Inside(r.axisPosition[v])) << "axis node " << v << " lies outside the artery";
     if (r.axis.parent[v] >= 0)
+    {
       EXPECT_FALSE(p.Surface().Crosses(r.axisPosition[r.axis.parent[v]], r.axisPosition[v]))
         << "the link into node " << v << " leaves the artery";
+    }
   }
 }
 

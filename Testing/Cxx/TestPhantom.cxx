@@ -72,8 +72,10 @@ TEST_P(PhantomAxis, MatchesTruth)
       continue;
     ASSERT_TRUE(p.Surface().Inside(r.axisPosition[v])) << "axis node " << v << " outside";
     if (r.axis.parent[v] >= 0)
+    {
       ASSERT_FALSE(p.Surface().Crosses(r.axisPosition[r.axis.parent[v]], r.axisPosition[v]))
         << "the link into node " << v << " leaves the artery";
+    }
   }
 }
 

@@ -173,7 +173,9 @@ TEST(RealMeshes, Narco119RootsAtBothOstia)
   for (int v = 0; v < int(r.axis.parent.size()); ++v)
   {
     if (r.axis.Contains(v))
+    {
       ASSERT_TRUE(p.Surface().Inside(r.axisPosition[v]));
+    }
   }
 }
 
@@ -195,6 +197,8 @@ TEST(RealMeshes, DfemLcaRunsClean)
   for (int v = 0; v < int(r.axis.parent.size()); ++v)
   {
     if (r.axis.Contains(v))
+    {
       ASSERT_TRUE(p.Surface().Inside(r.axisPosition[v]));
+    }
   }
 }

@@ -294,8 +294,10 @@ GrowSpec SideSpec(const GrownBranch& parent, int index, double length, std::mt19
 }
 
 // Left coronary tree: LM splitting into LAD (down the anterior wall, over the apex onto the posterior
-// wall) and LCX (left AV groove), with 2-3 diagonals and 2 obtuse marginals. Ids: LM 0, LAD 1, LCX 2, then D1.., OM1, OM2.
+// wall) and LCX (left AV groove), with 2-3 diagonals and 2 obtuse marginals.
+// Ids: LM 0, LAD 1, LCX 2, D1 3, D2 4, [D3 5], OM1, OM2.
 std::vector<GrownBranch> BuildLca(std::mt19937& rng) {
+  const int diagonals = Uniform(rng, 0.0, 1.0) < 0.5 ? 2 : 3;
   const double theta = 74.0 + Uniform(rng, -1.5, 1.5);
   const double phi = -88.0 + Uniform(rng, -5.0, 5.0);
   const Point ostium = EpicardiumAt(theta, phi);
@@ -315,7 +317,7 @@ std::vector<GrownBranch> BuildLca(std::mt19937& rng) {
   const double ladAngle = -45.0 + Uniform(rng, -5.0, 5.0);
   AddChild(tree, 0, lmEnd, ladAngle, lad, "LAD");
 
-  const double lcxLength = 65.0 * Uniform(rng, 0.94, 1.06);
+  const double lcxLength = 62.0 * Uniform(rng, 0.94, 1.06);
   GrowSpec lcx = BasicSpec(lcxLength, 0.0, 0.0, rng);
   MainRadii(lcx, rng);
   const double z0 = tree[0].branch.points.back()[2];
@@ -325,8 +327,6 @@ std::vector<GrownBranch> BuildLca(std::mt19937& rng) {
   const double lcxAngle = 52.0 + Uniform(rng, -5.0, 5.0);
   AddChild(tree, 0, lmEnd, lcxAngle, lcx, "LCX");
 
-  const double DBG = Uniform(rng, 0.0, 1.0); std::fprintf(stderr, "DBG %f\n", DBG);
-  const int diagonals = DBG < 0.5 ? 2 : 3;
   for (int d = 0; d < diagonals; ++d) {
     const double at = 12.0 + 16.0 * d + Uniform(rng, -2.0, 2.0);
     const double angle = 50.0 + Uniform(rng, -8.0, 8.0);
@@ -351,7 +351,7 @@ std::vector<GrownBranch> BuildRca(std::mt19937& rng) {
   const double phi = -135.0 + Uniform(rng, -5.0, 5.0);
   const Point ostium = EpicardiumAt(theta, phi);
   const double heading = -70.0 + Uniform(rng, -5.0, 5.0);
-  const double length = 70.0 * Uniform(rng, 0.94, 1.06);
+  const double length = 66.0 * Uniform(rng, 0.95, 1.05);
   GrowSpec rca = BasicSpec(length, 0.0, 0.0, rng);
   MainRadii(rca, rng);
   rca.steer = Groove(-1.0, ostium[2] - 5.0, ostium[2] - 8.0, length);
@@ -956,13 +956,12 @@ struct Hole {
   double radius;
 };
 
-// Faces with a vertex within `radius` of `centre` removed.
+// Faces whose centroid lies within `radius` of `centre` removed.
 Mesh CutHole(const Mesh& m, const Point& centre, double radius) {
   Mesh out{m.xyz, {}};
   for (int f = 0; f < FaceCount(m); ++f) {
-    bool near = false;
-    for (int k = 0; k < 3; ++k) near = near || Dist(VertexAt(m, m.tri[3 * f + k]), centre) < radius;
-    if (!near) out.tri.insert(out.tri.end(), &m.tri[3 * f], &m.tri[3 * f + 3]);
+    const Point sum = Add(VertexAt(m, m.tri[3 * f]), Add(VertexAt(m, m.tri[3 * f + 1]), VertexAt(m, m.tri[3 * f + 2])));
+    if (Dist(Scale(sum, 1.0 / 3.0), centre) >= radius) out.tri.insert(out.tri.end(), &m.tri[3 * f], &m.tri[3 * f + 3]);
   }
   return Compact(out);
 }
@@ -974,7 +973,7 @@ int NearestVertex(const Mesh& m, const Point& p) {
   return best;
 }
 
-// Cuts `count` holes (1.1-1.8 mm across) on vessel walls of radius >= 1 mm, >= 3 mm from tips and
+// Cuts `count` holes (~1.2-1.8 mm across) on vessel walls of radius >= 1 mm, >= 3 mm from tips and
 // junction regions and >= 6 mm apart; each must leave one more clean boundary loop.
 std::vector<Hole> CutHoles(Mesh& m, const std::vector<GrownBranch>& tree, int count, std::mt19937& rng) {
   std::vector<Hole> holes;
@@ -987,7 +986,7 @@ std::vector<Hole> CutHoles(Mesh& m, const std::vector<GrownBranch>& tree, int co
     const ph::Branch& b = tree[static_cast<std::size_t>(Uniform(rng, 0.0, tree.size() - 1e-9))].branch;
     const int i = static_cast<int>(Uniform(rng, 1.0, b.points.size() - 1.0));
     const double angle = Uniform(rng, 0.0, 2.0 * kPi);
-    const double radius = Uniform(rng, 0.55, 0.9);
+    const double radius = Uniform(rng, 0.6, 0.9);
     if (b.radii[i] < 1.0 || NearJunctions(b.points[i], avoid)) continue;
     const Point t = TangentAt(b, i);
     const Point side = Normalized(Cross(t, std::fabs(t[2]) < 0.9 ? Point{0.0, 0.0, 1.0} : Point{1.0, 0.0, 0.0}));
@@ -1099,7 +1098,7 @@ const char* kUsage =
     "  --lv-faces N      faces of the LV mesh, 2000..1000000 (default 70000)\n"
     "  --loop            join two LCA diagonals by a thin vessel (LCA genus 1)\n"
     "  --holes N         cut N holes (~1-2 mm) into the LCA surface, 0..8\n"
-    "  --noise SIGMA     displace artery vertices along their normals by U[-SIGMA, SIGMA] mm, 0..0.2\n"
+    "  --noise SIGMA     displace artery vertices along their normals by U[-SIGMA, SIGMA] mm, 0..0.1\n"
     "  --verify          re-read the outputs and check topology/geometry; exit 1 on failure\n";
 
 std::string Format(double x) {
@@ -1141,7 +1140,7 @@ std::optional<Options> ParseOptions(int argc, char** argv) {
     else if (a == "--artery-faces") o.arteryFaces = static_cast<int>(ParseNumber(a, value(), 2000, 200000, true));
     else if (a == "--lv-faces") o.lvFaces = static_cast<int>(ParseNumber(a, value(), 2000, 1000000, true));
     else if (a == "--holes") o.holes = static_cast<int>(ParseNumber(a, value(), 0, 8, true));
-    else if (a == "--noise") o.noise = ParseNumber(a, value(), 0.0, 0.2, false);
+    else if (a == "--noise") o.noise = ParseNumber(a, value(), 0.0, 0.1, false);
     else if (a == "--loop") o.loop = true;
     else if (a == "--verify") o.verify = true;
     else throw UsageError("unknown option '" + a + "'");
