@@ -1,11 +1,18 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// `medialabc run | check`: the batch command line of DESIGN.md. Exit status 0 only on success;
+// `medialabc run | query | check`: the batch command line of DESIGN.md. Exit status 0 only on success;
 // every failure is one line on stderr.
-#include "ArteryPipeline.h"
+#include "HeartPipeline.h"
 #include "MedialABCIO.h"
+#include "ResultReader.h"
 #include "ResultWriter.h"
 
+#include <vtkCellData.h>
+#include <vtkIntArray.h>
+#include <vtkUnstructuredGrid.h>
+
 #include <chrono>
+#include <cmath>
+#include <fstream>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
@@ -17,8 +24,10 @@ namespace {
 
 const char* kUsage =
   "usage:\n"
-  "  medialabc run --artery A.stl --root X,Y,Z [--root ...] [--artery B.stl --root ...] --out DIR\n"
+  "  medialabc run --artery A.stl --root X,Y,Z [--root ...] [--artery B.stl --root ...] [--lv LV.stl] --out DIR\n"
   "                [--delta-min auto|MM] [--theta-max-percentile P | --theta-max DEG] [--no-prune] [--no-recenter]\n"
+  "                [--assignment nearest|paper] [--no-territory SEGMENT_ID ...]\n"
+  "  medialabc query --result DIR --obstruction X,Y,Z [--obstruction ...] [--out QDIR]\n"
   "  medialabc check MESH\n";
 
 struct UsageError : Error
@@ -70,8 +79,9 @@ int Check(const std::vector<std::string>& args)
 int Run(const std::vector<std::string>& args)
 {
   std::vector<ArteryArgument> arteries;
-  std::string out;
+  std::string out, lvFile;
   ArteryParameters common;
+  HeartParameters heartParameters;
   for (std::size_t i = 0; i < args.size(); ++i)
   {
     const std::string& a = args[i];
@@ -110,6 +120,22 @@ int Run(const std::vector<std::string>& args)
       if (*common.thetaMaxDegrees <= 0 || *common.thetaMaxDegrees > 180)
         throw UsageError("--theta-max must lie in (0, 180] degrees");
     }
+    else if (a == "--lv")
+      lvFile = value();
+    else if (a == "--assignment")
+    {
+      const std::string& v = value();
+      if (v != "nearest" && v != "paper")
+        throw UsageError("--assignment must be nearest or paper, got '" + v + "'");
+      common.assignment = heartParameters.lvAssignment = v == "paper" ? Assignment::Paper : Assignment::Nearest;
+    }
+    else if (a == "--no-territory")
+    {
+      const double v = ParseNumber(value(), a);
+      if (v < 0 || v != std::floor(v))
+        throw UsageError("--no-territory expects a SegmentId (an integer >= 0)");
+      heartParameters.noTerritorySegments.push_back(int(v));
+    }
     else if (a == "--no-prune")
       common.prune = false;
     else if (a == "--no-recenter")
@@ -126,27 +152,112 @@ int Run(const std::vector<std::string>& args)
       throw UsageError(a.file + ": no --root given for this artery");
 
   const auto start = std::chrono::steady_clock::now();
-  std::vector<std::unique_ptr<ArteryPipeline>> pipelines;
+  HeartPipeline heart;
   for (std::size_t k = 0; k < arteries.size(); ++k)
   {
     ArteryParameters p = common;
     p.rootPoints = arteries[k].roots;
-    pipelines.push_back(std::make_unique<ArteryPipeline>("artery" + std::to_string(k), arteries[k].file,
-                                                         ReadSurfaceMesh(arteries[k].file)));
-    pipelines.back()->SetParameters(p);
-    pipelines.back()->Update();
+    heart.AddArtery("artery" + std::to_string(k), arteries[k].file, ReadSurfaceMesh(arteries[k].file)).SetParameters(p);
   }
-  std::vector<const ArteryPipeline*> view;
-  for (const auto& p : pipelines)
-    view.push_back(p.get());
+  if (!lvFile.empty())
+    heart.SetLV(lvFile, ReadSurfaceMesh(lvFile));
+  else if (!heartParameters.noTerritorySegments.empty())
+    throw UsageError("--no-territory needs --lv");
+  heart.SetParameters(heartParameters);
+  heart.Update();
   nlohmann::json summary = {{"generator", "medialabc run"},
                             {"units", "mm"},
                             {"frame", "LPS (STL carries no frame: assumed LPS)"}};
   WriteFolderAtomically(out, [&](const std::string& dir) {
     summary["total_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    WriteArteryResults(dir, view, summary);
+    WriteResults(dir, heart, summary);
   });
-  std::cout << "medialabc: results in " << out << " (" << BuildSegmentRows(view).size() << " segments)" << std::endl;
+  std::cout << "medialabc: results in " << out << " (" << heart.Forest().segmentEnd.size() << " segments"
+            << (heart.HasLV() ? ", LV territories" : "") << ")" << std::endl;
+  return 0;
+}
+
+nlohmann::json AtRiskJson(const AtRisk& a, const AxisForest& forest)
+{
+  nlohmann::json j = {{"downstream_segments", a.downstreamSegments},
+                      {"at_risk_volume_mm3", a.volumeMm3},
+                      {"at_risk_fraction", a.fraction}};
+  if (a.nodes.size() == 1)
+  {
+    const int g = a.nodes[0];
+    j["node"] = forest.localNode[g];
+    j["artery"] = forest.artery[g];
+    j["segment"] = forest.segment[g];
+    j["node_position"] = {forest.position[g][0], forest.position[g][1], forest.position[g][2]};
+  }
+  else
+    j["segments"] = a.segments;
+  return j;
+}
+
+int Query(const std::vector<std::string>& args)
+{
+  std::string result, out;
+  std::vector<Vec3> points;
+  for (std::size_t i = 0; i < args.size(); ++i)
+  {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size())
+        throw UsageError(a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--result")
+      result = value();
+    else if (a == "--obstruction")
+      points.push_back(ParsePoint(value(), a));
+    else if (a == "--out")
+      out = value();
+    else
+      throw UsageError("unknown option '" + a + "'");
+  }
+  if (result.empty())
+    throw UsageError("query needs --result DIR");
+  if (points.empty())
+    throw UsageError("query needs at least one --obstruction X,Y,Z");
+
+  const SavedResult saved = ReadSavedResult(result);
+  const TerritoryIndex& index = *saved.index;
+  std::vector<AtRisk> single;
+  nlohmann::json list = nlohmann::json::array();
+  for (const Vec3& p : points)
+  {
+    single.push_back(index.Query(p));
+    nlohmann::json j = AtRiskJson(single.back(), index.Forest());
+    j["point"] = {p[0], p[1], p[2]};
+    j["distance_mm"] = single.back().distanceMm;
+    list.push_back(j);
+  }
+  const AtRisk all = index.Union(single);
+  const nlohmann::json answer = {{"result", result},
+                                 {"lv_volume_mm3", index.LVVolume()},
+                                 {"obstructions", list},
+                                 {"union", AtRiskJson(all, index.Forest())}};
+  if (!out.empty())
+    WriteFolderAtomically(out, [&](const std::string& dir) {
+      vtkNew<vtkIntArray> risk;
+      risk->SetName("AtRisk");
+      risk->SetNumberOfValues(vtkIdType(saved.tetNode.size()));
+      for (std::size_t t = 0; t < saved.tetNode.size(); ++t)
+      {
+        bool below = false;
+        for (int v : all.nodes)
+          below = below || index.Below(v, saved.tetNode[t]);
+        risk->SetValue(vtkIdType(t), below ? 1 : 0);
+      }
+      vtkNew<vtkUnstructuredGrid> grid;
+      grid->ShallowCopy(saved.lvTets);
+      grid->GetCellData()->AddArray(risk);
+      grid->GetCellData()->SetActiveScalars("AtRisk");
+      WriteUnstructuredGrid(grid, dir + "/at_risk.vtu");
+      std::ofstream(dir + "/query.json") << answer.dump(2) << '\n';
+    });
+  std::cout << answer.dump(2) << std::endl;
   return 0;
 }
 
@@ -168,6 +279,8 @@ int main(int argc, char** argv)
       return Run(args);
     if (command == "check")
       return Check(args);
+    if (command == "query")
+      return Query(args);
     throw UsageError("unknown command '" + command + "'");
   }
   catch (const UsageError& e)

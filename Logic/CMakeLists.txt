@@ -8,6 +8,11 @@ add_library(MedialABCCore STATIC
   Core/BackwardTree.cxx
   Core/ForwardTree.cxx
   Core/HairShaving.cxx
+  Core/HeartPipeline.cxx
+  Core/LVSegmentation.cxx
+  Core/NodeLocator.cxx
+  Core/Propagation.cxx
+  Core/Territories.cxx
   Core/LogNormalFit.cxx
   Core/MeshCheck.cxx
   Core/OutrageousRemoval.cxx
@@ -27,6 +32,7 @@ set_target_properties(MedialABCCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The VTK-facing logic: mesh reading, result files, the vtkObject facade.
 add_library(vtkSlicerMedialABCModuleLogic STATIC
   MedialABCIO.cxx
+  ResultReader.cxx
   ResultWriter.cxx
 )
 target_include_directories(vtkSlicerMedialABCModuleLogic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -14,7 +14,9 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkUnstructuredGrid.h>
 #include <vtkXMLPolyDataWriter.h>
+#include <vtkXMLUnstructuredGridWriter.h>
 
 #include <filesystem>
 #include <fstream>
@@ -47,8 +49,9 @@ std::vector<int> SegmentOffsets(const std::vector<const ArteryPipeline*>& arteri
   return offsets;
 }
 
-std::vector<SegmentRow> BuildSegmentRows(const std::vector<const ArteryPipeline*>& arteries)
+std::vector<SegmentRow> BuildSegmentRows(const HeartPipeline& heart)
 {
+  const std::vector<const ArteryPipeline*> arteries = heart.Arteries();
   std::vector<SegmentRow> rows;
   const std::vector<int> offsets = SegmentOffsets(arteries);
   for (std::size_t a = 0; a < arteries.size(); ++a)
@@ -81,12 +84,21 @@ std::vector<SegmentRow> BuildSegmentRows(const std::vector<const ArteryPipeline*
       rows[first + r.segments.segmentOfNode[r.tetNode[r.faceTet[f]]]].arteryAreaMm2 += 0.5 * Norm(Cross(q - p, w - p));
     }
   }
+  if (heart.HasLV())
+  {
+    const AxisForest& forest = heart.Forest();
+    for (int g = 0; g < forest.NodeCount(); ++g)
+      rows[forest.segment[g]].territoryVolumeMm3 += heart.LV().nodeVolume[g];
+    for (SegmentRow& row : rows)
+      row.territoryFraction = row.territoryVolumeMm3 / heart.LV().volume;
+  }
   return rows;
 }
 
 vtkSmartPointer<vtkPolyData> CenterlinePolyData(const std::vector<const ArteryPipeline*>& arteries)
 {
   vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
   vtkNew<vtkCellArray> lines;
   vtkNew<vtkDoubleArray> radius;
   radius->SetName("Radius");
@@ -162,6 +174,68 @@ vtkSmartPointer<vtkPolyData> ArterySurfacesPolyData(const std::vector<const Arte
   return poly;
 }
 
+vtkSmartPointer<vtkUnstructuredGrid> LVTetGrid(const HeartPipeline& heart, const std::vector<int>* atRisk)
+{
+  const LVResult& lv = heart.LV();
+  const AxisForest& forest = heart.Forest();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const Vec3& p : lv.tets.points)
+    points->InsertNextPoint(p.data());
+  auto grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  grid->SetPoints(points);
+  grid->Allocate(vtkIdType(lv.tets.tets.size()));
+  auto segmentId = IntArray("SegmentId");
+  auto nodeId = IntArray("NodeId");
+  auto arteryId = IntArray("ArteryId");
+  auto risk = IntArray("AtRisk");
+  for (std::size_t t = 0; t < lv.tets.tets.size(); ++t)
+  {
+    const vtkIdType ids[4] = {lv.tets.tets[t][0], lv.tets.tets[t][1], lv.tets.tets[t][2], lv.tets.tets[t][3]};
+    grid->InsertNextCell(VTK_TETRA, 4, ids);
+    const int g = lv.tetNode[t];
+    segmentId->InsertNextValue(forest.segment[g]);
+    nodeId->InsertNextValue(forest.localNode[g]);
+    arteryId->InsertNextValue(forest.artery[g]);
+    if (atRisk)
+      risk->InsertNextValue((*atRisk)[t]);
+  }
+  grid->GetCellData()->AddArray(segmentId);
+  grid->GetCellData()->AddArray(nodeId);
+  grid->GetCellData()->AddArray(arteryId);
+  if (atRisk)
+  {
+    grid->GetCellData()->AddArray(risk);
+    grid->GetCellData()->SetActiveScalars("AtRisk");
+  }
+  else
+    grid->GetCellData()->SetActiveScalars("SegmentId");
+  return grid;
+}
+
+vtkSmartPointer<vtkPolyData> LVSurfacePolyData(const HeartPipeline& heart)
+{
+  const LVResult& lv = heart.LV();
+  vtkNew<vtkPoints> points;
+  for (const Vec3& p : lv.surface.points)
+    points->InsertNextPoint(p.data());
+  vtkNew<vtkCellArray> polys;
+  auto segmentId = IntArray("SegmentId");
+  for (std::size_t f = 0; f < lv.surface.triangles.size(); ++f)
+  {
+    const auto& t = lv.surface.triangles[f];
+    const vtkIdType ids[3] = {t[0], t[1], t[2]};
+    polys->InsertNextCell(3, ids);
+    segmentId->InsertNextValue(lv.faceTet[f] < 0 ? -1 : heart.Forest().segment[lv.tetNode[lv.faceTet[f]]]);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetPolys(polys);
+  poly->GetCellData()->AddArray(segmentId);
+  poly->GetCellData()->SetActiveScalars("SegmentId");
+  return poly;
+}
+
 nlohmann::json DiagnosticsJson(const MeshDiagnostics& d)
 {
   return {{"vertices", d.vertices},
@@ -216,6 +290,8 @@ nlohmann::json ArterySummary(const ArteryPipeline& artery)
                      {"lognormal_sigma", r.angleFit.sigma},
                      {"nodal_angles", r.angleFit.samples}};
   j["recenter"] = p.recenter;
+  j["prune"] = p.prune;
+  j["assignment"] = AssignmentAsString(p.assignment);
   int ends = 0;
   {
     std::vector<int> degree(r.axis.parent.size(), 0);
@@ -246,17 +322,45 @@ void WritePolyData(vtkPolyData* polyData, const std::string& path, const std::st
     throw Error(path + ": could not be written");
 }
 
-void WriteArteryResults(const std::string& dir, const std::vector<const ArteryPipeline*>& arteries,
-                        nlohmann::json summary)
+void WriteUnstructuredGrid(vtkUnstructuredGrid* grid, const std::string& path, const std::string& space)
 {
+  vtkNew<vtkStringArray> tag;
+  tag->SetName("SPACE");
+  tag->InsertNextValue(space);
+  grid->GetFieldData()->AddArray(tag);
+  vtkNew<vtkXMLUnstructuredGridWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(grid);
+  writer->SetDataModeToAppended();
+  writer->SetCompressorTypeToZLib();
+  if (writer->Write() != 1)
+    throw Error(path + ": could not be written");
+}
+
+void WriteResults(const std::string& dir, const HeartPipeline& heart, nlohmann::json summary)
+{
+  const std::vector<const ArteryPipeline*> arteries = heart.Arteries();
   WritePolyData(CenterlinePolyData(arteries), dir + "/centerline.vtp");
   WritePolyData(ArterySurfacesPolyData(arteries), dir + "/arteries.vtp");
+  if (heart.HasLV())
+  {
+    WriteUnstructuredGrid(LVTetGrid(heart), dir + "/lv_territories.vtu");
+    WritePolyData(LVSurfacePolyData(heart), dir + "/lv_territories.vtp");
+  }
 
+  const bool lv = heart.HasLV();
   std::ofstream tsv(dir + "/segments.tsv");
-  tsv << "SegmentId\tArteryId\tParentSegmentId\tLength_mm\tMeanRadius_mm\tArteryVolume_mm3\tArteryArea_mm2\n";
-  for (const SegmentRow& r : BuildSegmentRows(arteries))
+  tsv.precision(10);
+  tsv << "SegmentId\tArteryId\tParentSegmentId\tLength_mm\tMeanRadius_mm\tArteryVolume_mm3\tArteryArea_mm2"
+      << (lv ? "\tTerritoryVolume_mm3\tTerritoryFraction" : "") << "\n";
+  for (const SegmentRow& r : BuildSegmentRows(heart))
+  {
     tsv << r.segmentId << '\t' << r.arteryId << '\t' << r.parentSegmentId << '\t' << r.lengthMm << '\t'
-        << r.meanRadiusMm << '\t' << r.arteryVolumeMm3 << '\t' << r.arteryAreaMm2 << '\n';
+        << r.meanRadiusMm << '\t' << r.arteryVolumeMm3 << '\t' << r.arteryAreaMm2;
+    if (lv)
+      tsv << '\t' << r.territoryVolumeMm3 << '\t' << r.territoryFraction;
+    tsv << '\n';
+  }
   std::ofstream schema(dir + "/segments.schema.tsv");
   schema << "columnName\ttype\tunit\tdescription\n"
          << "SegmentId\tint\t\tsegment of the medial axis, unique over all arteries\n"
@@ -266,11 +370,30 @@ void WriteArteryResults(const std::string& dir, const std::vector<const ArteryPi
          << "MeanRadius_mm\tdouble\tmm\tmean distance from the segment's nodes to the wall\n"
          << "ArteryVolume_mm3\tdouble\tmm3\tvolume of the artery tets assigned to the segment\n"
          << "ArteryArea_mm2\tdouble\tmm2\tarea of the artery wall assigned to the segment\n";
+  if (lv)
+    schema << "TerritoryVolume_mm3\tdouble\tmm3\tvolume of the LV tets assigned to the segment\n"
+           << "TerritoryFraction\tdouble\t\tTerritoryVolume_mm3 over the LV volume\n";
 
   nlohmann::json list = nlohmann::json::array();
   for (const ArteryPipeline* a : arteries)
     list.push_back(ArterySummary(*a));
   summary["arteries"] = list;
+  if (lv)
+  {
+    nlohmann::json stages = nlohmann::json::object();
+    for (const char* s : {"check", "cdt-lv", "segment-lv"})
+    {
+      const StageRecord& rec = heart.LVRecord(s);
+      stages[s] = {{"size", rec.size}, {"ms", rec.milliseconds}, {"ran", rec.ran}};
+    }
+    summary["lv"] = {{"file", heart.LVFile()},
+                     {"diagnostics", DiagnosticsJson(heart.LV().diagnostics)},
+                     {"cells", heart.LV().tets.tets.size()},
+                     {"volume_mm3", heart.LV().volume},
+                     {"assignment", AssignmentAsString(heart.Parameters().lvAssignment)},
+                     {"no_territory_segments", heart.Parameters().noTerritorySegments},
+                     {"stages", stages}};
+  }
   std::ofstream(dir + "/summary.json") << summary.dump(2) << '\n';
   if (!tsv || !schema)
     throw Error(dir + ": could not write segments.tsv");

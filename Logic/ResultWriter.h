@@ -4,6 +4,7 @@
 #pragma once
 
 #include "ArteryPipeline.h"
+#include "HeartPipeline.h"
 
 #include <nlohmann/json.hpp>
 #include <vtkSmartPointer.h>
@@ -13,6 +14,7 @@
 #include <vector>
 
 class vtkPolyData;
+class vtkUnstructuredGrid;
 
 namespace medialabc {
 
@@ -21,12 +23,13 @@ struct SegmentRow
 {
   int segmentId = 0, arteryId = 0, parentSegmentId = -1;
   double lengthMm = 0, meanRadiusMm = 0, arteryVolumeMm3 = 0, arteryAreaMm2 = 0;
+  double territoryVolumeMm3 = 0, territoryFraction = 0; // with an LV only
 };
 
 /// First global SegmentId of each artery.
 std::vector<int> SegmentOffsets(const std::vector<const ArteryPipeline*>& arteries);
 
-std::vector<SegmentRow> BuildSegmentRows(const std::vector<const ArteryPipeline*>& arteries);
+std::vector<SegmentRow> BuildSegmentRows(const HeartPipeline& heart);
 
 /// One polyline cell per segment over one point per axis node, so segments meeting at a junction
 /// share its point. Point data Radius, NodeId; cell data SegmentId, ParentSegmentId, ArteryId.
@@ -34,6 +37,14 @@ vtkSmartPointer<vtkPolyData> CenterlinePolyData(const std::vector<const ArteryPi
 
 /// The artery surfaces with cell data SegmentId (of the tet behind each face) and ArteryId.
 vtkSmartPointer<vtkPolyData> ArterySurfacesPolyData(const std::vector<const ArteryPipeline*>& arteries);
+
+/// The LV tets with cell data SegmentId, NodeId (within its artery), ArteryId, and AtRisk when
+/// `atRisk` (0/1 per tet) is given. Points are stored in double precision so that volumes read back
+/// equal the ones computed here.
+vtkSmartPointer<vtkUnstructuredGrid> LVTetGrid(const HeartPipeline& heart, const std::vector<int>* atRisk = nullptr);
+
+/// The LV surface with cell data SegmentId (of the tet behind each face).
+vtkSmartPointer<vtkPolyData> LVSurfacePolyData(const HeartPipeline& heart);
 
 /// The `check` diagnostics as printed by `medialabc check` and stored in summary.json.
 nlohmann::json DiagnosticsJson(const MeshDiagnostics& diagnostics);
@@ -44,9 +55,11 @@ nlohmann::json ArterySummary(const ArteryPipeline& artery);
 /// Writes an XML PolyData file with the SPACE field-data tag; throws Error on failure.
 void WritePolyData(vtkPolyData* polyData, const std::string& path, const std::string& space = "LPS");
 
+/// Writes an XML UnstructuredGrid file with the SPACE field-data tag; throws Error on failure.
+void WriteUnstructuredGrid(vtkUnstructuredGrid* grid, const std::string& path, const std::string& space = "LPS");
+
 /// Writes the result files into `dir` (which must exist).
-void WriteArteryResults(const std::string& dir, const std::vector<const ArteryPipeline*>& arteries,
-                        nlohmann::json summary);
+void WriteResults(const std::string& dir, const HeartPipeline& heart, nlohmann::json summary);
 
 /// Runs `write(tmp)` in a fresh sibling folder of `dir` and renames it to `dir` only on success,
 /// so a failed run never leaves a folder that looks like a result.

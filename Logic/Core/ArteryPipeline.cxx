@@ -4,6 +4,7 @@
 #include "ArterySegmentation.h"
 #include "BackwardTree.h"
 #include "OutrageousRemoval.h"
+#include "Propagation.h"
 #include "Recentering.h"
 #include "SpurPruning.h"
 #include "Tetrahedralization.h"
@@ -44,6 +45,8 @@ void ArteryPipeline::SetParameters(const ArteryParameters& p)
     stale(Stage::Recenter);
   if (p.splitPoints != parameters_.splitPoints)
     stale(Stage::SegmentAxis);
+  if (p.assignment != parameters_.assignment)
+    stale(Stage::SegmentArtery);
   parameters_ = p;
   firstStale_ = std::min(firstStale_, int(from));
 }
@@ -169,7 +172,15 @@ void ArteryPipeline::Run(Stage stage)
       for (std::size_t n = 0; n < r.axis.parent.size(); ++n)
         if (r.axis.Contains(int(n)))
           axisNodes.push_back(int(n));
-      r.tetNode = AssignTetsToNearestNode(r.tets, axisNodes, r.axisPosition);
+      if (parameters_.assignment == Assignment::Nearest)
+        r.tetNode = AssignTetsToNearestNode(r.tets, axisNodes, r.axisPosition);
+      else
+      {
+        std::vector<std::pair<int, int>> seeds; // node id == the id of its own tet
+        for (int n : axisNodes)
+          seeds.push_back({n, n});
+        r.tetNode = PropagateAssignment(r.tets, seeds, r.axisPosition, r.segments.segmentOfNode);
+      }
       size = (long long)r.tetNode.size();
       break;
     }

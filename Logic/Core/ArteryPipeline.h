@@ -48,6 +48,7 @@ struct ArteryParameters
   bool prune = true;                        // the extra `prune` stage
   bool recenter = true;                     // the extra `recenter` stage
   std::vector<Vec3> splitPoints;            // manual split points (§5.1), snapped to the nearest axis node
+  Assignment assignment = Assignment::Nearest; // `segment-artery`
 };
 
 struct StageRecord

@@ -1,49 +1,18 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "ArterySegmentation.h"
 
+#include "NodeLocator.h"
 #include "Tetrahedralization.h"
 
-#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
-#include <CGAL/Orthogonal_k_neighbor_search.h>
-#include <CGAL/Search_traits_3.h>
-#include <CGAL/Search_traits_adapter.h>
-#include <CGAL/property_map.h>
-
 #include <algorithm>
-#include <boost/iterator/zip_iterator.hpp>
 #include <map>
 
 namespace medialabc {
-namespace {
-
-using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
-using Point = Kernel::Point_3;
-using PointAndId = boost::tuple<Point, int>;
-using Traits = CGAL::Search_traits_adapter<PointAndId, CGAL::Nth_of_tuple_property_map<0, PointAndId>,
-                                           CGAL::Search_traits_3<Kernel>>;
-using Search = CGAL::Orthogonal_k_neighbor_search<Traits>;
-using KdTree = Search::Tree;
-
-} // namespace
 
 std::vector<int> NearestNodes(const std::vector<Vec3>& queries, const std::vector<int>& axisNodes,
                               const std::vector<Vec3>& position)
 {
-  std::vector<int> result(queries.size(), -1);
-  if (axisNodes.empty())
-    return result;
-  std::vector<PointAndId> items;
-  items.reserve(axisNodes.size());
-  for (int n : axisNodes)
-    items.emplace_back(Point(position[n][0], position[n][1], position[n][2]), n);
-  KdTree tree(items.begin(), items.end());
-  tree.build();
-  for (std::size_t i = 0; i < queries.size(); ++i)
-  {
-    Search search(tree, Point(queries[i][0], queries[i][1], queries[i][2]), 1);
-    result[i] = boost::get<1>(search.begin()->first);
-  }
-  return result;
+  return NodeLocator(position, axisNodes).Nearest(queries);
 }
 
 std::vector<int> AssignTetsToNearestNode(const TetMesh& mesh, const std::vector<int>& axisNodes,

@@ -94,13 +94,15 @@ TetMesh ConstrainedDelaunay(const SurfaceMesh& surface, const std::string& file)
   return mesh;
 }
 
+double TetVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  return std::abs(Dot(b - a, Cross(c - a, d - a))) / 6.0;
+}
+
 double TetVolume(const TetMesh& mesh, int t)
 {
   const auto& v = mesh.tets[t];
-  const Vec3 a = mesh.points[v[1]] - mesh.points[v[0]];
-  const Vec3 b = mesh.points[v[2]] - mesh.points[v[0]];
-  const Vec3 c = mesh.points[v[3]] - mesh.points[v[0]];
-  return Dot(a, Cross(b, c)) / 6.0;
+  return TetVolume(mesh.points[v[0]], mesh.points[v[1]], mesh.points[v[2]], mesh.points[v[3]]);
 }
 
 Vec3 TetCentroid(const TetMesh& mesh, int t)

@@ -13,7 +13,10 @@ namespace medialabc {
 /// the interior Voronoi diagram of the surface vertices. Throws Error naming `file` if TetGen fails.
 TetMesh ConstrainedDelaunay(const SurfaceMesh& surface, const std::string& file);
 
-/// Signed volume of tet t (positive for TetGen's orientation).
+/// Unsigned volume of the tet a, b, c, d (mm^3).
+double TetVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
+/// Unsigned volume of tet t.
 double TetVolume(const TetMesh& mesh, int t);
 
 /// Centre of mass of tet t.

@@ -55,6 +55,15 @@ struct Tree
   }
 };
 
+/// How tets are assigned to axis nodes (§5.2, §5.3): the exact nearest node, or the paper's
+/// seed-propagate-resolve heuristic.
+enum class Assignment
+{
+  Nearest,
+  Paper
+};
+inline const char* AssignmentAsString(Assignment a) { return a == Assignment::Paper ? "paper" : "nearest"; }
+
 /// Every failure the user must hear about: one clear line, naming the file where one is involved.
 class Error : public std::runtime_error
 {

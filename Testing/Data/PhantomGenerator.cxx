@@ -232,6 +232,7 @@ std::optional<GrownBranch> Grow(const Point& foot, const Point& heading, const G
   return CenterlineFromFeet(feet, g);
 }
 
+// Junction anchor at centerline point `index` of b.
 Anchor AnchorAt(const GrownBranch& b, int index) {
   const Point& c = b.branch.points[index];
   return {c, b.feet[index], Dist(c, b.feet[index])};
@@ -424,6 +425,7 @@ bool TubesClear(const std::vector<const ph::Branch*>& tubes, const std::vector<J
   return true;
 }
 
+// The branches of a tree as tubes to check or rasterise.
 std::vector<const ph::Branch*> Tubes(const std::vector<GrownBranch>& tree) {
   std::vector<const ph::Branch*> out;
   for (const GrownBranch& g : tree) out.push_back(&g.branch);
@@ -519,6 +521,7 @@ Mesh FromPolyData(vtkPolyData* pd) {
   return Compact(m);
 }
 
+// Triangle vtkPolyData for the STL writer.
 vtkSmartPointer<vtkPolyData> ToPolyData(const Mesh& m) {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -556,6 +559,7 @@ std::vector<Point> VertexNormals(const Mesh& m) {
 }
 
 // ---------------------------------------------------------------- implicit surfaces to meshes
+// Regular grid: voxel (i, j, k) sits at origin + h * (i, j, k) mm.
 struct GridGeometry {
   Point origin;
   double h; // voxel size (mm)
@@ -727,11 +731,13 @@ void AddNoise(Mesh& m, double sigma, std::mt19937& rng) {
 }
 
 // ---------------------------------------------------------------- topology and geometry checks
+// Union-find root with path halving.
 int Find(std::vector<int>& parent, int x) {
   while (parent[x] != x) x = parent[x] = parent[parent[x]];
   return x;
 }
 
+// Combinatorial summary of a triangle mesh (counts of elements and defects).
 struct Topology {
   int vertices = 0, edges = 0, faces = 0;
   int boundaryEdges = 0, nonManifoldEdges = 0, misorientedEdges = 0, nonManifoldVertices = 0;
@@ -804,6 +810,7 @@ int CountPinchedVertices(const Mesh& m) {
   return pinched;
 }
 
+// Full topology report of a mesh.
 Topology Analyse(const Mesh& m) {
   Topology t;
   t.vertices = VertexCount(m);
@@ -966,6 +973,7 @@ Mesh CutHole(const Mesh& m, const Point& centre, double radius) {
   return Compact(out);
 }
 
+// Index of the mesh vertex closest to p (brute force; used a few times per hole).
 int NearestVertex(const Mesh& m, const Point& p) {
   int best = 0;
   for (int v = 1; v < VertexCount(m); ++v)
@@ -1009,12 +1017,14 @@ using OJson = nlohmann::ordered_json;
 
 OJson PointJson(const Point& p) { return OJson::array({p[0], p[1], p[2]}); }
 
+// [[x, y, z], ...] of a branch's centerline.
 OJson PolylineJson(const ph::Branch& b) {
   OJson points = OJson::array();
   for (const Point& p : b.points) points.push_back(PointJson(p));
   return points;
 }
 
+// Everything generated for one artery: tree, optional loop and holes, mesh, voxel size used (mm).
 struct ArteryOutput {
   std::string name, file;
   std::vector<GrownBranch> tree;
@@ -1031,6 +1041,7 @@ Point RootClick(const ph::Branch& root) {
   return {Round4(p[0]), Round4(p[1]), Round4(p[2])};
 }
 
+// One artery entry of the truth.json schema.
 OJson ArteryJson(const ArteryOutput& a) {
   OJson branches = OJson::array();
   for (const GrownBranch& g : a.tree)
@@ -1048,6 +1059,7 @@ OJson ArteryJson(const ArteryOutput& a) {
           {"root_click", PointJson(RootClick(root))}, {"branches", branches}, {"loops", loops}, {"holes", holes}};
 }
 
+// Writes truth.json (key order as in the documented schema).
 void WriteTruth(const std::string& path, unsigned seed, const std::vector<ArteryOutput>& arteries, double noise) {
   OJson list = OJson::array();
   for (const ArteryOutput& a : arteries) list.push_back(ArteryJson(a));
@@ -1061,6 +1073,7 @@ void WriteTruth(const std::string& path, unsigned seed, const std::vector<Artery
   if (!out) throw std::runtime_error(path + ": cannot write");
 }
 
+// Binary STL in mm.
 void WriteStl(const Mesh& m, const std::string& path) {
   vtkNew<vtkSTLWriter> writer;
   writer->SetInputData(ToPolyData(m));
@@ -1069,6 +1082,7 @@ void WriteStl(const Mesh& m, const std::string& path) {
   if (!writer->Write()) throw std::runtime_error(path + ": cannot write");
 }
 
+// Reads an STL back with coincident points merged (as any consumer sees it).
 Mesh ReadStl(const std::string& path) {
   vtkNew<vtkSTLReader> reader;
   reader->SetFileName(path.c_str());
@@ -1101,6 +1115,7 @@ const char* kUsage =
     "  --noise SIGMA     displace artery vertices along their normals by U[-SIGMA, SIGMA] mm, 0..0.1\n"
     "  --verify          re-read the outputs and check topology/geometry; exit 1 on failure\n";
 
+// Short text of a number for error messages.
 std::string Format(double x) {
   char text[32];
   std::snprintf(text, sizeof text, "%.10g", x);
@@ -1150,6 +1165,7 @@ std::optional<Options> ParseOptions(int argc, char** argv) {
 }
 
 // ---------------------------------------------------------------- driver
+// Wall-clock seconds elapsed since `since`.
 double Seconds(std::chrono::steady_clock::time_point since) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
 }
@@ -1166,6 +1182,7 @@ std::pair<std::vector<GrownBranch>, std::vector<GrownBranch>> BuildTrees(unsigne
   throw std::runtime_error("no clear coronary trees after 200 attempts");
 }
 
+// Rasterises the artery's branches (and loop) and extracts its surface mesh.
 void MeshArtery(ArteryOutput& a, int faces) {
   std::vector<const ph::Branch*> tubes = Tubes(a.tree);
   for (const LoopVessel& l : a.loops) tubes.push_back(&l.path);
@@ -1217,6 +1234,7 @@ bool VerifyTruth(const std::string& path, const std::vector<ArteryOutput>& arter
   return ok;
 }
 
+// One summary line: branch count, radius range, voxel size, mesh size.
 void PrintRadii(const ArteryOutput& a) {
   double lo = 1e9, hi = 0.0;
   for (const GrownBranch& g : a.tree)
@@ -1225,6 +1243,7 @@ void PrintRadii(const ArteryOutput& a) {
               a.tree.size(), lo, hi, a.voxel, VertexCount(a.mesh), FaceCount(a.mesh));
 }
 
+// Generates (and with --verify checks) the phantom; returns the exit status.
 int Run(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
   namespace fs = std::filesystem;

@@ -1,0 +1,191 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "HeartPipeline.h"
+
+#include "ArterySegmentation.h"
+#include "LVSegmentation.h"
+#include "Propagation.h"
+#include "Tetrahedralization.h"
+
+#include <algorithm>
+#include <chrono>
+
+namespace medialabc {
+namespace {
+
+template <typename F>
+void Timed(StageRecord& record, long long size, F&& work)
+{
+  const auto start = std::chrono::steady_clock::now();
+  work();
+  record.ran = true;
+  record.size = size;
+  record.milliseconds = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+} // namespace
+
+AxisForest BuildAxisForest(const std::vector<const ArteryPipeline*>& arteries, std::vector<int>& offsets)
+{
+  AxisForest f;
+  offsets.clear();
+  int segmentBase = 0;
+  for (std::size_t a = 0; a < arteries.size(); ++a)
+  {
+    const ArteryResult& r = arteries[a]->Result();
+    offsets.push_back(segmentBase);
+    std::vector<int> global(r.axis.parent.size(), -1);
+    for (std::size_t n = 0; n < r.axis.parent.size(); ++n)
+      if (r.axis.Contains(int(n)))
+      {
+        global[n] = f.NodeCount();
+        f.position.push_back(r.axisPosition[n]);
+        f.radius.push_back(r.radius[n]);
+        f.segment.push_back(segmentBase + r.segments.segmentOfNode[n]);
+        f.artery.push_back(int(a));
+        f.localNode.push_back(int(n));
+        f.parent.push_back(-1);
+      }
+    for (std::size_t n = 0; n < r.axis.parent.size(); ++n)
+      if (r.axis.parent[n] >= 0)
+        f.parent[global[n]] = global[r.axis.parent[n]];
+    for (const auto& nodes : r.segments.nodes)
+      f.segmentEnd.push_back(global[nodes.back()]);
+    segmentBase += r.segments.Count();
+  }
+  return f;
+}
+
+HeartPipeline::HeartPipeline() = default;
+HeartPipeline::~HeartPipeline() = default;
+
+ArteryPipeline& HeartPipeline::AddArtery(std::string name, std::string file, SurfaceMesh raw)
+{
+  arteries_.push_back(std::make_unique<ArteryPipeline>(std::move(name), std::move(file), std::move(raw)));
+  lvSegmentsStale_ = true;
+  return *arteries_.back();
+}
+
+void HeartPipeline::SetLV(std::string file, SurfaceMesh raw)
+{
+  lvFile_ = std::move(file);
+  lvRaw_ = std::move(raw);
+  hasLV_ = true;
+  lvMeshStale_ = lvSegmentsStale_ = true;
+}
+
+void HeartPipeline::SetParameters(const HeartParameters& p)
+{
+  if (p.lvAssignment != parameters_.lvAssignment || p.noTerritorySegments != parameters_.noTerritorySegments)
+    lvSegmentsStale_ = true;
+  parameters_ = p;
+}
+
+std::vector<const ArteryPipeline*> HeartPipeline::Arteries() const
+{
+  std::vector<const ArteryPipeline*> view;
+  for (const auto& a : arteries_)
+    view.push_back(a.get());
+  return view;
+}
+
+const StageRecord& HeartPipeline::LVRecord(const std::string& stage) const
+{
+  return stage == "check" ? checkRecord_ : stage == "cdt-lv" ? cdtRecord_ : segmentRecord_;
+}
+
+void HeartPipeline::Update()
+{
+  checkRecord_.ran = cdtRecord_.ran = segmentRecord_.ran = false;
+  bool axesChanged = false;
+  for (auto& a : arteries_)
+  {
+    a->Update();
+    for (int s = 0; s < kStageCount; ++s)
+      axesChanged = axesChanged || a->Record(Stage(s)).ran;
+  }
+  if (axesChanged || forest_.NodeCount() == 0)
+  {
+    forest_ = BuildAxisForest(Arteries(), segmentOffsets_);
+    lvSegmentsStale_ = true;
+  }
+  for (int s : parameters_.noTerritorySegments)
+    if (s < 0 || s >= int(forest_.segmentEnd.size()))
+      throw Error("--no-territory " + std::to_string(s) + ": there is no such segment (0.." +
+                  std::to_string(int(forest_.segmentEnd.size()) - 1) + ")");
+  if (!hasLV_)
+    return;
+
+  if (lvMeshStale_)
+  {
+    Timed(checkRecord_, 0, [&] {
+      MeshDiagnostics diag;
+      lv_.surface = CleanMesh(lvRaw_, diag);
+      lv_.diagnostics = Diagnose(lv_.surface, diag);
+      RequireUsable(lv_.diagnostics, lvFile_);
+      if (lv_.diagnostics.volume < 0)
+      {
+        lv_.surface = Flipped(lv_.surface);
+        lv_.diagnostics = Diagnose(lv_.surface, lv_.diagnostics);
+        lv_.diagnostics.warnings.push_back("triangles faced inward (negative volume); orientation reversed");
+      }
+    });
+    checkRecord_.size = lv_.diagnostics.faces;
+    Timed(cdtRecord_, 0, [&] {
+      lv_.tets = ConstrainedDelaunay(lv_.surface, lvFile_);
+      lv_.faceTet = BoundaryFaceTets(lv_.tets, lv_.surface);
+      lv_.tetVolume.resize(lv_.tets.tets.size());
+      lv_.volume = 0.0;
+      for (std::size_t t = 0; t < lv_.tets.tets.size(); ++t)
+        lv_.volume += lv_.tetVolume[t] = TetVolume(lv_.tets, int(t));
+    });
+    cdtRecord_.size = (long long)lv_.tets.tets.size();
+    lvMeshStale_ = false;
+    lvSegmentsStale_ = true;
+  }
+
+  if (lvSegmentsStale_)
+  {
+    Timed(segmentRecord_, (long long)lv_.tets.tets.size(), [&] {
+      std::vector<int> supplying;
+      for (int g = 0; g < forest_.NodeCount(); ++g)
+        if (std::find(parameters_.noTerritorySegments.begin(), parameters_.noTerritorySegments.end(),
+                      forest_.segment[g]) == parameters_.noTerritorySegments.end())
+          supplying.push_back(g);
+      if (supplying.empty())
+        throw Error("every segment is marked as supplying no myocardium");
+      std::vector<Vec3> centres(lv_.tets.tets.size());
+      for (std::size_t t = 0; t < centres.size(); ++t)
+        centres[t] = TetCentroid(lv_.tets, int(t));
+      const NodeLocator locator(forest_.position, supplying);
+      lv_.tetNode = locator.Nearest(centres);
+      if (parameters_.lvAssignment == Assignment::Paper)
+      {
+        std::vector<Vec3> nodes;
+        for (int g : supplying)
+          nodes.push_back(forest_.position[g]);
+        std::vector<int> surfaceVertices;
+        std::vector<char> onSurface(lv_.tets.points.size(), 0);
+        for (const auto& tri : lv_.surface.triangles)
+          for (int v : tri)
+            onSurface[v] = 1;
+        for (std::size_t v = 0; v < onSurface.size(); ++v)
+          if (onSurface[v])
+            surfaceVertices.push_back(int(v));
+        std::vector<std::pair<int, int>> seeds = InitialLVAssociation(lv_.tets, surfaceVertices, nodes);
+        for (auto& [tet, k] : seeds)
+          k = supplying[k];
+        const std::vector<int> grown = PropagateAssignment(lv_.tets, seeds, forest_.position, forest_.segment);
+        for (std::size_t t = 0; t < grown.size(); ++t)
+          if (grown[t] >= 0) // a cell no seed reaches keeps its nearest node
+            lv_.tetNode[t] = grown[t];
+      }
+      lv_.nodeVolume.assign(forest_.NodeCount(), 0.0);
+      for (std::size_t t = 0; t < lv_.tetNode.size(); ++t)
+        lv_.nodeVolume[lv_.tetNode[t]] += lv_.tetVolume[t];
+      index_ = std::make_unique<TerritoryIndex>(forest_, lv_.nodeVolume, lv_.volume);
+    });
+    lvSegmentsStale_ = false;
+  }
+}
+
+} // namespace medialabc

@@ -1,0 +1,75 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The whole run: every artery's pipeline, then stages `cdt-lv` and `segment-lv` (paper §5.3), where
+// the LV tets go to the nodes of all arteries together, and the territory index behind `query`.
+#pragma once
+
+#include "ArteryPipeline.h"
+#include "Territories.h"
+
+#include <memory>
+
+namespace medialabc {
+
+struct HeartParameters
+{
+  Assignment lvAssignment = Assignment::Nearest;
+  std::vector<int> noTerritorySegments; // global SegmentIds whose nodes supply no myocardium
+};
+
+struct LVResult
+{
+  SurfaceMesh surface;
+  MeshDiagnostics diagnostics;
+  TetMesh tets;
+  std::vector<int> faceTet;    // per LV surface triangle: its tet
+  std::vector<double> tetVolume;
+  double volume = 0.0;         // sum of tet volumes, mm^3
+  std::vector<int> tetNode;    // per LV tet: global axis node
+  std::vector<double> nodeVolume; // per global node: LV volume assigned to it
+};
+
+class HeartPipeline
+{
+public:
+  HeartPipeline();
+  ~HeartPipeline();
+
+  ArteryPipeline& AddArtery(std::string name, std::string file, SurfaceMesh raw);
+  void SetLV(std::string file, SurfaceMesh raw);
+  void SetParameters(const HeartParameters& parameters);
+
+  /// Updates the arteries, then the LV stages that are stale. Throws Error on bad input.
+  void Update();
+
+  int ArteryCount() const { return int(arteries_.size()); }
+  ArteryPipeline& Artery(int i) { return *arteries_[i]; }
+  const ArteryPipeline& Artery(int i) const { return *arteries_[i]; }
+  std::vector<const ArteryPipeline*> Arteries() const;
+  bool HasLV() const { return hasLV_; }
+  const std::string& LVFile() const { return lvFile_; }
+  const LVResult& LV() const { return lv_; }
+  const HeartParameters& Parameters() const { return parameters_; }
+  const std::vector<int>& SegmentOffsets() const { return segmentOffsets_; }
+  const AxisForest& Forest() const { return forest_; }
+  /// Only with an LV.
+  const TerritoryIndex& Index() const { return *index_; }
+  /// LV stages: `check`, `cdt-lv`, `segment-lv`.
+  const StageRecord& LVRecord(const std::string& stage) const;
+
+private:
+  std::vector<std::unique_ptr<ArteryPipeline>> arteries_;
+  std::string lvFile_;
+  SurfaceMesh lvRaw_;
+  bool hasLV_ = false, lvMeshStale_ = true, lvSegmentsStale_ = true;
+  HeartParameters parameters_;
+  LVResult lv_;
+  std::vector<int> segmentOffsets_;
+  AxisForest forest_;
+  std::unique_ptr<TerritoryIndex> index_;
+  StageRecord checkRecord_, cdtRecord_, segmentRecord_;
+};
+
+/// The forest of all arteries' axes; `offsets[a]` is artery a's first global SegmentId.
+AxisForest BuildAxisForest(const std::vector<const ArteryPipeline*>& arteries, std::vector<int>& offsets);
+
+} // namespace medialabc

@@ -1,0 +1,119 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "Territories.h"
+
+#include <algorithm>
+#include <numeric>
+#include <sstream>
+
+namespace medialabc {
+
+TerritoryIndex::TerritoryIndex(AxisForest forest, std::vector<double> nodeVolume, double lvVolume)
+  : forest_(std::move(forest)), subtreeVolume_(std::move(nodeVolume)), lvVolume_(lvVolume)
+{
+  const int n = forest_.NodeCount();
+  std::vector<int> offset(n + 1, 0), child;
+  for (int p : forest_.parent)
+    if (p >= 0)
+      ++offset[p + 1];
+  for (int i = 0; i < n; ++i)
+    offset[i + 1] += offset[i];
+  child.resize(offset[n]);
+  std::vector<int> fill(offset.begin(), offset.end() - 1);
+  for (int i = 0; i < n; ++i)
+    if (forest_.parent[i] >= 0)
+      child[fill[forest_.parent[i]]++] = i;
+
+  // Iterative depth-first tour: enter on the way down, leave after the last descendant.
+  enter_.assign(n, 0);
+  leave_.assign(n, 0);
+  std::vector<int> order;
+  order.reserve(n);
+  std::vector<std::pair<int, int>> stack; // (node, next child index)
+  int clock = 0;
+  for (int r = 0; r < n; ++r)
+  {
+    if (forest_.parent[r] >= 0)
+      continue;
+    stack.push_back({r, offset[r]});
+    enter_[r] = clock++;
+    order.push_back(r);
+    while (!stack.empty())
+    {
+      auto& [v, next] = stack.back();
+      if (next < offset[v + 1])
+      {
+        const int c = child[next++];
+        enter_[c] = clock++;
+        order.push_back(c);
+        stack.push_back({c, offset[c]});
+      }
+      else
+      {
+        leave_[v] = clock;
+        stack.pop_back();
+      }
+    }
+  }
+  for (auto it = order.rbegin(); it != order.rend(); ++it)
+    if (forest_.parent[*it] >= 0)
+      subtreeVolume_[forest_.parent[*it]] += subtreeVolume_[*it];
+
+  std::vector<int> ids(n);
+  std::iota(ids.begin(), ids.end(), 0);
+  locator_ = std::make_unique<NodeLocator>(forest_.position, ids);
+}
+
+TerritoryIndex::~TerritoryIndex() = default;
+
+AtRisk TerritoryIndex::Answer(const std::vector<int>& nodes) const
+{
+  AtRisk a;
+  for (int v : nodes)
+  {
+    const bool covered = std::any_of(nodes.begin(), nodes.end(), [&](int u) { return u != v && Below(u, v); });
+    if (!covered && std::find(a.nodes.begin(), a.nodes.end(), v) == a.nodes.end())
+      a.nodes.push_back(v);
+    if (std::find(a.segments.begin(), a.segments.end(), forest_.segment[v]) == a.segments.end())
+      a.segments.push_back(forest_.segment[v]);
+  }
+  for (int v : a.nodes)
+    a.volumeMm3 += subtreeVolume_[v];
+  for (int s = 0; s < int(forest_.segmentEnd.size()); ++s)
+    for (int v : a.nodes)
+      if (Below(v, forest_.segmentEnd[s]))
+      {
+        a.downstreamSegments.push_back(s);
+        break;
+      }
+  a.fraction = lvVolume_ > 0 ? a.volumeMm3 / lvVolume_ : 0.0;
+  return a;
+}
+
+AtRisk TerritoryIndex::Query(const Vec3& p, double maxDistance) const
+{
+  const int node = locator_->Nearest(p);
+  if (node < 0)
+    throw Error("no medial axis to query");
+  const double distance = std::max(0.0, Distance(p, forest_.position[node]) - forest_.radius[node]);
+  if (distance > maxDistance)
+  {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << "obstruction point (" << p[0] << ", " << p[1] << ", " << p[2] << ") is " << distance
+        << " mm from every artery (more than " << maxDistance << " mm)";
+    throw Error(msg.str());
+  }
+  AtRisk a = Answer({node});
+  a.distanceMm = distance;
+  return a;
+}
+
+AtRisk TerritoryIndex::Union(const std::vector<AtRisk>& single) const
+{
+  std::vector<int> nodes;
+  for (const AtRisk& a : single)
+    nodes.insert(nodes.end(), a.nodes.begin(), a.nodes.end());
+  return Answer(nodes);
+}
+
+} // namespace medialabc

@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Stage `query` (Fig. 20): the myocardium at risk downstream of obstruction points.
+// All arteries' medial axes form one forest with global node ids; per-node territory volumes and
+// their subtree sums are precomputed, so a query is a nearest-node search plus O(1) per obstruction.
+#pragma once
+
+#include "NodeLocator.h"
+#include "Types.h"
+
+#include <memory>
+
+namespace medialabc {
+
+/// The medial axes of all arteries as flat arrays over global node ids.
+struct AxisForest
+{
+  std::vector<Vec3> position;
+  std::vector<double> radius;
+  std::vector<int> parent;     // global id, -1 at a root
+  std::vector<int> segment;    // global SegmentId (a junction: the segment it ends)
+  std::vector<int> artery;     // 0-based artery
+  std::vector<int> localNode;  // NodeId within its artery
+  std::vector<int> segmentEnd; // per global segment: its distal node
+  int NodeCount() const { return int(position.size()); }
+};
+
+struct AtRisk
+{
+  std::vector<int> nodes;              // the obstructions' nodes (for the union: those not below another)
+  std::vector<int> segments;           // each obstruction's own segment
+  std::vector<int> downstreamSegments; // segments whose distal end lies at or below an obstruction
+  double volumeMm3 = 0.0;
+  double fraction = 0.0;               // of the LV volume
+  double distanceMm = 0.0;             // from the point to the nearest artery wall (single queries)
+};
+
+class TerritoryIndex
+{
+public:
+  /// `nodeVolume[g]`: LV volume assigned to global node g (mm^3); `lvVolume` the LV's total.
+  TerritoryIndex(AxisForest forest, std::vector<double> nodeVolume, double lvVolume);
+  ~TerritoryIndex();
+
+  /// The obstruction at p: its nearest axis node and everything distal to it. Throws Error when p
+  /// is more than `maxDistance` mm from every artery wall (distance to the nearest node less its radius).
+  AtRisk Query(const Vec3& p, double maxDistance = 5.0) const;
+  /// The union of several obstructions' subtrees.
+  AtRisk Union(const std::vector<AtRisk>& single) const;
+  /// Whether node n lies in the subtree of node root (root included). O(1).
+  bool Below(int root, int n) const { return enter_[root] <= enter_[n] && enter_[n] < leave_[root]; }
+
+  const AxisForest& Forest() const { return forest_; }
+  double SubtreeVolume(int node) const { return subtreeVolume_[node]; }
+  double LVVolume() const { return lvVolume_; }
+
+private:
+  AtRisk Answer(const std::vector<int>& nodes) const;
+
+  AxisForest forest_;
+  std::vector<double> subtreeVolume_;
+  std::vector<int> enter_, leave_; // Euler-tour interval of each node's subtree
+  double lvVolume_;
+  std::unique_ptr<NodeLocator> locator_;
+};
+
+} // namespace medialabc
