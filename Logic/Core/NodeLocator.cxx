@@ -44,6 +44,17 @@ int NodeLocator::Nearest(const Vec3& q) const
   return boost::get<1>(search.begin()->first);
 }
 
+std::vector<int> NodeLocator::NearestK(const Vec3& q, int k) const
+{
+  std::vector<int> result;
+  if (impl_->tree->empty())
+    return result;
+  Search search(*impl_->tree, Point(q[0], q[1], q[2]), unsigned(k));
+  for (auto it = search.begin(); it != search.end(); ++it)
+    result.push_back(boost::get<1>(it->first));
+  return result;
+}
+
 std::vector<int> NodeLocator::Nearest(const std::vector<Vec3>& queries) const
 {
   std::vector<int> result(queries.size());

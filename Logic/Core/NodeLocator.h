@@ -19,6 +19,8 @@ public:
 
   int Nearest(const Vec3& q) const; // -1 when there are no points
   std::vector<int> Nearest(const std::vector<Vec3>& queries) const;
+  /// The k nearest ids, nearest first.
+  std::vector<int> NearestK(const Vec3& q, int k) const;
 
 private:
   struct Impl;

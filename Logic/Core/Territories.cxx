@@ -54,6 +54,10 @@ TerritoryIndex::TerritoryIndex(AxisForest forest, std::vector<double> nodeVolume
       }
     }
   }
+  depth_.assign(n, 0.0);
+  for (int v : order)
+    if (forest_.parent[v] >= 0)
+      depth_[v] = depth_[forest_.parent[v]] + Distance(forest_.position[v], forest_.position[forest_.parent[v]]);
   for (auto it = order.rbegin(); it != order.rend(); ++it)
     if (forest_.parent[*it] >= 0)
       subtreeVolume_[forest_.parent[*it]] += subtreeVolume_[*it];
@@ -91,10 +95,11 @@ AtRisk TerritoryIndex::Answer(const std::vector<int>& nodes) const
 
 AtRisk TerritoryIndex::Query(const Vec3& p, double maxDistance) const
 {
-  const int node = locator_->Nearest(p);
-  if (node < 0)
+  const std::vector<int> near = locator_->NearestK(p, 32);
+  if (near.empty())
     throw Error("no medial axis to query");
-  const double distance = std::max(0.0, Distance(p, forest_.position[node]) - forest_.radius[node]);
+  const int nearest = near[0];
+  const double distance = std::max(0.0, Distance(p, forest_.position[nearest]) - forest_.radius[nearest]);
   if (distance > maxDistance)
   {
     std::ostringstream msg;
@@ -103,6 +108,11 @@ AtRisk TerritoryIndex::Query(const Vec3& p, double maxDistance) const
         << " mm from every artery (more than " << maxDistance << " mm)";
     throw Error(msg.str());
   }
+  const double tie = Distance(p, forest_.position[nearest]) + 0.5 * forest_.radius[nearest];
+  int node = nearest;
+  for (int v : near)
+    if (Distance(p, forest_.position[v]) <= tie && forest_.artery[v] == forest_.artery[nearest] && depth_[v] < depth_[node])
+      node = v;
   AtRisk a = Answer({node});
   a.distanceMm = distance;
   return a;

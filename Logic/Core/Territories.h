@@ -41,8 +41,11 @@ public:
   TerritoryIndex(AxisForest forest, std::vector<double> nodeVolume, double lvVolume);
   ~TerritoryIndex();
 
-  /// The obstruction at p: its nearest axis node and everything distal to it. Throws Error when p
-  /// is more than `maxDistance` mm from every artery wall (distance to the nearest node less its radius).
+  /// The obstruction at p: its nearest axis node and everything distal to it. Where several nodes are
+  /// nearly as near (within half the nearest node's radius: close to a junction, where a side branch's
+  /// first nodes hug the parent's axis), the most proximal of them is taken, so moving the point
+  /// downstream never puts more at risk. Throws Error when p is more than `maxDistance` mm from
+  /// every artery wall (distance to the nearest node less its radius).
   AtRisk Query(const Vec3& p, double maxDistance = 5.0) const;
   /// The union of several obstructions' subtrees.
   AtRisk Union(const std::vector<AtRisk>& single) const;
@@ -59,6 +62,7 @@ private:
   AxisForest forest_;
   std::vector<double> subtreeVolume_;
   std::vector<int> enter_, leave_; // Euler-tour interval of each node's subtree
+  std::vector<double> depth_;      // path length from the root, mm
   double lvVolume_;
   std::unique_ptr<NodeLocator> locator_;
 };

@@ -33,3 +33,9 @@ add_test(NAME cli.contract_and_bad_input
          COMMAND bash ${PROJECT_SOURCE_DIR}/Testing/CLI/cli_tests.sh ${CMAKE_BINARY_DIR}/bin
                  ${PHANTOM_DIR}/seed1 ${CMAKE_BINARY_DIR}/Testing/cli)
 set_tests_properties(cli.contract_and_bad_input PROPERTIES FIXTURES_REQUIRED phantoms LABELS "cli")
+
+# Territories and queries on the phantoms.
+add_executable(MedialABCTerritoryTests TestTerritories.cxx)
+target_link_libraries(MedialABCTerritoryTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantomTruth GTest::gtest_main)
+gtest_discover_tests(MedialABCTerritoryTests DISCOVERY_TIMEOUT 60 PROPERTIES
+  LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")

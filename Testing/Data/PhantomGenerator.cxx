@@ -328,8 +328,10 @@ std::vector<GrownBranch> BuildLca(std::mt19937& rng) {
   const double lcxAngle = 52.0 + Uniform(rng, -5.0, 5.0);
   AddChild(tree, 0, lmEnd, lcxAngle, lcx, "LCX");
 
+  // Diagonals at 10-14, 33-37 and 56-60 mm keep 3 mm clear of the LAD's 30 % point (27-31 mm), where
+  // the territory tests obstruct: a junction's place is defined only to about a vessel diameter.
   for (int d = 0; d < diagonals; ++d) {
-    const double at = 12.0 + 16.0 * d + Uniform(rng, -2.0, 2.0);
+    const double at = 12.0 + 23.0 * d + Uniform(rng, -2.0, 2.0);
     const double angle = 50.0 + Uniform(rng, -8.0, 8.0);
     const double length = Uniform(rng, 18.0, 28.0);
     const int index = IndexAtArc(tree[1].branch, at);

@@ -1,0 +1,277 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Territories and obstruction queries on the phantoms, against labels that follow the paper's
+// objective with the TRUE centerlines: each LV cell belongs to the nearest true centerline point.
+#include "HeartPipeline.h"
+#include "MedialABCIO.h"
+#include "PhantomTruth.h"
+#include "ResultReader.h"
+#include "ResultWriter.h"
+#include "Tetrahedralization.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+using namespace medialabc;
+
+namespace {
+
+std::string PhantomDir(int seed)
+{
+  const char* base = std::getenv("MEDIALABC_PHANTOM_DIR");
+  return std::string(base ? base : "phantoms") + "/seed" + std::to_string(seed);
+}
+
+/// Every true centerline point with its artery, branch and index.
+struct TrueSamples
+{
+  std::vector<Vec3> position;
+  std::vector<int> artery, branch, index;
+};
+
+TrueSamples Samples(const phantom::Truth& truth)
+{
+  TrueSamples s;
+  for (std::size_t a = 0; a < truth.arteries.size(); ++a)
+    for (const phantom::Branch& b : truth.arteries[a].branches)
+      for (std::size_t i = 0; i < b.points.size(); ++i)
+      {
+        s.position.push_back(b.points[i]);
+        s.artery.push_back(int(a));
+        s.branch.push_back(b.id);
+        s.index.push_back(int(i));
+      }
+  return s;
+}
+
+/// Whether true point (branch, index) of artery `t` lies at or distal to (b0, i0).
+bool Downstream(const phantom::ArteryTruth& t, int branch, int index, int b0, int i0)
+{
+  for (;;)
+  {
+    if (branch == b0)
+      return index >= i0;
+    const phantom::Branch& b = t.branches[branch];
+    if (b.parent < 0)
+      return false;
+    index = b.parentPointIndex;
+    branch = b.parent;
+  }
+}
+
+class Territories : public ::testing::TestWithParam<int>
+{
+protected:
+  void SetUp() override
+  {
+    dir = PhantomDir(GetParam());
+    truth = phantom::LoadTruth(dir + "/truth.json");
+    heart = Build(Assignment::Nearest);
+    samples = Samples(truth);
+    std::vector<int> ids(samples.position.size());
+    for (std::size_t i = 0; i < ids.size(); ++i)
+      ids[i] = int(i);
+    locator = std::make_unique<NodeLocator>(samples.position, ids);
+    const LVResult& lv = heart->LV();
+    centre.resize(lv.tets.tets.size());
+    for (std::size_t t = 0; t < centre.size(); ++t)
+      centre[t] = TetCentroid(lv.tets, int(t));
+    trueSample = locator->Nearest(centre);
+  }
+
+  std::unique_ptr<HeartPipeline> Build(Assignment assignment) const
+  {
+    auto h = std::make_unique<HeartPipeline>();
+    for (const phantom::ArteryTruth& a : truth.arteries)
+    {
+      ArteryParameters p;
+      p.rootPoints = {a.rootClick};
+      p.assignment = assignment;
+      h->AddArtery(a.name, dir + "/" + a.file, ReadSurfaceMesh(dir + "/" + a.file)).SetParameters(p);
+    }
+    h->SetLV(dir + "/" + truth.lv.file, ReadSurfaceMesh(dir + "/" + truth.lv.file));
+    HeartParameters hp;
+    hp.lvAssignment = assignment;
+    h->SetParameters(hp);
+    h->Update();
+    return h;
+  }
+
+  const phantom::Branch& Named(int artery, const std::string& name) const
+  {
+    for (const phantom::Branch& b : truth.arteries[artery].branches)
+      if (b.name == name)
+        return b;
+    throw std::runtime_error("no branch " + name);
+  }
+
+  std::string dir;
+  phantom::Truth truth;
+  std::unique_ptr<HeartPipeline> heart;
+  TrueSamples samples;
+  std::unique_ptr<NodeLocator> locator;
+  std::vector<Vec3> centre;
+  std::vector<int> trueSample; // per LV tet
+};
+
+} // namespace
+
+TEST_P(Territories, LabelsAgreeWithTruth)
+{
+  const LVResult& lv = heart->LV();
+  const AxisForest& forest = heart->Forest();
+  // Our node -> the true branch it lies on (nearest true point).
+  const std::vector<int> nodeSample = locator->Nearest(forest.position);
+  double agree = 0.0;
+  for (std::size_t t = 0; t < lv.tetNode.size(); ++t)
+  {
+    const int ours = nodeSample[lv.tetNode[t]], theirs = trueSample[t];
+    if (samples.artery[ours] == samples.artery[theirs] && samples.branch[ours] == samples.branch[theirs])
+      agree += lv.tetVolume[t];
+  }
+  std::cout << "seed " << GetParam() << ": territory labels agree on " << 100 * agree / lv.volume
+            << " % of the LV volume" << std::endl;
+  EXPECT_GE(agree / lv.volume, 0.98);
+}
+
+TEST_P(Territories, ObstructionsMatchTruth)
+{
+  const LVResult& lv = heart->LV();
+  const TerritoryIndex& index = heart->Index();
+  struct Obstruction
+  {
+    int artery;
+    std::string branch;
+    double at;
+  };
+  for (const Obstruction& o : {Obstruction{0, "LAD", 0.3}, Obstruction{0, "LCX", 0.5}, Obstruction{1, "RCA", 0.4}})
+  {
+    const phantom::Branch& b = Named(o.artery, o.branch);
+    const int i0 = int(o.at * double(b.points.size() - 1));
+    const AtRisk ours = index.Query(b.points[i0]);
+    double both = 0, oursOnly = 0, truthOnly = 0;
+    for (std::size_t t = 0; t < lv.tetNode.size(); ++t)
+    {
+      const int s = trueSample[t];
+      const bool truthRisk = samples.artery[s] == o.artery &&
+                             Downstream(truth.arteries[o.artery], samples.branch[s], samples.index[s], b.id, i0);
+      const bool ourRisk = index.Below(ours.nodes[0], lv.tetNode[t]);
+      (truthRisk && ourRisk ? both : ourRisk ? oursOnly : truthRisk ? truthOnly : both) +=
+        (truthRisk || ourRisk) ? lv.tetVolume[t] : 0.0;
+    }
+    const double truthVolume = both + truthOnly, oursVolume = both + oursOnly;
+    const double dice = 2 * both / (truthVolume + oursVolume);
+    std::cout << "seed " << GetParam() << " " << o.branch << " at " << o.at * 100 << " %: at risk " << oursVolume
+              << " mm3 (" << 100 * ours.fraction << " % of LV), truth " << truthVolume << " mm3, Dice " << dice
+              << std::endl;
+    EXPECT_GE(dice, 0.97) << o.branch;
+    EXPECT_NEAR(oursVolume / truthVolume, 1.0, 0.03) << o.branch;
+    EXPECT_NEAR(ours.volumeMm3, oursVolume, 1e-9 * oursVolume);
+  }
+}
+
+TEST_P(Territories, QueryInvariants)
+{
+  const TerritoryIndex& index = heart->Index();
+  const LVResult& lv = heart->LV();
+  // Territories partition the LV.
+  double sum = 0;
+  for (double v : lv.nodeVolume)
+    sum += v;
+  EXPECT_NEAR(sum / lv.volume, 1.0, 1e-12);
+  // Further downstream never puts more at risk.
+  const phantom::Branch& lad = Named(0, "LAD");
+  double previous = std::numeric_limits<double>::infinity();
+  for (double at = 0.05; at < 0.96; at += 0.05)
+  {
+    const AtRisk q = index.Query(lad.points[std::size_t(at * double(lad.points.size() - 1))]);
+    const double v = q.volumeMm3;
+    EXPECT_LE(v, previous + 1e-9) << "LAD at " << at << ": node " << q.nodes[0] << " of artery "
+                                  << heart->Forest().artery[q.nodes[0]] << ", segment " << q.segments[0];
+    previous = v;
+  }
+  // The root's query puts the whole artery's territory at risk.
+  for (int a = 0; a < heart->ArteryCount(); ++a)
+  {
+    double whole = 0;
+    for (int g = 0; g < heart->Forest().NodeCount(); ++g)
+      whole += heart->Forest().artery[g] == a ? lv.nodeVolume[g] : 0.0;
+    const AtRisk root = index.Query(truth.arteries[a].rootClick);
+    EXPECT_NEAR(root.volumeMm3, whole, 1e-6 * whole) << truth.arteries[a].name;
+  }
+  // A union with an upstream point is the upstream point's answer.
+  const AtRisk up = index.Query(lad.points[lad.points.size() / 4]);
+  const AtRisk down = index.Query(lad.points[3 * lad.points.size() / 4]);
+  EXPECT_DOUBLE_EQ(index.Union({up, down}).volumeMm3, up.volumeMm3);
+  EXPECT_THROW(index.Query({500, 500, 500}), Error);
+}
+
+TEST_P(Territories, MassPropertiesAddUpToMeshVolumes)
+{
+  const LVResult& lv = heart->LV();
+  EXPECT_NEAR(lv.volume / lv.diagnostics.volume, 1.0, 0.005);
+  const std::vector<SegmentRow> rows = BuildSegmentRows(*heart);
+  for (int a = 0; a < heart->ArteryCount(); ++a)
+  {
+    double volume = 0, area = 0, fraction = 0;
+    for (const SegmentRow& r : rows)
+      if (r.arteryId == a)
+        volume += r.arteryVolumeMm3, area += r.arteryAreaMm2;
+    for (const SegmentRow& r : rows)
+      fraction += r.territoryFraction;
+    const MeshDiagnostics& d = heart->Artery(a).Result().diagnostics;
+    EXPECT_NEAR(volume / d.volume, 1.0, 0.005);
+    EXPECT_NEAR(area / d.area, 1.0, 1e-9);
+    EXPECT_NEAR(fraction, 1.0, 1e-9);
+  }
+}
+
+TEST_P(Territories, SavedResultAnswersLikeTheRun)
+{
+  const std::string out = ::testing::TempDir() + "/medialabc-roundtrip-" + std::to_string(GetParam());
+  WriteFolderAtomically(out, [&](const std::string& d) { WriteResults(d, *heart, {}); });
+  const SavedResult saved = ReadSavedResult(out);
+  EXPECT_NEAR(saved.index->LVVolume(), heart->LV().volume, 1e-9 * heart->LV().volume);
+  for (const char* name : {"LAD", "LCX", "D1", "OM1"})
+  {
+    const phantom::Branch& b = Named(0, name);
+    const Vec3 p = b.points[b.points.size() / 3];
+    const AtRisk live = heart->Index().Query(p), read = saved.index->Query(p);
+    EXPECT_NEAR(read.volumeMm3, live.volumeMm3, 1e-9 * live.volumeMm3) << name;
+    EXPECT_EQ(read.downstreamSegments, live.downstreamSegments) << name;
+  }
+  std::filesystem::remove_all(out);
+}
+
+TEST_P(Territories, PaperHeuristicAgainstExactAssignment)
+{
+  const auto paper = Build(Assignment::Paper);
+  const LVResult &exact = heart->LV(), &heuristic = paper->LV();
+  ASSERT_EQ(exact.tetNode.size(), heuristic.tetNode.size());
+  double differ = 0;
+  for (std::size_t t = 0; t < exact.tetNode.size(); ++t)
+    if (heart->Forest().segment[exact.tetNode[t]] != paper->Forest().segment[heuristic.tetNode[t]])
+      differ += exact.tetVolume[t];
+  double arteryDiffer = 0, arteryVolume = 0;
+  for (int a = 0; a < heart->ArteryCount(); ++a)
+  {
+    const ArteryResult &x = heart->Artery(a).Result(), &y = paper->Artery(a).Result();
+    for (std::size_t t = 0; t < x.tetNode.size(); ++t)
+    {
+      const double v = TetVolume(x.tets, int(t));
+      arteryVolume += v;
+      if (x.segments.segmentOfNode[x.tetNode[t]] != y.segments.segmentOfNode[y.tetNode[t]])
+        arteryDiffer += v;
+    }
+  }
+  std::cout << "seed " << GetParam() << ": paper heuristic vs exact assignment disagree on " << 100 * differ / exact.volume
+            << " % of the LV volume and " << 100 * arteryDiffer / arteryVolume << " % of the artery volume" << std::endl;
+  // The heuristic resolves boundaries towards the Euclidean-closer segment, so it stays near the optimum.
+  EXPECT_LT(differ / exact.volume, 0.2);
+}
+
+INSTANTIATE_TEST_SUITE_P(Phantoms, Territories, ::testing::Values(1, 2),
+                         [](const ::testing::TestParamInfo<int>& info) { return "seed" + std::to_string(info.param); });
