@@ -1,16 +1,35 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: AGPL-3.0-or-later
 # Sets up, builds, makes the bundled sample case (phantom seed 1: LCA, RCA and LV with ground truth),
-# runs the medial axis on both arteries from the roots a user would click, and renders a picture.
+# runs Medial-ABC on it from the roots a user would click, asks what is at risk when the LAD is
+# obstructed at 30 % of its length, and renders both answers as pictures.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
+echo "setting up (Debian packages, build) ..."
+bash scripts/setup.sh >/dev/null
 sample=build/sample
 out=build/sample-result
+query=build/sample-query
 build/bin/medialabc-phantom --seed 1 --out "$sample" >/dev/null
-root() { /usr/bin/python3 -c "import json,sys; a=[x for x in json.load(open('$sample/truth.json'))['arteries'] if x['name']==sys.argv[1]][0]; print(','.join(repr(v) for v in a['root_click']))" "$1"; }
-build/bin/medialabc run --artery "$sample/lca.stl" --root "$(root LCA)" \
-                        --artery "$sample/rca.stl" --root "$(root RCA)" --out "$out"
+truth() { /usr/bin/python3 - "$sample/truth.json" "$@" <<'PY'
+import json, sys
+t = json.load(open(sys.argv[1]))
+artery = [a for a in t["arteries"] if a["name"] == sys.argv[2]][0]
+if len(sys.argv) == 3:
+    p = artery["root_click"]
+else:
+    b = [b for b in artery["branches"] if b["name"] == sys.argv[3]][0]
+    p = b["points"][int(float(sys.argv[4]) * (len(b["points"]) - 1))]
+print(",".join(repr(v) for v in p))
+PY
+}
+build/bin/medialabc run --artery "$sample/lca.stl" --root "$(truth LCA)" \
+                        --artery "$sample/rca.stl" --root "$(truth RCA)" \
+                        --lv "$sample/lv.stl" --out "$out"
+build/bin/medialabc query --result "$out" --obstruction "$(truth LCA LAD 0.3)" --out "$query" > "$query.json"
+/usr/bin/python3 -c "import json; u = json.load(open('$query.json'))['union']; print('LAD obstructed at 30 %%: %.1f mL of myocardium at risk (%.1f %% of the LV)' % (u['at_risk_volume_mm3'] / 1000, 100 * u['at_risk_fraction']))"
 xvfb-run -a /usr/bin/python3 scripts/render_result.py "$out" "$out/centerline.png" --lv "$sample/lv.stl"
+xvfb-run -a /usr/bin/python3 scripts/render_territories.py "$out" "$query" "$query/at_risk.png"
 echo "sample case: $sample (meshes + truth.json)"
-echo "results:     $out (centerline.vtp, arteries.vtp, segments.tsv, summary.json, centerline.png)"
+echo "results:     $out (centerline.vtp, arteries.vtp, lv_territories.vtu/.vtp, segments.tsv, summary.json, centerline.png)"
+echo "query:       $query (at_risk.vtu, query.json, at_risk.png)"

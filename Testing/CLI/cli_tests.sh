@@ -55,7 +55,7 @@ expect_error openrun     "not watertight"      -- run --artery "$work/open.stl" 
 if "$bin" check "$lca" > "$work/check.json" 2>"$work/stderr" &&
    /usr/bin/python3 -c "import json,sys; d=json.load(open('$work/check.json'))['diagnostics']; sys.exit(0 if d['boundary_edges']==0 and d['genus']==0 and d['components']==1 and d['volume_mm3']>0 else 1)"; then ok; else bad "check on the phantom"; fi
 
-# run: every file of the contract, with the documented arrays and columns
+# run: every file of the contract (kept as out-none: a result without an LV), with the documented arrays and columns
 if "$bin" run --artery "$lca" --root "$root" --out "$work/out" >/dev/null 2>"$work/stderr" &&
    /usr/bin/python3 - "$work/out" <<'PY'
 import json, sys, vtk
@@ -77,8 +77,49 @@ assert list(s["stages"]) == sorted(stages) or set(s["stages"]) == set(stages), s
 assert s["thresholds"]["delta_min"] > 0 and 0 < s["thresholds"]["theta_max_deg"] <= 180
 PY
 then ok; else bad "run output contract"; fi
+cp -r "$work/out" "$work/out-none"
+
+# run --lv and query: territory files, columns, the JSON answer and at_risk.vtu
+lv=$phantom/lv.stl
+rca=$phantom/rca.stl
+rroot=$(/usr/bin/python3 -c "import json; print(','.join(map(repr, json.load(open('$phantom/truth.json'))['arteries'][1]['root_click'])))")
+lad=$(/usr/bin/python3 -c "import json; b=[b for b in json.load(open('$phantom/truth.json'))['arteries'][0]['branches'] if b['name']=='LAD'][0]; print(','.join(map(repr, b['points'][len(b['points'])//3])))")
+if "$bin" run --artery "$lca" --root "$root" --artery "$rca" --root "$rroot" --lv "$lv" --out "$work/heart" >/dev/null 2>"$work/stderr" &&
+   "$bin" query --result "$work/heart" --obstruction "$lad" --obstruction "$root" --out "$work/q" > "$work/q.json" 2>"$work/stderr" &&
+   /usr/bin/python3 - "$work" <<'PY'
+import json, sys, vtk
+w = sys.argv[1]
+r = vtk.vtkXMLUnstructuredGridReader(); r.SetFileName(f"{w}/heart/lv_territories.vtu"); r.Update(); g = r.GetOutput()
+for a in ["SegmentId", "NodeId", "ArteryId"]:
+    assert g.GetCellData().GetArray(a), a
+p = vtk.vtkXMLPolyDataReader(); p.SetFileName(f"{w}/heart/lv_territories.vtp"); p.Update()
+assert p.GetOutput().GetCellData().GetArray("SegmentId")
+head = open(f"{w}/heart/segments.tsv").readline().rstrip("\n").split("\t")
+assert head[-2:] == ["TerritoryVolume_mm3", "TerritoryFraction"], head
+rows = [l.split("\t") for l in open(f"{w}/heart/segments.tsv").read().split("\n")[1:] if l]
+assert abs(sum(float(x[-1]) for x in rows) - 1) < 1e-6
+q = json.load(open(f"{w}/q.json"))
+a, b = q["obstructions"]
+assert 0 < a["at_risk_volume_mm3"] < b["at_risk_volume_mm3"], (a, b)   # the root puts more at risk than mid-LAD
+assert abs(q["union"]["at_risk_volume_mm3"] - b["at_risk_volume_mm3"]) < 1e-6  # the union is the root's answer
+for k in ["node", "segment", "downstream_segments", "at_risk_volume_mm3", "at_risk_fraction"]:
+    assert k in a, k
+r = vtk.vtkXMLUnstructuredGridReader(); r.SetFileName(f"{w}/q/at_risk.vtu"); r.Update(); g = r.GetOutput()
+risk = g.GetCellData().GetArray("AtRisk")
+assert risk and risk.GetRange() == (0.0, 1.0)
+PY
+then ok; else bad "run --lv and query"; fi
+
+expect_error far-obstruction "mm from every artery" -- query --result "$work/heart" --obstruction 500,500,500 --out "$work/out"
+expect_error no-lv-result    "no --lv"              -- query --result "$work/out-none" --obstruction "$lad"
+expect_error no-result       "no such result"       -- query --result "$work/nothing" --obstruction "$lad"
+expect_error no-obstruction  "at least one"         -- query --result "$work/heart"
+expect_error bad-assignment  "nearest or paper"     -- run --artery "$lca" --root "$root" --assignment best --out "$work/out"
+expect_error bad-territory   "no such segment"      -- run --artery "$lca" --root "$root" --lv "$lv" --no-territory 999 --out "$work/out"
+expect_error territory-no-lv "needs --lv"           -- run --artery "$lca" --root "$root" --no-territory 0 --out "$work/out"
 
 # a failed run over an existing result leaves the old result untouched
+rm -rf "$work/out"; cp -r "$work/out-none" "$work/out"
 "$bin" run --artery "$lca" --root 500,500,500 --out "$work/out" 2>/dev/null
 if [ -f "$work/out/summary.json" ] && ! ls "$work" | grep -q partial; then ok; else bad "failed run damaged the previous result"; fi
 
