@@ -28,7 +28,7 @@ build/bin/medialabc run --artery "$sample/lca.stl" --root "$(truth LCA)" \
                         --lv "$sample/lv.stl" --out "$out"
 build/bin/medialabc query --result "$out" --obstruction "$(truth LCA LAD 0.3)" --out "$query" > "$query.json"
 /usr/bin/python3 -c "import json; u = json.load(open('$query.json'))['union']; print('LAD obstructed at 30 %%: %.1f mL of myocardium at risk (%.1f %% of the LV)' % (u['at_risk_volume_mm3'] / 1000, 100 * u['at_risk_fraction']))"
-xvfb-run -a /usr/bin/python3 scripts/render_result.py "$out" "$out/centerline.png" --lv "$sample/lv.stl"
+xvfb-run -a /usr/bin/python3 scripts/render_result.py "$out" "$out/centerline.png" --lv "$sample/lv.stl" --view y
 xvfb-run -a /usr/bin/python3 scripts/render_territories.py "$out" "$query" "$query/at_risk.png"
 echo "sample case: $sample (meshes + truth.json)"
 echo "results:     $out (centerline.vtp, arteries.vtp, lv_territories.vtu/.vtp, segments.tsv, summary.json, centerline.png)"
