@@ -16,6 +16,7 @@ option(MEDIALABC_BUILD_TESTING "Build the tests" ON)
 
 add_compile_options(-Wall -Wextra)
 
+find_package(Threads REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(OpenMesh CONFIG REQUIRED)

@@ -1,1 +1,21 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
+# Timings, not tests (no add_test): build/bin/MedialABCBenchmarks times every stage on a phantom,
+# build/bin/medialabc-mcf-skeleton times CGAL's mean curvature flow skeleton for scripts/scaling.py.
+find_package(benchmark REQUIRED)
+
+# CGAL's skeletonization solves its sparse systems with Eigen only when CGAL_EIGEN3_ENABLED is set.
+add_library(MedialABCMcfSkeleton STATIC McfSkeleton.cxx)
+target_include_directories(MedialABCMcfSkeleton PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(MedialABCMcfSkeleton PRIVATE CGAL_EIGEN3_ENABLED)
+target_link_libraries(MedialABCMcfSkeleton PUBLIC MedialABCCore PRIVATE CGAL::CGAL Eigen3::Eigen)
+
+add_executable(MedialABCBenchmarks BenchmarkStages.cxx)
+target_link_libraries(MedialABCBenchmarks PRIVATE vtkSlicerMedialABCModuleLogic MedialABCMcfSkeleton
+  benchmark::benchmark)
+target_compile_definitions(MedialABCBenchmarks PRIVATE
+  MEDIALABC_PHANTOM_EXE="$<TARGET_FILE:medialabc-phantom>"
+  MEDIALABC_DEFAULT_BENCH_DIR="${CMAKE_BINARY_DIR}/bench-phantom")
+add_dependencies(MedialABCBenchmarks medialabc-phantom)
+
+add_executable(medialabc-mcf-skeleton McfSkeletonTool.cxx)
+target_link_libraries(medialabc-mcf-skeleton PRIVATE vtkSlicerMedialABCModuleLogic MedialABCMcfSkeleton)

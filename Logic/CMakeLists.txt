@@ -26,7 +26,7 @@ add_library(MedialABCCore STATIC
 target_include_directories(MedialABCCore PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/Core)
 target_include_directories(MedialABCCore SYSTEM PRIVATE ${TETGEN_INCLUDE_DIR})
 target_compile_definitions(MedialABCCore PRIVATE TETLIBRARY)
-target_link_libraries(MedialABCCore PUBLIC CGAL::CGAL Eigen3::Eigen PRIVATE ${TETGEN_LIBRARY})
+target_link_libraries(MedialABCCore PUBLIC CGAL::CGAL Eigen3::Eigen Threads::Threads PRIVATE ${TETGEN_LIBRARY})
 set_target_properties(MedialABCCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The VTK-facing logic: mesh reading, result files, the vtkObject facade.

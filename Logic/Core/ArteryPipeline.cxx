@@ -4,6 +4,7 @@
 #include "ArterySegmentation.h"
 #include "BackwardTree.h"
 #include "OutrageousRemoval.h"
+#include "Parallel.h"
 #include "Propagation.h"
 #include "Recentering.h"
 #include "SpurPruning.h"
@@ -104,7 +105,7 @@ void ArteryPipeline::Run(Stage stage)
       r.rootNodes.clear();
       for (const Vec3& p : parameters_.rootPoints)
       {
-        const int node = FindRootNode(r.graph, *query_, p, file_);
+        const int node = FindRootNode(r.graph, r.tets, *query_, p, file_);
         if (std::find(r.rootNodes.begin(), r.rootNodes.end(), node) == r.rootNodes.end())
           r.rootNodes.push_back(node);
       }
@@ -150,9 +151,10 @@ void ArteryPipeline::Run(Stage stage)
     case Stage::Recenter:
       r.axisPosition = parameters_.recenter ? Recenter(r.axis, r.graph.position, *query_) : r.graph.position;
       r.radius.assign(r.axisPosition.size(), 0.0);
-      for (std::size_t n = 0; n < r.axis.parent.size(); ++n)
-        if (r.axis.Contains(int(n)))
+      ParallelFor(int(r.axis.parent.size()), [&](int n) {
+        if (r.axis.Contains(n))
           r.radius[n] = query_->WallDistance(r.axisPosition[n]);
+      });
       size = (long long)r.axis.Size();
       break;
     case Stage::SegmentAxis:

@@ -46,7 +46,7 @@ ForwardTree ForwardDijkstra(const AdjacencyGraph& graph, const std::vector<int>&
   return f;
 }
 
-int FindRootNode(const AdjacencyGraph& graph, const SurfaceQuery& surface, const Vec3& picked,
+int FindRootNode(const AdjacencyGraph& graph, const TetMesh& tets, const SurfaceQuery& surface, const Vec3& picked,
                  const std::string& file, double maxDistance, double tolerance)
 {
   const double wall = surface.Inside(picked) ? 0.0 : surface.WallDistance(picked);
@@ -58,36 +58,29 @@ int FindRootNode(const AdjacencyGraph& graph, const SurfaceQuery& surface, const
         << " mm from the artery (more than " << maxDistance << " mm)";
     throw Error(msg.str());
   }
-  // Vessel radii stay well below 10 mm; wall distances are cheap, inside tests are not.
-  const double reach = wall + 10.0;
-  int best = -1;
-  double bestRadius = -1.0;
-  std::vector<std::pair<double, int>> near;
+  // Balls larger than 20 mm are no vessel. Circumradii are cheap; the few candidate balls are then
+  // checked to be inscribed (inside, and the wall about as far as the circumsphere says: a sliver's
+  // circumcentre can land deep inside another branch with a huge circumradius).
+  const double reach = wall + 20.0;
+  std::vector<std::pair<double, int>> near, balls;
   for (int i = 0; i < graph.NodeCount(); ++i)
   {
     const double d = Distance(graph.position[i], picked);
     if (d > reach)
       continue;
     near.push_back({d, i});
-    const double radius = surface.WallDistance(graph.position[i]);
-    if (d <= radius + tolerance && radius > bestRadius && surface.Inside(graph.position[i]))
-    {
-      bestRadius = radius;
-      best = i;
-    }
+    const double radius = Distance(graph.position[i], tets.points[tets.tets[i][0]]);
+    if (d <= radius + tolerance)
+      balls.push_back({-radius, i});
   }
+  std::sort(balls.begin(), balls.end());
+  for (const auto& [negRadius, i] : balls)
+    if (surface.Inside(graph.position[i]) && surface.WallDistance(graph.position[i]) >= -0.75 * negRadius)
+      return i;
   std::sort(near.begin(), near.end());
-  int nearest = -1;
   for (const auto& [d, i] : near)
     if (surface.Inside(graph.position[i]))
-    {
-      nearest = i;
-      break;
-    }
-  if (best >= 0)
-    return best;
-  if (nearest >= 0)
-    return nearest;
+      return i;
   throw Error(file + ": no tetrahedron of the artery lies near the root point");
 }
 

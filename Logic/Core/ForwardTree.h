@@ -19,11 +19,12 @@ struct ForwardTree
 ForwardTree ForwardDijkstra(const AdjacencyGraph& graph, const std::vector<int>& roots);
 
 /// The root node for a point the user picked on the wall near the ostium or inside the lumen:
-/// among the nodes inside the surface whose inscribed ball (centre = node, radius = wall distance)
-/// reaches within `tolerance` mm of the point, the one with the largest ball, i.e. the axis of the
-/// vessel at the picked spot; if no ball reaches it, the nearest inside node.
+/// among the nodes inside the surface whose ball (centre = node, radius = its tet's circumradius,
+/// which for a Delaunay tet of surface vertices approximates the inscribed ball) reaches within
+/// `tolerance` mm of the point, the one with the largest ball, i.e. the axis of the vessel at the
+/// picked spot; if no ball reaches it, the nearest inside node.
 /// Throws Error when the point is more than `maxDistance` mm from the surface.
-int FindRootNode(const AdjacencyGraph& graph, const SurfaceQuery& surface, const Vec3& picked,
+int FindRootNode(const AdjacencyGraph& graph, const TetMesh& tets, const SurfaceQuery& surface, const Vec3& picked,
                  const std::string& file, double maxDistance = 5.0, double tolerance = 0.5);
 
 } // namespace medialabc

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "Recentering.h"
 
+#include "Parallel.h"
 #include "TreeUtils.h"
 
 namespace medialabc {
@@ -40,46 +41,58 @@ std::vector<Vec3> Recenter(const Tree& tree, const std::vector<Vec3>& position, 
     return n;
   };
 
+  std::vector<int> nodes;
+  for (int n : order)
+    if (movable(n))
+      nodes.push_back(n);
+  // A lower bound on each node's wall distance: measured before a move, less the move since, so
+  // later moves can be kept inside without another distance query.
+  std::vector<double> clearance(nodes.size(), 0.0);
   for (int it = 0; it < options.iterations; ++it)
   {
-    std::vector<Vec3> next = pos;
-    for (int n : order)
-    {
-      if (!movable(n))
-        continue;
+    // Ray casts and wall distances are const AABB queries, safe in parallel. A move shorter than the
+    // wall distance stays inside the node's inscribed ball, hence inside the artery.
+    std::vector<Vec3> candidate(nodes.size());
+    std::vector<char> closed(nodes.size(), 0);
+    ParallelFor(int(nodes.size()), [&](int k) {
+      const int n = nodes[k];
       const Vec3 t = Normalized(pos[down(n, options.tangentReach)] - pos[up(n, options.tangentReach)]);
       Vec3 u, v;
       Frame(t, u, v);
       Vec3 sum{0, 0, 0};
-      int hits = 0;
       for (int r = 0; r < options.rays; ++r)
       {
         const double a = 2.0 * M_PI * r / options.rays;
         const Vec3 d = std::cos(a) * u + std::sin(a) * v;
-        if (const auto h = surface.RayHit(pos[n], d))
-        {
-          sum = sum + (*h) * d;
-          ++hits;
-        }
+        const auto h = surface.RayHit(pos[n], d);
+        if (!h)
+          return; // the section is not closed around the node (a tip or a junction): keep it
+        sum = sum + (*h) * d;
       }
-      if (hits < options.rays)
-        continue; // the section is not closed around the node (a tip or a junction): keep it
-      const Vec3 candidate = pos[n] + (1.0 / hits) * sum;
-      if (Distance(candidate, pos[n]) <= surface.WallDistance(pos[n]) && surface.Inside(candidate))
-        next[n] = candidate;
-    }
-    pos.swap(next);
+      candidate[k] = pos[n] + (1.0 / options.rays) * sum;
+      const double wall = surface.WallDistance(pos[n]), move = Distance(candidate[k], pos[n]);
+      closed[k] = move < wall;
+      clearance[k] = closed[k] ? wall - move : wall;
+    });
+    for (std::size_t k = 0; k < nodes.size(); ++k)
+      if (closed[k])
+        pos[nodes[k]] = candidate[k];
   }
   for (int s = 0; s < options.smoothing; ++s)
   {
     std::vector<Vec3> next = pos;
-    for (int n : order)
-      if (movable(n) && children.Count(n) == 1)
+    ParallelFor(int(nodes.size()), [&](int k) {
+      const int n = nodes[k];
+      if (children.Count(n) != 1)
+        return;
+      const Vec3 candidate = 0.25 * (pos[tree.parent[n]] + 2.0 * pos[n] + pos[*children.begin(n)]);
+      const double move = Distance(candidate, pos[n]);
+      if (move < clearance[k])
       {
-        const Vec3 candidate = 0.25 * (pos[tree.parent[n]] + 2.0 * pos[n] + pos[*children.begin(n)]);
-        if (surface.Inside(candidate))
-          next[n] = candidate;
+        next[n] = candidate;
+        clearance[k] -= move;
       }
+    });
     pos.swap(next);
   }
   return pos;

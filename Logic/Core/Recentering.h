@@ -11,14 +11,14 @@ namespace medialabc {
 
 struct RecenterOptions
 {
-  int rays = 16;          // rays per cross-section
-  int iterations = 2;     // re-estimate tangents after each move
+  int rays = 8;           // rays per cross-section
+  int iterations = 1;     // re-estimate tangents after each move
   int tangentReach = 3;   // tangent from the nodes this many steps up and down the chain
   int smoothing = 2;      // passes of 1-2-1 averaging along each chain after centring
 };
 
-/// New positions for the nodes of `tree` (others copied). A node moves only to a point inside the
-/// surface and by at most its wall distance. Junctions and roots keep their places. O(|N| rays log F).
+/// New positions for the nodes of `tree` (others copied). A node moves by less than its wall
+/// distance, so it stays inside the artery. Junctions and roots keep their places. O(|N| rays log F).
 std::vector<Vec3> Recenter(const Tree& tree, const std::vector<Vec3>& position, const SurfaceQuery& surface,
                            const RecenterOptions& options = {});
 

@@ -37,7 +37,12 @@ SurfaceQuery::SurfaceQuery(const SurfaceMesh& surface) : impl_(std::make_unique<
   for (const auto& t : surface.triangles)
     impl_->mesh.add_face(v[t[0]], v[t[1]], v[t[2]]);
   impl_->tree = std::make_unique<AabbTree>(faces(impl_->mesh).first, faces(impl_->mesh).second, impl_->mesh);
+  // Build the tree and its distance search structure now, so that concurrent const queries never
+  // race on their lazy construction.
+  impl_->tree->build();
   impl_->tree->accelerate_distance_queries();
+  if (!surface.points.empty())
+    impl_->tree->squared_distance(ToPoint(surface.points[0]));
   impl_->side = std::make_unique<Side>(*impl_->tree);
 }
 
