@@ -19,7 +19,6 @@ add_compile_options(-Wall -Wextra)
 find_package(Threads REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
-find_package(OpenMesh CONFIG REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(MPI COMPONENTS C) # Debian's VTK links VTK::mpi to MPI::MPI_C
 find_package(VTK REQUIRED COMPONENTS

@@ -77,7 +77,8 @@ Phantom ReadPhantom(const fs::path& dir)
   Phantom p;
   for (const auto& a : truth.at("arteries"))
   {
-    PhantomArtery artery{a.at("name"), (dir / a.at("file").get<std::string>()).string(), ToVec3(a.at("root_click")), {}};
+    PhantomArtery artery{a.at("name"), (dir / a.at("file").get<std::string>()).string(),
+                         ToVec3(a.at("root_click")), {}};
     for (const auto& branch : a.at("branches"))
       for (const auto& point : branch.at("points"))
         artery.centerline.push_back(ToVec3(point));
@@ -467,25 +468,28 @@ void BM_CgalMcfSkeleton(benchmark::State& state)
   state.counters["skeleton_vertices"] = double(size.vertices);
 }
 
-/// Wall-clock times throughout: some stages run on all cores.
+/// Wall-clock milliseconds (some stages run on all cores); `iterations` 0: the library chooses.
+template <typename Function, typename... Args>
+benchmark::internal::Benchmark* Register(const std::string& name, int iterations, Function function, Args... args)
+{
+  auto* b = benchmark::RegisterBenchmark(name.c_str(), function, args...)->Unit(benchmark::kMillisecond)->UseRealTime();
+  if (iterations > 0)
+    b->Iterations(iterations);
+  return b;
+}
+
 void RegisterAll()
 {
-  using benchmark::kMillisecond;
   for (const StageBenchmark& b : kStages)
-  {
-    auto* run = benchmark::RegisterBenchmark((std::string("BM_Stage/") + StageName(b.stage)).c_str(), BM_Stage, b)
-                  ->Unit(kMillisecond)->UseRealTime();
-    if (b.iterations > 0)
-      run->Iterations(b.iterations);
-  }
-  benchmark::RegisterBenchmark("BM_MedialAxis", BM_MedialAxis)->Unit(kMillisecond)->UseRealTime()->Iterations(3);
-  benchmark::RegisterBenchmark("BM_EndToEnd", BM_EndToEnd)->Unit(kMillisecond)->UseRealTime()->Iterations(3);
-  benchmark::RegisterBenchmark("BM_DeltaMinChange", BM_DeltaMinChange)->Unit(kMillisecond)->UseRealTime()->Iterations(4);
-  benchmark::RegisterBenchmark("BM_ThetaMaxChange", BM_ThetaMaxChange)->Unit(kMillisecond)->UseRealTime()->Iterations(4);
-  benchmark::RegisterBenchmark("BM_Query", BM_Query)->Unit(benchmark::kMicrosecond)->UseRealTime();
-  benchmark::RegisterBenchmark("BM_CdtLV", BM_CdtLV)->Unit(kMillisecond)->UseRealTime()->Iterations(3);
-  benchmark::RegisterBenchmark("BM_SegmentLV", BM_SegmentLV)->Unit(kMillisecond)->UseRealTime()->Iterations(5);
-  benchmark::RegisterBenchmark("BM_CgalMcfSkeleton", BM_CgalMcfSkeleton)->Unit(kMillisecond)->UseRealTime()->Iterations(3);
+    Register(std::string("BM_Stage/") + StageName(b.stage), b.iterations, BM_Stage, b);
+  Register("BM_MedialAxis", 3, BM_MedialAxis);
+  Register("BM_EndToEnd", 3, BM_EndToEnd);
+  Register("BM_DeltaMinChange", 4, BM_DeltaMinChange);
+  Register("BM_ThetaMaxChange", 4, BM_ThetaMaxChange);
+  Register("BM_Query", 0, BM_Query)->Unit(benchmark::kMicrosecond);
+  Register("BM_CdtLV", 3, BM_CdtLV);
+  Register("BM_SegmentLV", 5, BM_SegmentLV);
+  Register("BM_CgalMcfSkeleton", 3, BM_CgalMcfSkeleton);
 }
 
 } // namespace

@@ -26,9 +26,9 @@ const char* kUsage =
   "usage:\n"
   "  medialabc run --artery A.stl --root X,Y,Z [--root ...] [--artery B.stl --root ...] [--lv LV.stl] --out DIR\n"
   "                [--delta-min auto|MM] [--theta-max-percentile P | --theta-max DEG] [--no-prune] [--no-recenter]\n"
-  "                [--assignment nearest|paper] [--no-territory SEGMENT_ID ...]\n"
+  "                [--assignment nearest|paper] [--no-territory SEGMENT_ID ...] [--repair] [--scale S|SX,SY,SZ]\n"
   "  medialabc query --result DIR --obstruction X,Y,Z [--obstruction ...] [--out QDIR]\n"
-  "  medialabc check MESH\n";
+  "  medialabc check MESH [--repair] [--scale S|SX,SY,SZ]\n";
 
 struct UsageError : Error
 {
@@ -61,18 +61,78 @@ struct ArteryArgument
   std::vector<Vec3> roots;
 };
 
+Vec3 Scaled(const Vec3& p, const Vec3& scale) { return {p[0] * scale[0], p[1] * scale[1], p[2] * scale[2]}; }
+
+/// Multiplies every coordinate (a mesh in metres needs --scale 1000; one normalised to its image
+/// box needs the box size per axis, --scale SX,SY,SZ).
+SurfaceMesh Scaled(SurfaceMesh mesh, const Vec3& scale)
+{
+  for (Vec3& p : mesh.points)
+    p = Scaled(p, scale);
+  return mesh;
+}
+
+Vec3 ParseScale(const std::string& text)
+{
+  Vec3 s{};
+  if (text.find(',') != std::string::npos)
+    s = ParsePoint(text, "--scale");
+  else
+    s[0] = s[1] = s[2] = ParseNumber(text, "--scale");
+  if (!(s[0] > 0 && s[1] > 0 && s[2] > 0))
+    throw UsageError("--scale must be a positive factor S or SX,SY,SZ");
+  return s;
+}
+
+/// Warnings and repairs of a mesh, one stderr line each (the run still succeeds).
+void PrintNotes(const std::string& file, const MeshDiagnostics& d)
+{
+  for (const std::string& w : d.repairs)
+    std::cerr << "medialabc: repaired " << file << ": " << w << "\n";
+  for (const std::string& w : d.warnings)
+    std::cerr << "medialabc: warning: " << file << ": " << w << "\n";
+}
+
 int Check(const std::vector<std::string>& args)
 {
-  if (args.size() != 1)
+  std::string file;
+  bool repair = false;
+  Vec3 scale{1, 1, 1};
+  for (std::size_t i = 0; i < args.size(); ++i)
+  {
+    if (args[i] == "--repair")
+      repair = true;
+    else if (args[i] == "--scale" && i + 1 < args.size())
+      scale = ParseScale(args[++i]);
+    else if (args[i].rfind("--", 0) == 0)
+      throw UsageError("unknown option '" + args[i] + "'");
+    else if (file.empty())
+      file = args[i];
+    else
+      throw UsageError("check takes exactly one mesh file");
+  }
+  if (file.empty())
     throw UsageError("check takes exactly one mesh file");
   MeshDiagnostics diag;
-  const SurfaceMesh mesh = CleanMesh(ReadSurfaceMesh(args[0]), diag);
-  diag = Diagnose(mesh, diag);
-  const nlohmann::json j = {{"file", args[0]},
+  const SurfaceMesh raw = Scaled(ReadSurfaceMesh(file), scale);
+  std::string problem;
+  try
+  {
+    CheckedSurface(raw, file, repair, diag);
+  }
+  catch (const Error& e)
+  {
+    problem = e.what();
+  }
+  const nlohmann::json j = {{"file", file},
                             {"frame", "LPS (assumed for STL, which carries no frame)"},
+                            {"scale", {scale[0], scale[1], scale[2]}},
+                            {"usable", problem.empty()},
                             {"diagnostics", DiagnosticsJson(diag)}};
   std::cout << j.dump(2) << std::endl;
-  RequireUsable(diag, args[0]);
+  if (!problem.empty())
+    throw Error(problem);
+  PrintNotes(file, diag);
   return 0;
 }
 
@@ -80,6 +140,7 @@ int Run(const std::vector<std::string>& args)
 {
   std::vector<ArteryArgument> arteries;
   std::string out, lvFile;
+  Vec3 scale{1, 1, 1};
   ArteryParameters common;
   HeartParameters heartParameters;
   for (std::size_t i = 0; i < args.size(); ++i)
@@ -122,6 +183,10 @@ int Run(const std::vector<std::string>& args)
     }
     else if (a == "--lv")
       lvFile = value();
+    else if (a == "--repair")
+      common.repair = heartParameters.repairLV = true;
+    else if (a == "--scale")
+      scale = ParseScale(value());
     else if (a == "--assignment")
     {
       const std::string& v = value();
@@ -156,17 +221,24 @@ int Run(const std::vector<std::string>& args)
   for (std::size_t k = 0; k < arteries.size(); ++k)
   {
     ArteryParameters p = common;
-    p.rootPoints = arteries[k].roots;
-    heart.AddArtery("artery" + std::to_string(k), arteries[k].file, ReadSurfaceMesh(arteries[k].file)).SetParameters(p);
+    for (const Vec3& root : arteries[k].roots)
+      p.rootPoints.push_back(Scaled(root, scale));
+    heart.AddArtery("artery" + std::to_string(k), arteries[k].file, Scaled(ReadSurfaceMesh(arteries[k].file), scale))
+      .SetParameters(p);
   }
   if (!lvFile.empty())
-    heart.SetLV(lvFile, ReadSurfaceMesh(lvFile));
+    heart.SetLV(lvFile, Scaled(ReadSurfaceMesh(lvFile), scale));
   else if (!heartParameters.noTerritorySegments.empty())
     throw UsageError("--no-territory needs --lv");
   heart.SetParameters(heartParameters);
   heart.Update();
+  for (int a = 0; a < heart.ArteryCount(); ++a)
+    PrintNotes(heart.Artery(a).File(), heart.Artery(a).Result().diagnostics);
+  if (heart.HasLV())
+    PrintNotes(heart.LVFile(), heart.LV().diagnostics);
   nlohmann::json summary = {{"generator", "medialabc run"},
                             {"units", "mm"},
+                            {"scale", {scale[0], scale[1], scale[2]}},
                             {"frame", "LPS (STL carries no frame: assumed LPS)"}};
   WriteFolderAtomically(out, [&](const std::string& dir) {
     summary["total_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();

@@ -15,6 +15,7 @@ add_library(MedialABCCore STATIC
   Core/Territories.cxx
   Core/LogNormalFit.cxx
   Core/MeshCheck.cxx
+  Core/MeshRepair.cxx
   Core/OutrageousRemoval.cxx
   Core/Recentering.cxx
   Core/SpurPruning.cxx
@@ -36,7 +37,5 @@ add_library(vtkSlicerMedialABCModuleLogic STATIC
   ResultWriter.cxx
 )
 target_include_directories(vtkSlicerMedialABCModuleLogic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vtkSlicerMedialABCModuleLogic PUBLIC MedialABCCore ${VTK_LIBRARIES} OpenMeshCore nlohmann_json::nlohmann_json)
+target_link_libraries(vtkSlicerMedialABCModuleLogic PUBLIC MedialABCCore ${VTK_LIBRARIES} nlohmann_json::nlohmann_json)
 set_target_properties(vtkSlicerMedialABCModuleLogic PROPERTIES POSITION_INDEPENDENT_CODE ON)
-# GCC 12 warns falsely inside libstdc++ where OpenMesh's property vectors are instantiated.
-set_source_files_properties(MedialABCIO.cxx PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)

@@ -1,9 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "MedialABCIO.h"
 
-#include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-
 #include <vtkAbstractPolyDataReader.h>
 #include <vtkCellArray.h>
 #include <vtkNew.h>
@@ -22,6 +19,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace medialabc {
 namespace {
@@ -53,26 +51,48 @@ void CheckStl(const std::string& path, std::uintmax_t bytes)
                 std::to_string(expected) + " bytes, the file has " + std::to_string(bytes));
 }
 
+/// OFF: "OFF", then "V F E", V vertices and F polygons "n i1 .. in" ('#' starts a comment).
+/// Read here rather than through a half-edge library so non-manifold input reaches `check` intact.
 SurfaceMesh ReadOff(const std::string& path)
 {
-  OpenMesh::TriMesh_ArrayKernelT<> mesh;
-  if (!OpenMesh::IO::read_mesh(mesh, path))
-    throw Error(path + ": not a readable OFF mesh");
+  std::ifstream in(path);
+  std::stringstream text;
+  for (std::string line; std::getline(in, line);)
+    text << line.substr(0, line.find('#')) << '\n';
+  std::string magic;
+  long v = -1, f = -1, e = -1;
+  if (!(text >> magic) || (magic != "OFF" && magic != "COFF" && magic != "NOFF") || !(text >> v >> f >> e) || v < 0 ||
+      f < 0 || v > 100000000 || f > 100000000)
+    throw Error(path + ": not a mesh (no OFF header with vertex and face counts)");
   SurfaceMesh out;
-  for (const auto& v : mesh.vertices())
+  out.points.resize(std::size_t(v));
+  std::string rest;
+  for (Vec3& p : out.points)
   {
-    const auto p = mesh.point(v);
-    out.points.push_back({p[0], p[1], p[2]});
+    if (!(text >> p[0] >> p[1] >> p[2]))
+      throw Error(path + ": truncated OFF file: fewer than " + std::to_string(v) + " vertices");
+    if (magic != "OFF")
+      std::getline(text, rest); // colours or normals after the coordinates
   }
-  for (const auto& f : mesh.faces())
+  for (long k = 0; k < f; ++k)
   {
-    std::array<int, 3> t{};
-    int k = 0;
-    for (const auto& v : mesh.fv_range(f))
-      if (k < 3)
-        t[k++] = v.idx();
-    out.triangles.push_back(t);
+    long n = 0;
+    if (!(text >> n) || n < 3 || n > 1000)
+      throw Error(path + ": truncated or malformed OFF face " + std::to_string(k));
+    std::vector<long> ids(static_cast<std::size_t>(n));
+    for (long& id : ids)
+      if (!(text >> id) || id < 0 || id >= v)
+        throw Error(path + ": OFF face " + std::to_string(k) + " names a vertex that does not exist");
+    std::getline(text, rest); // a face colour, if any
+    for (long j = 1; j + 1 < n; ++j)
+      out.triangles.push_back({int(ids[0]), int(ids[std::size_t(j)]), int(ids[std::size_t(j + 1)])});
   }
+  for (const Vec3& p : out.points)
+    for (double c : p)
+      if (!std::isfinite(c))
+        throw Error(path + ": non-finite (NaN or infinite) vertex coordinates");
+  if (out.triangles.empty())
+    throw Error(path + ": not a mesh (no triangles)");
   return out;
 }
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Mesh files <-> core meshes. STL, OBJ, PLY, VTK and VTP through VTK's readers, OFF through OpenMesh.
+// Mesh files <-> core meshes. STL, OBJ, PLY, VTK and VTP through VTK's readers; OFF read here.
 #pragma once
 
 #include "Types.h"

@@ -5,7 +5,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-packages=(build-essential cmake libvtk9-dev libcgal-dev libtet1.5-dev libopenmesh-dev libeigen3-dev
+packages=(build-essential cmake libvtk9-dev libcgal-dev libtet1.5-dev libeigen3-dev
           libgmp-dev libmpfr-dev libboost-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
           python3-vtk9 python3-numpy python3-pytest xvfb xauth)
 missing=()

@@ -34,6 +34,8 @@ void ArteryPipeline::SetParameters(const ArteryParameters& p)
 {
   Stage from = Stage::Count;
   auto stale = [&](Stage s) { from = std::min(from, s); };
+  if (p.repair != parameters_.repair)
+    stale(Stage::Check);
   if (p.rootPoints != parameters_.rootPoints)
     stale(Stage::Forward);
   if (p.deltaMin != parameters_.deltaMin)
@@ -76,21 +78,10 @@ void ArteryPipeline::Run(Stage stage)
   switch (stage)
   {
     case Stage::Check:
-    {
-      MeshDiagnostics diag;
-      r.surface = CleanMesh(raw_, diag);
-      r.diagnostics = Diagnose(r.surface, diag);
-      RequireUsable(r.diagnostics, file_);
-      if (r.diagnostics.volume < 0)
-      {
-        r.surface = Flipped(r.surface);
-        r.diagnostics = Diagnose(r.surface, r.diagnostics);
-        r.diagnostics.warnings.push_back("triangles faced inward (negative volume); orientation reversed");
-      }
+      r.surface = CheckedSurface(raw_, file_, parameters_.repair, r.diagnostics);
       query_ = std::make_unique<SurfaceQuery>(r.surface);
       size = r.diagnostics.faces;
       break;
-    }
     case Stage::Cdt:
       r.tets = ConstrainedDelaunay(r.surface, file_);
       size = (long long)r.tets.tets.size();

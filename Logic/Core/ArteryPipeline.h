@@ -49,6 +49,7 @@ struct ArteryParameters
   bool recenter = true;                     // the extra `recenter` stage
   std::vector<Vec3> splitPoints;            // manual split points (§5.1), snapped to the nearest axis node
   Assignment assignment = Assignment::Nearest; // `segment-artery`
+  bool repair = false;                      // `check` repairs what it can (MeshRepair)
 };
 
 struct StageRecord

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 
 namespace medialabc {
 namespace {
@@ -77,6 +78,8 @@ void HeartPipeline::SetParameters(const HeartParameters& p)
 {
   if (p.lvAssignment != parameters_.lvAssignment || p.noTerritorySegments != parameters_.noTerritorySegments)
     lvSegmentsStale_ = true;
+  if (p.repairLV != parameters_.repairLV)
+    lvMeshStale_ = true;
   parameters_ = p;
 }
 
@@ -91,6 +94,24 @@ std::vector<const ArteryPipeline*> HeartPipeline::Arteries() const
 const StageRecord& HeartPipeline::LVRecord(const std::string& stage) const
 {
   return stage == "check" ? checkRecord_ : stage == "cdt-lv" ? cdtRecord_ : segmentRecord_;
+}
+
+void HeartPipeline::WarnIfApart()
+{
+  const std::string prefix = "the LV lies ";
+  auto& w = lv_.diagnostics.warnings;
+  w.erase(std::remove_if(w.begin(), w.end(), [&](const std::string& s) { return s.rfind(prefix, 0) == 0; }), w.end());
+  std::vector<int> ids(lv_.surface.points.size());
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    ids[i] = int(i);
+  const NodeLocator lvVertices(lv_.surface.points, ids);
+  double gap = std::numeric_limits<double>::infinity();
+  for (int g = 0; g < forest_.NodeCount(); ++g)
+    gap = std::min(gap, Distance(forest_.position[g], lv_.surface.points[lvVertices.Nearest(forest_.position[g])]) -
+                          forest_.radius[g]);
+  // Coronary arteries run on the epicardium; a gap of centimetres means different frames or units.
+  if (gap > 20.0)
+    w.push_back(prefix + std::to_string(int(gap)) + " mm from the nearest artery: are the meshes in the same frame?");
 }
 
 void HeartPipeline::Update()
@@ -117,18 +138,7 @@ void HeartPipeline::Update()
 
   if (lvMeshStale_)
   {
-    Timed(checkRecord_, 0, [&] {
-      MeshDiagnostics diag;
-      lv_.surface = CleanMesh(lvRaw_, diag);
-      lv_.diagnostics = Diagnose(lv_.surface, diag);
-      RequireUsable(lv_.diagnostics, lvFile_);
-      if (lv_.diagnostics.volume < 0)
-      {
-        lv_.surface = Flipped(lv_.surface);
-        lv_.diagnostics = Diagnose(lv_.surface, lv_.diagnostics);
-        lv_.diagnostics.warnings.push_back("triangles faced inward (negative volume); orientation reversed");
-      }
-    });
+    Timed(checkRecord_, 0, [&] { lv_.surface = CheckedSurface(lvRaw_, lvFile_, parameters_.repairLV, lv_.diagnostics); });
     checkRecord_.size = lv_.diagnostics.faces;
     Timed(cdtRecord_, 0, [&] {
       lv_.tets = ConstrainedDelaunay(lv_.surface, lvFile_);
@@ -179,6 +189,7 @@ void HeartPipeline::Update()
           if (grown[t] >= 0) // a cell no seed reaches keeps its nearest node
             lv_.tetNode[t] = grown[t];
       }
+      WarnIfApart();
       lv_.nodeVolume.assign(forest_.NodeCount(), 0.0);
       for (std::size_t t = 0; t < lv_.tetNode.size(); ++t)
         lv_.nodeVolume[lv_.tetNode[t]] += lv_.tetVolume[t];

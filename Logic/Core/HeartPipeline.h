@@ -14,6 +14,7 @@ struct HeartParameters
 {
   Assignment lvAssignment = Assignment::Nearest;
   std::vector<int> noTerritorySegments; // global SegmentIds whose nodes supply no myocardium
+  bool repairLV = false;
 };
 
 struct LVResult
@@ -57,6 +58,9 @@ public:
   const StageRecord& LVRecord(const std::string& stage) const;
 
 private:
+  /// Adds a warning to the LV diagnostics when no artery comes near the LV surface.
+  void WarnIfApart();
+
   std::vector<std::unique_ptr<ArteryPipeline>> arteries_;
   std::string lvFile_;
   SurfaceMesh lvRaw_;

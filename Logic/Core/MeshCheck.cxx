@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "MeshCheck.h"
 
+#include "MeshRepair.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
@@ -193,24 +195,57 @@ MeshDiagnostics Diagnose(const SurfaceMesh& mesh, MeshDiagnostics diag)
   return diag;
 }
 
+std::string Problem(const MeshDiagnostics& d)
+{
+  if (d.faces == 0)
+    return "no triangles";
+  if (d.components > 1)
+    return "not one piece: " + std::to_string(d.components) + " connected components (--repair keeps the largest)";
+  if (d.boundaryEdges > 0)
+    return "not watertight: " + std::to_string(d.boundaryEdges) + " boundary edges in " +
+           std::to_string(d.boundaryLoops) + " holes (--repair fills them)";
+  if (d.nonManifoldEdges > 0)
+    return "not 2-manifold: " + std::to_string(d.nonManifoldEdges) + " edges shared by more than two triangles";
+  if (d.inconsistentEdges > 0)
+    return "inconsistent orientation: " + std::to_string(d.inconsistentEdges) +
+           " edges with both triangles turning the same way";
+  if (d.selfIntersections > 0)
+    return "self-intersecting: " + std::to_string(d.selfIntersections) + " face pairs (--repair removes them)";
+  if (d.selfIntersections < 0)
+    return "the surface could not be built as a closed manifold (pinched vertices)";
+  return "";
+}
+
 void RequireUsable(const MeshDiagnostics& d, const std::string& file)
 {
-  auto fail = [&](const std::string& what) { throw Error(file + ": " + what); };
-  if (d.faces == 0)
-    fail("no triangles");
-  if (d.components > 1)
-    fail("not one piece: " + std::to_string(d.components) + " connected components");
-  if (d.boundaryEdges > 0)
-    fail("not watertight: " + std::to_string(d.boundaryEdges) + " boundary edges in " +
-         std::to_string(d.boundaryLoops) + " holes");
-  if (d.nonManifoldEdges > 0)
-    fail("not 2-manifold: " + std::to_string(d.nonManifoldEdges) + " edges shared by more than two triangles");
-  if (d.inconsistentEdges > 0)
-    fail("inconsistent orientation: " + std::to_string(d.inconsistentEdges) + " edges with both triangles turning the same way");
-  if (d.selfIntersections > 0)
-    fail("self-intersecting: " + std::to_string(d.selfIntersections) + " face pairs");
-  if (d.selfIntersections < 0)
-    fail("the surface could not be built as a closed manifold (pinched vertices)");
+  const std::string problem = Problem(d);
+  if (!problem.empty())
+    throw Error(file + ": " + problem);
+}
+
+SurfaceMesh CheckedSurface(const SurfaceMesh& raw, const std::string& file, bool repair, MeshDiagnostics& diag)
+{
+  diag = MeshDiagnostics{};
+  SurfaceMesh surface = CleanMesh(raw, diag);
+  diag = Diagnose(surface, diag);
+  if (repair && !Problem(diag).empty())
+  {
+    std::vector<std::string> report;
+    const SurfaceMesh repaired = RepairMesh(surface, RepairOptions{}, report);
+    MeshDiagnostics after;
+    surface = CleanMesh(repaired, after);
+    after = Diagnose(surface, after);
+    after.repairs = std::move(report);
+    diag = std::move(after);
+  }
+  RequireUsable(diag, file);
+  if (diag.volume < 0)
+  {
+    surface = Flipped(surface);
+    diag = Diagnose(surface, diag);
+    diag.warnings.push_back("triangles faced inward (negative volume); orientation reversed");
+  }
+  return surface;
 }
 
 SurfaceMesh Flipped(const SurfaceMesh& mesh)

@@ -30,6 +30,7 @@ struct MeshDiagnostics
   Vec3 boundsMin{0, 0, 0};
   Vec3 boundsMax{0, 0, 0};
   std::vector<std::string> warnings;
+  std::vector<std::string> repairs;  // what `--repair` changed, one line each
 
   bool IsClosedManifold() const { return boundaryEdges == 0 && nonManifoldEdges == 0 && inconsistentEdges == 0; }
 };
@@ -41,8 +42,15 @@ SurfaceMesh CleanMesh(const SurfaceMesh& mesh, MeshDiagnostics& diag);
 /// 2-manifold (a prerequisite of the halfedge structure). O(F log F).
 MeshDiagnostics Diagnose(const SurfaceMesh& mesh, MeshDiagnostics diag = {});
 
+/// The first problem that makes the mesh unusable for a CDT, in a user's words; empty if none.
+std::string Problem(const MeshDiagnostics& diag);
+
 /// Throws Error naming `file` and the first problem that makes the mesh unusable for a CDT.
 void RequireUsable(const MeshDiagnostics& diag, const std::string& file);
+
+/// The whole stage `check`: clean, diagnose, repair when asked and needed (RepairMesh), refuse what
+/// stays unusable, and turn an all-inward mesh outward. Returns the surface the CDT gets.
+SurfaceMesh CheckedSurface(const SurfaceMesh& raw, const std::string& file, bool repair, MeshDiagnostics& diag);
 
 /// The mesh with every triangle's orientation reversed (fixes an all-inward mesh).
 SurfaceMesh Flipped(const SurfaceMesh& mesh);

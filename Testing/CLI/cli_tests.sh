@@ -51,6 +51,49 @@ expect_error percentile  "strictly between"    -- run --artery "$lca" --root "$r
 expect_error badoption   "unknown option"      -- run --artery "$lca" --root "$root" --frobnicate --out "$work/out"
 expect_error openrun     "not watertight"      -- run --artery "$work/open.stl" --root 0,0,0 --out "$work/out"
 
+# defective meshes made from the phantom: refused with the count, then repaired or warned about
+/usr/bin/python3 - "$phantom" "$work" <<'PY'
+import sys, numpy as np, vtk
+from vtk.util import numpy_support as ns
+src, work = sys.argv[1], sys.argv[2]
+def read(path):
+    r = vtk.vtkSTLReader(); r.SetFileName(path); r.Update(); return r.GetOutput()
+def write(poly, path):
+    w = vtk.vtkSTLWriter(); w.SetFileName(path); w.SetInputData(poly); w.SetFileTypeToBinary(); w.Write()
+lca = read(f"{src}/lca.stl")
+# two components: the LCA and the RCA in one file
+app = vtk.vtkAppendPolyData(); app.AddInputData(lca); app.AddInputData(read(f"{src}/rca.stl")); app.Update()
+write(app.GetOutput(), f"{work}/two.stl")
+# inverted normals
+rev = vtk.vtkReverseSense(); rev.SetInputData(lca); rev.Update(); write(rev.GetOutput(), f"{work}/inverted.stl")
+# in metres
+t = vtk.vtkTransform(); t.Scale(0.001, 0.001, 0.001)
+tf = vtk.vtkTransformPolyDataFilter(); tf.SetInputData(lca); tf.SetTransform(t); tf.Update(); write(tf.GetOutput(), f"{work}/metres.stl")
+# self-intersecting: one vertex pushed through the opposite wall
+pts = ns.vtk_to_numpy(lca.GetPoints().GetData()).copy()
+normals = vtk.vtkPolyDataNormals(); normals.SetInputData(lca); normals.ComputePointNormalsOn(); normals.SplittingOff(); normals.Update()
+n = ns.vtk_to_numpy(normals.GetOutput().GetPointData().GetNormals())
+poly = vtk.vtkPolyData(); poly.DeepCopy(normals.GetOutput())
+p = ns.vtk_to_numpy(poly.GetPoints().GetData())
+p[100] -= 6.0 * n[100]
+poly.GetPoints().Modified(); write(poly, f"{work}/selfx.stl")
+# non-manifold: two tetrahedra sharing one edge
+open(f"{work}/nonmanifold.off", "w").write("OFF\n6 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 -1 0\n0 0 -1\n"
+    "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 0 1 4\n3 0 5 1\n3 0 4 5\n3 1 5 4\n")
+PY
+expect_error components   "not one piece: 2 connected components" -- check "$work/two.stl"
+expect_error selfx        "self-intersecting:"  -- check "$work/selfx.stl"
+expect_error nonmanifold  "not 2-manifold"      -- check "$work/nonmanifold.off"
+expect_error holes        "not watertight"      -- run --artery "$phantom/../seed1-holes/lca.stl" --root "$root" --out "$work/out"
+if "$bin" check "$work/two.stl" --repair >/dev/null 2>"$work/stderr" && grep -q "kept the largest of 2 components" "$work/stderr"; then ok; else bad "--repair keeps the largest component: $(cat "$work/stderr")"; fi
+if "$bin" check "$work/inverted.stl" >/dev/null 2>"$work/stderr" && grep -q "orientation reversed" "$work/stderr"; then ok; else bad "inverted normals are turned and said: $(cat "$work/stderr")"; fi
+if "$bin" check "$work/metres.stl" >/dev/null 2>"$work/stderr" && grep -q "may be in metres" "$work/stderr"; then ok; else bad "metres are noticed: $(cat "$work/stderr")"; fi
+if "$bin" check "$work/metres.stl" --scale 1000 >/dev/null 2>"$work/stderr" && ! grep -q "metres" "$work/stderr"; then ok; else bad "--scale 1000 fixes metres"; fi
+rm -rf "$work/out"
+if "$bin" run --artery "$phantom/../seed1-holes/lca.stl" --root "$root" --repair --out "$work/out" >/dev/null 2>"$work/stderr" &&
+   [ "$(grep -c "filled a hole" "$work/stderr")" -eq 3 ] && [ -f "$work/out/summary.json" ]; then ok; else bad "run --repair on the holed phantom: $(cat "$work/stderr")"; fi
+rm -rf "$work/out"
+
 # check on a good mesh: exit 0 and JSON with the diagnostics
 if "$bin" check "$lca" > "$work/check.json" 2>"$work/stderr" &&
    /usr/bin/python3 -c "import json,sys; d=json.load(open('$work/check.json'))['diagnostics']; sys.exit(0 if d['boundary_edges']==0 and d['genus']==0 and d['components']==1 and d['volume_mm3']>0 else 1)"; then ok; else bad "check on the phantom"; fi

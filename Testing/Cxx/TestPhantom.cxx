@@ -84,3 +84,92 @@ INSTANTIATE_TEST_SUITE_P(Seeds, PhantomAxis,
                          [](const ::testing::TestParamInfo<Case>& info) {
                            return "seed" + std::to_string(info.param.seed) + (info.param.artery ? "_RCA" : "_LCA");
                          });
+
+namespace {
+
+/// Runs one phantom artery with or without repair.
+std::unique_ptr<ArteryPipeline> RunDefect(const std::string& variant, int artery, bool repair)
+{
+  const char* base = std::getenv("MEDIALABC_PHANTOM_DIR");
+  const std::string dir = std::string(base ? base : "phantoms") + "/" + variant;
+  const phantom::Truth truth = phantom::LoadTruth(dir + "/truth.json");
+  const phantom::ArteryTruth& t = truth.arteries.at(artery);
+  auto p = std::make_unique<ArteryPipeline>(t.name, dir + "/" + t.file, ReadSurfaceMesh(dir + "/" + t.file));
+  ArteryParameters params;
+  params.rootPoints = {t.rootClick};
+  params.repair = repair;
+  p->SetParameters(params);
+  p->Update();
+  return p;
+}
+
+void ExpectTreeInside(const ArteryPipeline& p)
+{
+  const ArteryResult& r = p.Result();
+  for (int v = 0; v < int(r.axis.parent.size()); ++v)
+  {
+    if (!r.axis.Contains(v))
+      continue;
+    int u = v, steps = 0;
+    while (r.axis.parent[u] >= 0 && steps++ <= int(r.axis.parent.size()))
+      u = r.axis.parent[u];
+    ASSERT_EQ(r.axis.parent[u], Tree::kRoot) << "node " << v;
+    ASSERT_TRUE(p.Surface().Inside(r.axisPosition[v])) << "node " << v;
+  }
+}
+
+} // namespace
+
+TEST(PhantomDefects, LoopGivesGenusOneWarningAndStillATree)
+{
+  const auto p = RunDefect("seed1-loop", 0, false);
+  const ArteryResult& r = p->Result();
+  EXPECT_EQ(r.diagnostics.genus, 1);
+  ASSERT_FALSE(r.diagnostics.warnings.empty());
+  EXPECT_NE(r.diagnostics.warnings[0].find("genus 1"), std::string::npos) << r.diagnostics.warnings[0];
+  ExpectTreeInside(*p);
+  std::cout << "loop phantom: " << r.segments.Count() << " segments" << std::endl;
+}
+
+TEST(PhantomDefects, HolesAreRefusedThenRepaired)
+{
+  try
+  {
+    RunDefect("seed1-holes", 0, false);
+    FAIL() << "an open surface was accepted";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("not watertight"), std::string::npos) << e.what();
+  }
+  const auto p = RunDefect("seed1-holes", 0, true);
+  const ArteryResult& r = p->Result();
+  EXPECT_EQ(r.diagnostics.boundaryEdges, 0);
+  int filled = 0;
+  for (const std::string& line : r.diagnostics.repairs)
+    filled += line.rfind("filled a hole", 0) == 0;
+  EXPECT_EQ(filled, 3);
+  ExpectTreeInside(*p);
+}
+
+TEST(PhantomDefects, SurfaceNoiseKeepsTheAxisAccurate)
+{
+  const auto p = RunDefect("seed1-noise", 0, true);
+  const char* base = std::getenv("MEDIALABC_PHANTOM_DIR");
+  const phantom::Truth truth = phantom::LoadTruth(std::string(base ? base : "phantoms") + "/seed1-noise/truth.json");
+  const ArteryResult& r = p->Result();
+  std::vector<std::vector<phantom::Point>> ours;
+  for (const auto& nodes : r.segments.nodes)
+  {
+    ours.emplace_back();
+    for (int n : nodes)
+      ours.back().push_back(r.axisPosition[n]);
+  }
+  const phantom::CenterlineScore s = phantom::ScoreCenterline(truth.arteries[0], ours);
+  std::cout << "noise 0.05 mm: mean d/r " << s.meanOverRadius << ", p95 " << s.p95OverRadius << ", branches "
+            << s.branchesFound << "/" << s.branchesTotal << ", repairs " << r.diagnostics.repairs.size() << std::endl;
+  EXPECT_LE(s.meanOverRadius, 0.05);
+  EXPECT_LE(s.p95OverRadius, 0.15);
+  EXPECT_EQ(s.branchesFound, s.branchesTotal);
+  ExpectTreeInside(*p);
+}

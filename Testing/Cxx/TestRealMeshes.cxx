@@ -2,6 +2,7 @@
 // The medial axis on real CT / angiography meshes from ../shared/data (skipped where absent).
 // narco119 is scored against its VMTK reference centerlines; dfem-lca has none and must run clean.
 #include "ArteryPipeline.h"
+#include "HeartPipeline.h"
 #include "MedialABCIO.h"
 #include "TreeUtils.h"
 
@@ -13,6 +14,8 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkUnstructuredGridReader.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
@@ -201,4 +204,113 @@ TEST(RealMeshes, DfemLcaRunsClean)
       ASSERT_TRUE(p.Surface().Inside(r.axisPosition[v]));
     }
   }
+}
+
+TEST(RealMeshes, XrayPhantomRefusedOpenThenRepaired)
+{
+  const std::string dir = DataDir() + "/xray-phantom";
+  REQUIRE_DATA(dir + "/phantom_tri3_coarse.stl");
+  const std::string file = dir + "/phantom_tri3_coarse.stl";
+  const Vec3 inlet{36.997, 94.531, -583.089}; // first point of the reference centerline, in the inlet
+  ArteryParameters params;
+  params.rootPoints = {inlet};
+  {
+    ArteryPipeline open("xray", file, ReadSurfaceMesh(file));
+    open.SetParameters(params);
+    try
+    {
+      open.Update();
+      FAIL() << "the open phantom was accepted without --repair";
+    }
+    catch (const Error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find("not watertight: 112 boundary edges in 7 holes"), std::string::npos) << e.what();
+    }
+  }
+  ArteryPipeline p("xray", file, ReadSurfaceMesh(file));
+  params.repair = true;
+  p.SetParameters(params);
+  p.Update();
+  const ArteryResult& r = p.Result();
+  int filled = 0;
+  for (const std::string& line : r.diagnostics.repairs)
+    filled += line.rfind("filled a hole", 0) == 0;
+  EXPECT_EQ(filled, 7);
+
+  // The reference: 11 polylines without radii; its 6 outlets are the ends no other polyline starts near.
+  vtkNew<vtkUnstructuredGridReader> reader;
+  reader->SetFileName((dir + "/phantom_centerlines.vtk").c_str());
+  reader->Update();
+  vtkUnstructuredGrid* ref = reader->GetOutput();
+  std::vector<double> d;
+  for (vtkIdType i = 0; i < ref->GetNumberOfPoints(); ++i)
+  {
+    Vec3 q;
+    ref->GetPoint(i, q.data());
+    d.push_back(DistanceToAxis(r, q));
+  }
+  std::sort(d.begin(), d.end());
+  double mean = 0;
+  for (double v : d)
+    mean += v / double(d.size());
+  int outlets = 0, reached = 0;
+  vtkNew<vtkIdList> ids, other;
+  for (vtkIdType c = 0; c < ref->GetNumberOfCells(); ++c)
+  {
+    ref->GetCellPoints(c, ids);
+    Vec3 end;
+    ref->GetPoint(ids->GetId(ids->GetNumberOfIds() - 1), end.data());
+    bool junction = false;
+    for (vtkIdType o = 0; o < ref->GetNumberOfCells(); ++o)
+    {
+      ref->GetCellPoints(o, other);
+      Vec3 start;
+      ref->GetPoint(other->GetId(0), start.data());
+      junction = junction || (o != c && Distance(start, end) < 7.0); // its gaps at junctions reach 6 mm
+    }
+    if (junction)
+      continue;
+    ++outlets;
+    reached += DistanceToAxis(r, end) < 1.0;
+  }
+  const int ends = EndPoints(r.axis);
+  std::cout << "xray-phantom (repaired): mean distance to the reference " << mean << " mm, p95 "
+            << d[std::size_t(0.95 * double(d.size() - 1))] << " mm; outlets reached " << reached << "/" << outlets
+            << "; " << r.segments.Count() << " segments, " << ends << " end points" << std::endl;
+  EXPECT_EQ(outlets, 6);
+  EXPECT_EQ(reached, outlets);
+  EXPECT_EQ(ends, outlets + 1);
+  EXPECT_LE(mean, 0.6);
+}
+
+TEST(RealMeshes, HdnLvRunsTheLvStages)
+{
+  const std::string lvFile = DataDir() + "/hdn-lv/wh_lv_myo.obj";
+  const std::string arteryFile = DataDir() + "/dfem-lca/m1_fluid.stl";
+  REQUIRE_DATA(lvFile);
+  REQUIRE_DATA(arteryFile);
+  SurfaceMesh lv = ReadSurfaceMesh(lvFile);
+  for (Vec3& p : lv.points) // normalised to the image box, about 250 x 250 x 155 mm (its README)
+    p = {p[0] * 250.0, p[1] * 250.0, p[2] * 155.0};
+  HeartPipeline heart;
+  ArteryParameters params;
+  params.rootPoints = {{27.695, -40.429, 101.09}};
+  heart.AddArtery("dfem-lca", arteryFile, ReadSurfaceMesh(arteryFile)).SetParameters(params);
+  heart.SetLV(lvFile, lv);
+  heart.Update();
+  const LVResult& r = heart.LV();
+  EXPECT_EQ(r.diagnostics.genus, 0);
+  EXPECT_NEAR(r.volume / r.diagnostics.volume, 1.0, 0.005);
+  double assigned = 0;
+  for (double v : r.nodeVolume)
+    assigned += v;
+  EXPECT_NEAR(assigned / r.volume, 1.0, 1e-12);
+  // The two sources share no frame: the LV lies far from this artery, which must be said.
+  bool warned = false;
+  for (const std::string& w : r.diagnostics.warnings)
+    warned = warned || w.find("from the nearest artery") != std::string::npos;
+  std::cout << "hdn-lv: " << r.tets.tets.size() << " tets, " << r.volume / 1000 << " mL, cdt-lv "
+            << heart.LVRecord("cdt-lv").milliseconds << " ms, segment-lv " << heart.LVRecord("segment-lv").milliseconds
+            << " ms" << std::endl;
+  EXPECT_TRUE(warned);
 }
