@@ -147,15 +147,7 @@ std::vector<int> AxisNodes(const Tree& axis)
 
 long long RunCheck(ArteryState& a)
 {
-  MeshDiagnostics diag;
-  a.r.surface = CleanMesh(a.raw, diag);
-  a.r.diagnostics = Diagnose(a.r.surface, diag);
-  RequireUsable(a.r.diagnostics, a.file);
-  if (a.r.diagnostics.volume < 0)
-  {
-    a.r.surface = Flipped(a.r.surface);
-    a.r.diagnostics = Diagnose(a.r.surface, a.r.diagnostics);
-  }
+  a.r.surface = CheckedSurface(a.raw, a.file, ArteryParameters{}.repair, a.r.diagnostics);
   a.query = std::make_unique<SurfaceQuery>(a.r.surface);
   return a.r.diagnostics.faces;
 }

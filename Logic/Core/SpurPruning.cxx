@@ -25,8 +25,17 @@ Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const Surfa
         below = j;
         j = out.parent[j];
       }
+      if (children.Count(j) < 2)
+        continue;
+      // The vessel's size here is the largest ball along the branch (a junction can sit off the
+      // axis of a wide vessel such as the aortic root, where its own ball is small).
       const double extent = Distance(position[leaf], position[j]);
-      if (children.Count(j) >= 2 && extent < factor * surface.WallDistance(position[j]))
+      double size = surface.WallDistance(position[j]);
+      int k = 0;
+      for (int v = int(leaf); v != j && extent >= factor * size; v = out.parent[v], ++k)
+        if (k % 4 == 0)
+          size = std::max(size, surface.WallDistance(position[v]));
+      if (extent < factor * size)
         spurs.push_back({extent, below});
     }
     std::sort(spurs.begin(), spurs.end());

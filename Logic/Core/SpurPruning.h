@@ -10,7 +10,8 @@
 namespace medialabc {
 
 /// Removes, repeatedly until none is left, every terminal branch (junction or root -> leaf) whose
-/// leaf lies closer to the junction than `factor` x the junction's wall distance. A branch whose
+/// leaf lies closer to the junction than `factor` x the largest wall distance along the branch
+/// (sampled every 4th node). A branch whose
 /// removal would leave its root with nothing is kept. O(|N|) per round, few rounds.
 Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const SurfaceQuery& surface,
                 double factor = 3.0);
