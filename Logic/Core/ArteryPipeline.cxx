@@ -88,6 +88,8 @@ void ArteryPipeline::Run(Stage stage)
       break;
     case Stage::Graph:
       r.graph = BuildAdjacencyGraph(r.tets);
+      recenterCache_.Clear();
+      radiusAt_.clear();
       r.faceTet = BoundaryFaceTets(r.tets, r.surface);
       size = r.graph.LinkCount();
       break;
@@ -140,11 +142,16 @@ void ArteryPipeline::Run(Stage stage)
       size = (long long)r.axis.Size();
       break;
     case Stage::Recenter:
-      r.axisPosition = parameters_.recenter ? Recenter(r.axis, r.graph.position, *query_) : r.graph.position;
-      r.radius.assign(r.axisPosition.size(), 0.0);
+      r.axisPosition = parameters_.recenter ? Recenter(r.axis, r.graph.position, *query_, {}, &recenterCache_)
+                                            : r.graph.position;
+      r.radius.resize(r.axisPosition.size(), 0.0);
+      radiusAt_.resize(r.axisPosition.size(), Vec3{NAN, NAN, NAN});
       ParallelFor(int(r.axis.parent.size()), [&](int n) {
-        if (r.axis.Contains(n))
+        if (r.axis.Contains(n) && r.axisPosition[n] != radiusAt_[n])
+        {
           r.radius[n] = query_->WallDistance(r.axisPosition[n]);
+          radiusAt_[n] = r.axisPosition[n];
+        }
       });
       size = (long long)r.axis.Size();
       break;

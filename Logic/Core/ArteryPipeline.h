@@ -10,6 +10,7 @@
 #include "HairShaving.h"
 #include "LogNormalFit.h"
 #include "MeshCheck.h"
+#include "Recentering.h"
 #include "Straightening.h"
 #include "SurfaceQuery.h"
 #include "Types.h"
@@ -108,6 +109,8 @@ private:
   ArteryParameters parameters_;
   ArteryResult result_;
   std::unique_ptr<SurfaceQuery> query_;
+  RecenterCache recenterCache_;        // ray casts per node, kept across threshold changes
+  std::vector<Vec3> radiusAt_;         // where radius[n] was last measured
   StageRecord records_[kStageCount];
   int firstStale_ = 0;
 };

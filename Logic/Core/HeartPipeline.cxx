@@ -144,9 +144,13 @@ void HeartPipeline::Update()
       lv_.tets = ConstrainedDelaunay(lv_.surface, lvFile_);
       lv_.faceTet = BoundaryFaceTets(lv_.tets, lv_.surface);
       lv_.tetVolume.resize(lv_.tets.tets.size());
+      lv_.tetCentre.resize(lv_.tets.tets.size());
       lv_.volume = 0.0;
       for (std::size_t t = 0; t < lv_.tets.tets.size(); ++t)
+      {
         lv_.volume += lv_.tetVolume[t] = TetVolume(lv_.tets, int(t));
+        lv_.tetCentre[t] = TetCentroid(lv_.tets, int(t));
+      }
     });
     cdtRecord_.size = (long long)lv_.tets.tets.size();
     lvMeshStale_ = false;
@@ -163,11 +167,8 @@ void HeartPipeline::Update()
           supplying.push_back(g);
       if (supplying.empty())
         throw Error("every segment is marked as supplying no myocardium");
-      std::vector<Vec3> centres(lv_.tets.tets.size());
-      for (std::size_t t = 0; t < centres.size(); ++t)
-        centres[t] = TetCentroid(lv_.tets, int(t));
       const NodeLocator locator(forest_.position, supplying);
-      lv_.tetNode = locator.Nearest(centres);
+      lv_.tetNode = locator.Nearest(lv_.tetCentre);
       if (parameters_.lvAssignment == Assignment::Paper)
       {
         std::vector<Vec3> nodes;

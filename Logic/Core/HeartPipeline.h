@@ -24,6 +24,7 @@ struct LVResult
   TetMesh tets;
   std::vector<int> faceTet;    // per LV surface triangle: its tet
   std::vector<double> tetVolume;
+  std::vector<Vec3> tetCentre;    // centres of mass, for the assignment
   double volume = 0.0;         // sum of tet volumes, mm^3
   std::vector<int> tetNode;    // per LV tet: global axis node
   std::vector<double> nodeVolume; // per global node: LV volume assigned to it

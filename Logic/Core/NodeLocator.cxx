@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "NodeLocator.h"
 
+#include "Parallel.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Orthogonal_k_neighbor_search.h>
 #include <CGAL/Search_traits_3.h>
@@ -58,8 +60,8 @@ std::vector<int> NodeLocator::NearestK(const Vec3& q, int k) const
 std::vector<int> NodeLocator::Nearest(const std::vector<Vec3>& queries) const
 {
   std::vector<int> result(queries.size());
-  for (std::size_t i = 0; i < queries.size(); ++i)
-    result[i] = Nearest(queries[i]);
+  // Searches only read the built tree: safe in parallel.
+  ParallelFor(int(queries.size()), [&](int i) { result[i] = Nearest(queries[i]); });
   return result;
 }
 

@@ -24,12 +24,10 @@ void Frame(const Vec3& t, Vec3& u, Vec3& v)
 } // namespace
 
 std::vector<Vec3> Recenter(const Tree& tree, const std::vector<Vec3>& position, const SurfaceQuery& surface,
-                           const RecenterOptions& options)
+                           const RecenterOptions& options, RecenterCache* cache)
 {
   const Children children = BuildChildren(tree);
   const std::vector<int> order = TopDownOrder(tree, children);
-  std::vector<Vec3> pos = position;
-  auto movable = [&](int n) { return tree.parent[n] >= 0 && children.Count(n) <= 1; };
   auto up = [&](int n, int steps) {
     for (int s = 0; s < steps && tree.parent[n] >= 0; ++s)
       n = tree.parent[n];
@@ -41,50 +39,70 @@ std::vector<Vec3> Recenter(const Tree& tree, const std::vector<Vec3>& position, 
     return n;
   };
 
-  std::vector<int> nodes;
-  for (int n : order)
-    if (movable(n))
-      nodes.push_back(n);
-  // A lower bound on each node's wall distance: measured before a move, less the move since, so
-  // later moves can be kept inside without another distance query.
-  std::vector<double> clearance(nodes.size(), 0.0);
-  for (int it = 0; it < options.iterations; ++it)
+  RecenterCache local;
+  RecenterCache& c = cache ? *cache : local;
+  if (c.key.size() != position.size())
   {
-    // Ray casts and wall distances are const AABB queries, safe in parallel. A move shorter than the
-    // wall distance stays inside the node's inscribed ball, hence inside the artery.
-    std::vector<Vec3> candidate(nodes.size());
-    std::vector<char> closed(nodes.size(), 0);
-    ParallelFor(int(nodes.size()), [&](int k) {
-      const int n = nodes[k];
-      const Vec3 t = Normalized(pos[down(n, options.tangentReach)] - pos[up(n, options.tangentReach)]);
-      Vec3 u, v;
-      Frame(t, u, v);
-      Vec3 sum{0, 0, 0};
-      for (int r = 0; r < options.rays; ++r)
+    c.key.assign(position.size(), {-1, -1});
+    c.centre.assign(position.size(), Vec3{0, 0, 0});
+    c.clearance.assign(position.size(), 0.0);
+  }
+  std::vector<int> nodes, cast;
+  for (int n : order)
+    if (tree.parent[n] >= 0 && children.Count(n) <= 1)
+    {
+      nodes.push_back(n);
+      const std::array<int, 2> key{up(n, options.tangentReach), down(n, options.tangentReach)};
+      if (c.key[n] != key)
       {
-        const double a = 2.0 * M_PI * r / options.rays;
-        const Vec3 d = std::cos(a) * u + std::sin(a) * v;
-        const auto h = surface.RayHit(pos[n], d);
-        if (!h)
-          return; // the section is not closed around the node (a tip or a junction): keep it
-        sum = sum + (*h) * d;
+        c.key[n] = key;
+        cast.push_back(n);
       }
-      candidate[k] = pos[n] + (1.0 / options.rays) * sum;
-      const double wall = surface.WallDistance(pos[n]), move = Distance(candidate[k], pos[n]);
-      closed[k] = move < wall;
-      clearance[k] = closed[k] ? wall - move : wall;
-    });
-    for (std::size_t k = 0; k < nodes.size(); ++k)
-      if (closed[k])
-        pos[nodes[k]] = candidate[k];
+    }
+  // Ray casts and wall distances are const AABB queries, safe in parallel. A move shorter than the
+  // wall distance stays inside the node's inscribed ball, hence inside the artery.
+  ParallelFor(int(cast.size()), [&](int k) {
+    const int n = cast[k];
+    const Vec3& p = position[n];
+    const Vec3 t = Normalized(position[c.key[n][1]] - position[c.key[n][0]]);
+    Vec3 u, v;
+    Frame(t, u, v);
+    Vec3 sum{0, 0, 0};
+    c.centre[n] = p;
+    c.clearance[n] = 0.0;
+    for (int r = 0; r < options.rays; ++r)
+    {
+      const double a = 2.0 * M_PI * r / options.rays;
+      const Vec3 d = std::cos(a) * u + std::sin(a) * v;
+      const auto h = surface.RayHit(p, d);
+      if (!h)
+        return; // the section is not closed around the node: keep it where it is
+      sum = sum + (*h) * d;
+    }
+    const Vec3 centre = p + (1.0 / options.rays) * sum;
+    const double wall = surface.WallDistance(p), move = Distance(centre, p);
+    if (move < wall)
+    {
+      c.centre[n] = centre;
+      c.clearance[n] = wall - move;
+    }
+  });
+
+  std::vector<Vec3> pos = position;
+  std::vector<double> clearance(nodes.size());
+  for (std::size_t k = 0; k < nodes.size(); ++k)
+  {
+    pos[nodes[k]] = c.centre[nodes[k]];
+    clearance[k] = c.clearance[nodes[k]];
   }
   for (int s = 0; s < options.smoothing; ++s)
   {
     std::vector<Vec3> next = pos;
-    ParallelFor(int(nodes.size()), [&](int k) {
+    for (std::size_t k = 0; k < nodes.size(); ++k)
+    {
       const int n = nodes[k];
       if (children.Count(n) != 1)
-        return;
+        continue;
       const Vec3 candidate = 0.25 * (pos[tree.parent[n]] + 2.0 * pos[n] + pos[*children.begin(n)]);
       const double move = Distance(candidate, pos[n]);
       if (move < clearance[k])
@@ -92,7 +110,7 @@ std::vector<Vec3> Recenter(const Tree& tree, const std::vector<Vec3>& position, 
         next[n] = candidate;
         clearance[k] -= move;
       }
-    });
+    }
     pos.swap(next);
   }
   return pos;

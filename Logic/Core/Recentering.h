@@ -7,19 +7,33 @@
 #include "SurfaceQuery.h"
 #include "Types.h"
 
+#include <array>
+
 namespace medialabc {
 
 struct RecenterOptions
 {
   int rays = 8;           // rays per cross-section
-  int iterations = 1;     // re-estimate tangents after each move
   int tangentReach = 3;   // tangent from the nodes this many steps up and down the chain
   int smoothing = 2;      // passes of 1-2-1 averaging along each chain after centring
 };
 
-/// New positions for the nodes of `tree` (others copied). A node moves by less than its wall
-/// distance, so it stays inside the artery. Junctions and roots keep their places. O(|N| rays log F).
+/// The ray casting of each node depends only on the node and its two tangent nodes; while those
+/// stay the same (a threshold change leaves most chains alone) the cast is reused, so an
+/// interactive re-run casts rays only where the tree changed. Per graph node; valid for one graph.
+struct RecenterCache
+{
+  std::vector<std::array<int, 2>> key; // tangent nodes (up, down) the entry was cast with; {-1,-1}: none
+  std::vector<Vec3> centre;            // cross-section centre
+  std::vector<double> clearance;       // wall distance left after moving there (0: keep the node)
+  void Clear() { key.clear(); }
+};
+
+/// New positions for the nodes of `tree` (others copied): each chain node moves to the mean of the
+/// wall hits of rays cast in its normal plane, then 1-2-1 smoothing passes run along the chains.
+/// Every move is shorter than the wall distance left, so nodes stay inside the artery. Junctions
+/// and roots keep their places. O(|N| rays log F) without a cache, O(changed nodes) with one.
 std::vector<Vec3> Recenter(const Tree& tree, const std::vector<Vec3>& position, const SurfaceQuery& surface,
-                           const RecenterOptions& options = {});
+                           const RecenterOptions& options = {}, RecenterCache* cache = nullptr);
 
 } // namespace medialabc

@@ -148,6 +148,22 @@ TEST(MedialAxis, ThresholdChangesRerunOnlyLaterStages)
   EXPECT_TRUE(p->Record(Stage::Straighten).ran);
   EXPECT_DOUBLE_EQ(p->Result().thetaMax, 30.0);
   ExpectValidAxis(*p);
+
+  // The incremental re-run (recenter reuses the ray casts of unchanged chains) gives exactly what a
+  // fresh run with the same thresholds gives.
+  auto fresh = std::make_unique<ArteryPipeline>("test", "test.stl",
+                                                CapsuleUnion({{{0, 0, 0}, {40, 0, 0}, 1.5}, {{20, 0, 0}, {35, 20, 0}, 1.0}}));
+  fresh->SetParameters(params);
+  fresh->Update();
+  ASSERT_EQ(fresh->Result().axis.parent, p->Result().axis.parent);
+  for (std::size_t n = 0; n < p->Result().axis.parent.size(); ++n)
+  {
+    if (p->Result().axis.Contains(int(n)))
+    {
+      EXPECT_EQ(fresh->Result().axisPosition[n], p->Result().axisPosition[n]) << n;
+      EXPECT_EQ(fresh->Result().radius[n], p->Result().radius[n]) << n;
+    }
+  }
 }
 
 TEST(MedialAxis, SmallerThetaMaxNeverKeepsMoreNodes)

@@ -1,0 +1,49 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+# libFuzzer targets for the file readers: a standalone clang project (Testing/Fuzz/run.sh builds it),
+# never part of the main GCC build. It compiles only the Logic sources the readers and `check` need.
+cmake_minimum_required(VERSION 3.20)
+project(MedialABCFuzz LANGUAGES C CXX)
+
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "The fuzzers need clang: CC=clang CXX=clang++ cmake -S Testing/Fuzz -B build-fuzz")
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+set(SANITIZERS address,undefined)
+add_compile_options(-Wall -Wextra -O1 -g -fno-omit-frame-pointer -fno-sanitize-recover=all
+                    -fsanitize=fuzzer-no-link,${SANITIZERS})
+
+find_package(Threads REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(MPI COMPONENTS C) # Debian's VTK links VTK::mpi to MPI::MPI_C
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOGeometry IOLegacy IOPLY IOXML)
+find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
+find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
+
+get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+add_library(FuzzLogic STATIC
+  ${ROOT}/Logic/MedialABCIO.cxx
+  ${ROOT}/Logic/ResultReader.cxx
+  ${ROOT}/Logic/Core/MeshCheck.cxx
+  ${ROOT}/Logic/Core/MeshRepair.cxx
+  ${ROOT}/Logic/Core/NodeLocator.cxx
+  ${ROOT}/Logic/Core/Territories.cxx
+  ${ROOT}/Logic/Core/Tetrahedralization.cxx
+  ${ROOT}/Testing/Data/PhantomTruth.cxx
+)
+target_include_directories(FuzzLogic PUBLIC ${ROOT}/Logic ${ROOT}/Logic/Core ${ROOT}/Testing/Data)
+target_include_directories(FuzzLogic SYSTEM PRIVATE ${TETGEN_INCLUDE_DIR})
+target_compile_definitions(FuzzLogic PRIVATE TETLIBRARY)
+target_link_libraries(FuzzLogic PUBLIC CGAL::CGAL Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
+                      ${VTK_LIBRARIES} PRIVATE ${TETGEN_LIBRARY})
+
+foreach(target FuzzMeshReader FuzzTruthReader FuzzSavedResult)
+  add_executable(${target} ${target}.cxx)
+  target_link_libraries(${target} PRIVATE FuzzLogic)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,${SANITIZERS})
+endforeach()
