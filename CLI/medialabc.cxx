@@ -12,6 +12,9 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <unistd.h>
 #include <fstream>
 #include <cstdlib>
 #include <iostream>
@@ -84,6 +87,66 @@ Vec3 ParseScale(const std::string& text)
   return s;
 }
 
+/// The file itself, or the reader's own clear error (missing, a directory, empty) before any estimate.
+const std::string& ReadableOrThrow(const std::string& path)
+{
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec) || std::filesystem::is_directory(path, ec) ||
+      std::filesystem::file_size(path, ec) == 0)
+    (void)ReadSurfaceMesh(path); // throws the one-line reason
+  return path;
+}
+
+/// Faces a mesh file holds at most: a binary STL says so in its header; other formats need at
+/// least ~20 bytes per triangle (binary PLY/VTP, compressed), text formats far more.
+double FaceBound(const std::string& path)
+{
+  std::error_code ec;
+  const double bytes = double(std::filesystem::file_size(path, ec));
+  if (ec)
+    return 0.0;
+  std::ifstream in(path, std::ios::binary);
+  char head[84] = {};
+  in.read(head, 84);
+  const bool binaryStl = in.gcount() == 84 && std::string(head, 5) != "solid" &&
+                         std::filesystem::path(path).extension() == ".stl";
+  if (binaryStl)
+  {
+    std::uint32_t count = 0;
+    std::memcpy(&count, head + 80, 4);
+    return std::min(double(count), bytes / 50.0);
+  }
+  return bytes / 20.0;
+}
+
+/// Refuses, before reading anything, a set of meshes the machine cannot hold: a run needs about
+/// 2.5 kB per input triangle (measured: 204 MB for the 94k-face phantom, 1.4 GB for 750k faces).
+void RequireMemory(const std::vector<std::string>& files)
+{
+  double faces = 0.0;
+  for (const std::string& f : files)
+    faces += FaceBound(f);
+  const double needed = 50e6 + 2500.0 * faces;
+  double available = double(sysconf(_SC_AVPHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string key; meminfo >> key;)
+  {
+    double kb = 0;
+    meminfo >> kb;
+    if (key == "MemAvailable:")
+      available = kb * 1024.0;
+    meminfo.ignore(64, '\n');
+  }
+  if (needed > 0.9 * available)
+  {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << files.back() << ": too large: up to " << faces << " triangles in all would need about " << needed / 1e9
+        << " GB, and " << available / 1e9 << " GB are available";
+    throw Error(msg.str());
+  }
+}
+
 /// Warnings and repairs of a mesh, one stderr line each (the run still succeeds).
 void PrintNotes(const std::string& file, const MeshDiagnostics& d)
 {
@@ -113,6 +176,8 @@ int Check(const std::vector<std::string>& args)
   }
   if (file.empty())
     throw UsageError("check takes exactly one mesh file");
+  (void)ReadableOrThrow(file);
+  RequireMemory({file});
   MeshDiagnostics diag;
   const SurfaceMesh raw = Scaled(ReadSurfaceMesh(file), scale);
   std::string problem;
@@ -216,6 +281,15 @@ int Run(const std::vector<std::string>& args)
     if (a.roots.empty())
       throw UsageError(a.file + ": no --root given for this artery");
 
+  std::vector<std::string> files;
+  for (const ArteryArgument& a : arteries)
+    files.push_back(a.file);
+  if (!lvFile.empty())
+    files.push_back(lvFile);
+  for (const std::string& f : files)
+    (void)ReadableOrThrow(f);
+  RequireMemory(files);
+
   const auto start = std::chrono::steady_clock::now();
   HeartPipeline heart;
   for (std::size_t k = 0; k < arteries.size(); ++k)
@@ -233,7 +307,13 @@ int Run(const std::vector<std::string>& args)
   heart.SetParameters(heartParameters);
   heart.Update();
   for (int a = 0; a < heart.ArteryCount(); ++a)
-    PrintNotes(heart.Artery(a).File(), heart.Artery(a).Result().diagnostics);
+  {
+    const ArteryResult& r = heart.Artery(a).Result();
+    PrintNotes(heart.Artery(a).File(), r.diagnostics);
+    for (const Vec3& c : r.cycleCuts)
+      std::cerr << "medialabc: warning: " << heart.Artery(a).File() << ": a loop of the medial axis was cut near (" << c[0]
+                << ", " << c[1] << ", " << c[2] << ")\n";
+  }
   if (heart.HasLV())
     PrintNotes(heart.LVFile(), heart.LV().diagnostics);
   nlohmann::json summary = {{"generator", "medialabc run"},

@@ -301,6 +301,10 @@ nlohmann::json ArterySummary(const ArteryPipeline& artery)
     for (std::size_t n = 0; n < degree.size(); ++n)
       ends += (r.axis.Contains(int(n)) && degree[n] == 1);
   }
+  nlohmann::json cuts = nlohmann::json::array();
+  for (const Vec3& c : r.cycleCuts)
+    cuts.push_back(ToJson(c));
+  j["cycle_cuts"] = cuts;
   j["segments"] = r.segments.Count();
   j["end_points"] = ends;
   j["axis_nodes"] = r.axis.Size();

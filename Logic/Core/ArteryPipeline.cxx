@@ -3,6 +3,7 @@
 
 #include "ArterySegmentation.h"
 #include "BackwardTree.h"
+#include "CycleCuts.h"
 #include "OutrageousRemoval.h"
 #include "Parallel.h"
 #include "Propagation.h"
@@ -164,6 +165,7 @@ void ArteryPipeline::Run(Stage stage)
       const std::vector<int> splits = NearestNodes(parameters_.splitPoints, axisNodes, r.axisPosition);
       r.segments = SegmentAxis(r.axis, splits);
       size = r.segments.Count();
+      r.cycleCuts = r.diagnostics.genus > 0 ? FindCycleCuts(r.axis, r.axisPosition, r.radius) : std::vector<Vec3>{};
       break;
     }
     case Stage::SegmentArtery:

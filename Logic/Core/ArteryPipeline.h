@@ -79,6 +79,7 @@ struct ArteryResult
   std::vector<Vec3> axisPosition;  // node positions after `recenter` (circumcentres where it is off)
   std::vector<double> radius;      // per node: distance to the wall, mm (0 off the axis)
   AxisSegments segments;
+  std::vector<Vec3> cycleCuts;     // with genus > 0: where the axis's loops were cut open
   std::vector<int> tetNode;        // per tet: the axis node it is assigned to
   std::vector<int> faceTet;        // per surface triangle: its tet
 };

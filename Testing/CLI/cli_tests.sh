@@ -81,6 +81,11 @@ poly.GetPoints().Modified(); write(poly, f"{work}/selfx.stl")
 open(f"{work}/nonmanifold.off", "w").write("OFF\n6 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n0 -1 0\n0 0 -1\n"
     "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 0 1 4\n3 0 5 1\n3 0 4 5\n3 1 5 4\n")
 PY
+/usr/bin/python3 -c "
+import struct
+f = open('$work/huge.stl', 'wb'); f.write(b'x' * 80 + struct.pack('<I', 20000000)); f.truncate(84 + 50 * 20000000)"
+expect_error too-large    "too large"           -- run --artery "$work/huge.stl" --root 0,0,0 --out "$work/out"
+rm -f "$work/huge.stl"
 expect_error components   "not one piece: 2 connected components" -- check "$work/two.stl"
 expect_error selfx        "self-intersecting:"  -- check "$work/selfx.stl"
 expect_error nonmanifold  "not 2-manifold"      -- check "$work/nonmanifold.off"

@@ -10,6 +10,7 @@
 
 #include <cstdlib>
 #include <iostream>
+#include <limits>
 
 using namespace medialabc;
 
@@ -128,7 +129,23 @@ TEST(PhantomDefects, LoopGivesGenusOneWarningAndStillATree)
   ASSERT_FALSE(r.diagnostics.warnings.empty());
   EXPECT_NE(r.diagnostics.warnings[0].find("genus 1"), std::string::npos) << r.diagnostics.warnings[0];
   ExpectTreeInside(*p);
-  std::cout << "loop phantom: " << r.segments.Count() << " segments" << std::endl;
+  std::cout << "loop phantom: " << r.segments.Count() << " segments, cycle cut at";
+  for (const Vec3& c : r.cycleCuts)
+    std::cout << " (" << c[0] << ", " << c[1] << ", " << c[2] << ")";
+  std::cout << std::endl;
+  ASSERT_EQ(r.cycleCuts.size(), 1u);
+  // The cut lies on the loop's cycle: LAD -> D1 -> connecting vessel -> D2 -> LAD (the connecting
+  // vessel joins branches 3 and 4, D1 and D2; truth.json lists it under "loops").
+  const char* base = std::getenv("MEDIALABC_PHANTOM_DIR");
+  const phantom::Truth truth = phantom::LoadTruth(std::string(base ? base : "phantoms") + "/seed1-loop/truth.json");
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const phantom::Branch& b : truth.arteries[0].branches)
+    if (b.name == "LAD" || b.name == "D1" || b.name == "D2")
+      for (const phantom::Point& q : b.points)
+        nearest = std::min(nearest, Distance(q, r.cycleCuts[0]));
+  EXPECT_LT(nearest, 1.5);
+  // The clean phantom has no handle, hence no cut.
+  EXPECT_TRUE(RunDefect("seed1", 0, false)->Result().cycleCuts.empty());
 }
 
 TEST(PhantomDefects, HolesAreRefusedThenRepaired)

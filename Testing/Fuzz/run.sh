@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: AGPL-3.0-or-later
+# Builds the libFuzzer targets with clang in build-fuzz/ and fuzzes each for its share of SECONDS
+# (default 60 in total). Exits non-zero if any target finds a crash, hang, leak or huge allocation;
+# the inputs that did are left in build-fuzz/artifacts/.
+set -euo pipefail
+SECONDS_TOTAL=${1:-60}
+HERE=$(cd "$(dirname "$0")" && pwd)
+ROOT=$(cd "$HERE/../.." && pwd)
+BUILD=${MEDIALABC_FUZZ_BUILD:-$ROOT/build-fuzz}
+TARGETS=(FuzzMeshReader FuzzTruthReader FuzzSavedResult)
+PACKAGES=(clang libclang-rt-14-dev cmake make libvtk9-dev libcgal-dev libeigen3-dev nlohmann-json3-dev libtet1.5-dev)
+
+# Installs the Debian packages that are missing (apt-get update only when one is).
+install_missing() {
+  local missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if ((${#missing[@]})); then
+    apt-get update
+    DEBIAN_FRONTEND=noninteractive apt-get install -y "${missing[@]}"
+  fi
+}
+
+# Configures (once) and builds the fuzz tree; JOBS defaults to 1.
+build() {
+  [[ -f "$BUILD/CMakeCache.txt" ]] || CC=clang CXX=clang++ cmake -S "$HERE" -B "$BUILD"
+  cmake --build "$BUILD" -j"${JOBS:-1}"
+}
+
+# Seeds: each target's own valid files, the phantom's truth.json, the mesh regressions.
+make_corpora() {
+  for t in "${TARGETS[@]}"; do "$BUILD/bin/$t" --make-corpus "$BUILD/corpus/$t"; done
+  if [[ -x "$ROOT/build/bin/medialabc-phantom" ]]; then
+    "$ROOT/build/bin/medialabc-phantom" --seed 1 --out "$BUILD/phantom" >/dev/null
+    cp "$BUILD/phantom/truth.json" "$BUILD/corpus/FuzzTruthReader/phantom-seed1.json"
+  fi
+  local exts=(stl obj ply off vtk vtp)
+  for f in "$HERE"/regressions/*; do
+    for i in "${!exts[@]}"; do
+      [[ "${f##*.}" == "${exts[$i]}" ]] || continue
+      { printf "\\x$(printf %02x "$i")"; cat "$f"; } >"$BUILD/corpus/FuzzMeshReader/regression-$(basename "$f")"
+    done
+  done
+}
+
+# Fuzzes target $1 for $2 seconds; prints its executions; returns libFuzzer's status.
+fuzz() {
+  local log="$BUILD/logs/$1.log" status=0
+  "$BUILD/bin/$1" "$BUILD/corpus/$1" -max_total_time="$2" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+    -artifact_prefix="$BUILD/artifacts/$1-" -print_final_stats=1 >"$log" 2>&1 || status=$?
+  echo "$1: $(grep -o 'number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$' || echo '?') executions," \
+       "status $status (log: $log)"
+  return "$status"
+}
+
+install_missing
+build
+mkdir -p "$BUILD/logs" "$BUILD/artifacts" "$BUILD/tmp"
+export TMPDIR="$BUILD/tmp" # the targets' scratch files
+make_corpora
+share=$(( SECONDS_TOTAL / ${#TARGETS[@]} ))
+((share > 0)) || share=1
+failed=0
+for t in "${TARGETS[@]}"; do fuzz "$t" "$share" || failed=1; done
+rm -rf "$BUILD/tmp"
+exit "$failed"
