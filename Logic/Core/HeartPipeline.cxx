@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
+#include <thread>
 #include <limits>
 
 namespace medialabc {
@@ -114,16 +116,65 @@ void HeartPipeline::WarnIfApart()
     w.push_back(prefix + std::to_string(int(gap)) + " mm from the nearest artery: are the meshes in the same frame?");
 }
 
+void HeartPipeline::UpdateLVMesh()
+{
+  Timed(checkRecord_, 0, [&] { lv_.surface = CheckedSurface(lvRaw_, lvFile_, parameters_.repairLV, lv_.diagnostics); });
+  checkRecord_.size = lv_.diagnostics.faces;
+  Timed(cdtRecord_, 0, [&] {
+    lv_.tets = ConstrainedDelaunay(lv_.surface, lvFile_);
+    lv_.faceTet = BoundaryFaceTets(lv_.tets, lv_.surface);
+    lv_.tetVolume.resize(lv_.tets.tets.size());
+    lv_.tetCentre.resize(lv_.tets.tets.size());
+    lv_.volume = 0.0;
+    for (std::size_t t = 0; t < lv_.tets.tets.size(); ++t)
+    {
+      lv_.volume += lv_.tetVolume[t] = TetVolume(lv_.tets, int(t));
+      lv_.tetCentre[t] = TetCentroid(lv_.tets, int(t));
+    }
+  });
+  cdtRecord_.size = (long long)lv_.tets.tets.size();
+  lvMeshStale_ = false;
+  lvSegmentsStale_ = true;
+}
+
 void HeartPipeline::Update()
 {
   checkRecord_.ran = cdtRecord_.ran = segmentRecord_.ran = false;
+  // The LV mesh stages need nothing from the arteries: they run on a second thread meanwhile.
+  std::exception_ptr lvError, arteryError;
+  std::thread lvThread;
+  if (hasLV_ && lvMeshStale_)
+    lvThread = std::thread([&] {
+      try
+      {
+        UpdateLVMesh();
+      }
+      catch (...)
+      {
+        lvError = std::current_exception();
+      }
+    });
   bool axesChanged = false;
-  for (auto& a : arteries_)
+  try
   {
-    a->Update();
-    for (int s = 0; s < kStageCount; ++s)
-      axesChanged = axesChanged || a->Record(Stage(s)).ran;
+    for (auto& a : arteries_)
+    {
+      a->Update();
+      for (int s = 0; s < kStageCount; ++s)
+        axesChanged = axesChanged || a->Record(Stage(s)).ran;
+    }
   }
+  catch (...)
+  {
+    arteryError = std::current_exception();
+  }
+  if (lvThread.joinable())
+    lvThread.join();
+  if (arteryError) // the arteries come first on the command line: their problem is reported first
+    std::rethrow_exception(arteryError);
+  if (lvError)
+    std::rethrow_exception(lvError);
+
   if (axesChanged || forest_.NodeCount() == 0)
   {
     forest_ = BuildAxisForest(Arteries(), segmentOffsets_);
@@ -135,27 +186,6 @@ void HeartPipeline::Update()
                   std::to_string(int(forest_.segmentEnd.size()) - 1) + ")");
   if (!hasLV_)
     return;
-
-  if (lvMeshStale_)
-  {
-    Timed(checkRecord_, 0, [&] { lv_.surface = CheckedSurface(lvRaw_, lvFile_, parameters_.repairLV, lv_.diagnostics); });
-    checkRecord_.size = lv_.diagnostics.faces;
-    Timed(cdtRecord_, 0, [&] {
-      lv_.tets = ConstrainedDelaunay(lv_.surface, lvFile_);
-      lv_.faceTet = BoundaryFaceTets(lv_.tets, lv_.surface);
-      lv_.tetVolume.resize(lv_.tets.tets.size());
-      lv_.tetCentre.resize(lv_.tets.tets.size());
-      lv_.volume = 0.0;
-      for (std::size_t t = 0; t < lv_.tets.tets.size(); ++t)
-      {
-        lv_.volume += lv_.tetVolume[t] = TetVolume(lv_.tets, int(t));
-        lv_.tetCentre[t] = TetCentroid(lv_.tets, int(t));
-      }
-    });
-    cdtRecord_.size = (long long)lv_.tets.tets.size();
-    lvMeshStale_ = false;
-    lvSegmentsStale_ = true;
-  }
 
   if (lvSegmentsStale_)
   {

@@ -61,6 +61,8 @@ public:
 private:
   /// Adds a warning to the LV diagnostics when no artery comes near the LV surface.
   void WarnIfApart();
+  /// Stages `check` and `cdt-lv` of the LV.
+  void UpdateLVMesh();
 
   std::vector<std::unique_ptr<ArteryPipeline>> arteries_;
   std::string lvFile_;
