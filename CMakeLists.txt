@@ -16,6 +16,13 @@ option(MEDIALABC_BUILD_TESTING "Build the tests" ON)
 
 add_compile_options(-Wall -Wextra)
 
+# ccache, where installed, makes the several build trees of a working copy cheap (optional).
+find_program(MEDIALABC_CCACHE ccache)
+if(MEDIALABC_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${MEDIALABC_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${MEDIALABC_CCACHE})
+endif()
+
 find_package(Threads REQUIRED)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)

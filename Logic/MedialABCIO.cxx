@@ -1,24 +1,22 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "MedialABCIO.h"
 
-#include <vtkAbstractPolyDataReader.h>
 #include <vtkCellArray.h>
 #include <vtkNew.h>
-#include <vtkOBJReader.h>
 #include <vtkObject.h>
-#include <vtkPLYReader.h>
 #include <vtkPolyData.h>
-#include <vtkPolyDataReader.h>
-#include <vtkSTLReader.h>
-#include <vtkSmartPointer.h>
 #include <vtkTriangleFilter.h>
 #include <vtkXMLPolyDataReader.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <sstream>
 
 namespace medialabc {
@@ -31,24 +29,26 @@ std::string Extension(const std::string& path)
   return ext;
 }
 
-/// Binary STL: 80-byte header, a 4-byte count, 50 bytes per triangle. ASCII STL starts with "solid"
-/// and has "facet" soon after (some binary headers also start with "solid").
-void CheckStl(const std::string& path, std::uintmax_t bytes)
+/// The first `bytes` bytes of `path` (fewer if the file is shorter).
+std::string ReadPrefix(const std::string& path, std::uintmax_t bytes)
 {
   std::ifstream in(path, std::ios::binary);
-  std::string head(std::min<std::uintmax_t>(bytes, 512), '\0');
+  std::string head(std::size_t(bytes), '\0');
   in.read(head.data(), std::streamsize(head.size()));
-  const bool ascii = head.rfind("solid", 0) == 0 && head.find("facet") != std::string::npos;
-  if (ascii)
-    return;
-  if (bytes < 84)
-    throw Error(path + ": not a mesh (" + std::to_string(bytes) + " bytes is too short for an STL file)");
-  std::uint32_t count = 0;
-  std::memcpy(&count, head.data() + 80, 4);
-  const std::uintmax_t expected = 84 + 50ull * count;
-  if (bytes < expected)
-    throw Error(path + ": truncated binary STL: " + std::to_string(count) + " triangles need " +
-                std::to_string(expected) + " bytes, the file has " + std::to_string(bytes));
+  head.resize(std::size_t(in.gcount()));
+  return head;
+}
+
+/// `mesh` if its coordinates are finite and it has triangles; throws Error naming `path` otherwise.
+SurfaceMesh Checked(SurfaceMesh mesh, const std::string& path)
+{
+  for (const Vec3& p : mesh.points)
+    for (double c : p)
+      if (!std::isfinite(c))
+        throw Error(path + ": non-finite (NaN or infinite) vertex coordinates");
+  if (mesh.triangles.empty())
+    throw Error(path + ": not a mesh (no triangles)");
+  return mesh;
 }
 
 /// OFF: "OFF", then "V F E", V vertices and F polygons "n i1 .. in" ('#' starts a comment).
@@ -87,13 +87,550 @@ SurfaceMesh ReadOff(const std::string& path)
     for (long j = 1; j + 1 < n; ++j)
       out.triangles.push_back({int(ids[0]), int(ids[std::size_t(j)]), int(ids[std::size_t(j + 1)])});
   }
-  for (const Vec3& p : out.points)
-    for (double c : p)
-      if (!std::isfinite(c))
-        throw Error(path + ": non-finite (NaN or infinite) vertex coordinates");
-  if (out.triangles.empty())
-    throw Error(path + ": not a mesh (no triangles)");
-  return out;
+  return Checked(std::move(out), path);
+}
+
+
+/// One PLY property: a scalar of `type`, or (when `countType` is set) a list of `type` items.
+struct PlyProperty
+{
+  std::string name, type, countType;
+};
+
+/// One PLY element ("vertex", "face", ...) with its claimed count.
+struct PlyElement
+{
+  std::string name;
+  long long count = 0;
+  std::vector<PlyProperty> properties;
+};
+
+/// Bytes of a PLY scalar type (int64 and uint64 added for legacy VTK); 0 for a name that is not one.
+std::size_t PlyTypeSize(const std::string& t)
+{
+  if (t == "char" || t == "uchar" || t == "int8" || t == "uint8")
+    return 1;
+  if (t == "short" || t == "ushort" || t == "int16" || t == "uint16")
+    return 2;
+  if (t == "int" || t == "uint" || t == "int32" || t == "uint32" || t == "float" || t == "float32")
+    return 4;
+  return t == "double" || t == "float64" || t == "int64" || t == "uint64" ? 8 : 0;
+}
+
+/// The data of a PLY or legacy VTK file: numbers as ASCII tokens or binary scalars of either byte
+/// order, and the keywords between them.
+class NumberStream
+{
+public:
+  NumberStream(std::string body, bool binary, bool bigEndian)
+    : body_(std::move(body)), binary_(binary), swap_(bigEndian == HostIsLittleEndian())
+  {
+  }
+
+  /// The next value of scalar `type` (a PLY type name); false at the end of the data or on a malformed token.
+  bool Next(const std::string& type, double& value) { return binary_ ? NextBinary(type, value) : NextText(value); }
+
+  /// The next whitespace-separated word; empty at the end of the data.
+  std::string Word()
+  {
+    while (pos_ < body_.size() && std::isspace(static_cast<unsigned char>(body_[pos_])))
+      ++pos_;
+    const std::size_t start = pos_;
+    while (pos_ < body_.size() && !std::isspace(static_cast<unsigned char>(body_[pos_])))
+      ++pos_;
+    return body_.substr(start, pos_ - start);
+  }
+
+  /// The next word, without moving past it.
+  std::string PeekWord()
+  {
+    const std::size_t at = pos_;
+    std::string word = Word();
+    pos_ = at;
+    return word;
+  }
+
+  /// In binary data, moves past the end of the current keyword line, where the values start.
+  void EndKeywordLine()
+  {
+    if (!binary_)
+      return;
+    const std::size_t eol = body_.find('\n', pos_);
+    pos_ = eol == std::string::npos ? body_.size() : eol + 1;
+  }
+
+  /// Moves past the next empty line (the end of a legacy VTK METADATA block).
+  void SkipPastBlankLine()
+  {
+    const std::size_t blank = body_.find("\n\n", pos_);
+    pos_ = blank == std::string::npos ? body_.size() : blank + 2;
+  }
+
+  std::size_t Remaining() const { return body_.size() - pos_; }
+
+private:
+  bool NextText(double& value)
+  {
+    const char* start = body_.c_str() + pos_;
+    char* end = nullptr;
+    value = std::strtod(start, &end);
+    pos_ += std::size_t(end - start);
+    return end != start;
+  }
+
+  bool NextBinary(const std::string& type, double& value)
+  {
+    const std::size_t n = PlyTypeSize(type);
+    if (n == 0 || Remaining() < n)
+      return false;
+    unsigned char b[8];
+    std::memcpy(b, body_.data() + pos_, n);
+    pos_ += n;
+    if (swap_)
+      std::reverse(b, b + n);
+    value = Decoded(type, b);
+    return true;
+  }
+
+  static bool HostIsLittleEndian()
+  {
+    const std::uint16_t one = 1;
+    unsigned char first = 0;
+    std::memcpy(&first, &one, 1);
+    return first == 1;
+  }
+
+  template <class T>
+  static double As(const unsigned char* b)
+  {
+    T v;
+    std::memcpy(&v, b, sizeof v);
+    return double(v);
+  }
+
+  static double Decoded(const std::string& t, const unsigned char* b)
+  {
+    if (t == "char" || t == "int8")
+      return As<std::int8_t>(b);
+    if (t == "uchar" || t == "uint8")
+      return As<std::uint8_t>(b);
+    if (t == "short" || t == "int16")
+      return As<std::int16_t>(b);
+    if (t == "ushort" || t == "uint16")
+      return As<std::uint16_t>(b);
+    if (t == "int" || t == "int32")
+      return As<std::int32_t>(b);
+    if (t == "uint" || t == "uint32")
+      return As<std::uint32_t>(b);
+    if (t == "int64")
+      return As<std::int64_t>(b);
+    if (t == "uint64")
+      return As<std::uint64_t>(b);
+    return t == "double" || t == "float64" ? As<double>(b) : As<float>(b);
+  }
+
+  std::string body_;
+  bool binary_, swap_;
+  std::size_t pos_ = 0;
+};
+
+/// Parses the PLY header from `in` (just past "ply"); returns the format and fills `elements`.
+std::string ReadPlyHeader(std::istream& in, std::vector<PlyElement>& elements, const std::string& path)
+{
+  std::string format;
+  for (std::string line; std::getline(in, line);)
+  {
+    std::istringstream words(line);
+    std::string key;
+    words >> key;
+    if (key == "end_header")
+      return format;
+    if (key == "format")
+      words >> format;
+    else if (key == "element")
+    {
+      elements.emplace_back();
+      if (!(words >> elements.back().name >> elements.back().count) || elements.back().count < 0)
+        throw Error(path + ": malformed PLY element line '" + line + "'");
+    }
+    else if (key == "property" && !elements.empty())
+    {
+      PlyProperty p;
+      words >> p.type;
+      if (p.type == "list")
+        words >> p.countType >> p.type;
+      words >> p.name;
+      if (!words || PlyTypeSize(p.type) == 0 || (!p.countType.empty() && PlyTypeSize(p.countType) == 0))
+        throw Error(path + ": malformed PLY property line '" + line + "'");
+      elements.back().properties.push_back(p);
+    }
+    else if (key != "comment" && key != "obj_info" && !key.empty())
+      throw Error(path + ": not a PLY file (unknown header line '" + line + "')");
+  }
+  throw Error(path + ": not a PLY file (no end_header)");
+}
+
+/// Throws unless every id is an integer naming an existing vertex of `out`.
+void RequireVertexIds(const std::vector<double>& ids, const SurfaceMesh& out, const std::string& path)
+{
+  for (double id : ids)
+    if (!(id >= 0 && id < double(out.points.size())) || id != std::floor(id))
+      throw Error(path + ": a face names a vertex that does not exist");
+}
+
+/// Adds a polygon of `ids` (fan-triangulated) after checking them.
+void AddPolygon(const std::vector<double>& ids, SurfaceMesh& out, const std::string& path)
+{
+  if (ids.size() < 3)
+    throw Error(path + ": a face with fewer than 3 vertices");
+  RequireVertexIds(ids, out, path);
+  for (std::size_t j = 1; j + 1 < ids.size(); ++j)
+    out.triangles.push_back({int(ids[0]), int(ids[j]), int(ids[j + 1])});
+}
+
+/// Adds the triangles of a triangle strip of `ids` (every other one flipped) after checking them.
+void AddStrip(const std::vector<double>& ids, SurfaceMesh& out, const std::string& path)
+{
+  RequireVertexIds(ids, out, path);
+  for (std::size_t j = 0; j + 2 < ids.size(); ++j)
+    if (j % 2 == 0)
+      out.triangles.push_back({int(ids[j]), int(ids[j + 1]), int(ids[j + 2])});
+    else
+      out.triangles.push_back({int(ids[j + 1]), int(ids[j]), int(ids[j + 2])});
+}
+
+/// Reads one element's instances: vertex x/y/z into out.points, face vertex lists into out.triangles.
+void ReadPlyElement(const PlyElement& e, NumberStream& values, SurfaceMesh& out, const std::string& path)
+{
+  const bool vertex = e.name == "vertex", face = e.name == "face";
+  // Each instance takes at least one byte per property, so the file bounds the count.
+  if (e.count > 0 && (e.properties.empty() || std::uintmax_t(e.count) > values.Remaining() / e.properties.size()))
+    throw Error(path + ": PLY header claims " + std::to_string(e.count) + " " + e.name +
+                " elements, more than the file can hold");
+  if (vertex)
+    out.points.assign(std::size_t(e.count), Vec3{0, 0, 0});
+  std::vector<double> ids;
+  for (long long i = 0; i < e.count; ++i)
+    for (const PlyProperty& p : e.properties)
+    {
+      double v = 0;
+      const bool list = !p.countType.empty();
+      if (!values.Next(list ? p.countType : p.type, v) || (list && !(v >= 0 && v <= double(values.Remaining()))))
+        throw Error(path + ": truncated or malformed PLY " + e.name + " " + std::to_string(i));
+      const long long n = list ? (long long)v : 1;
+      ids.clear();
+      for (long long k = 0; k < n; ++k)
+      {
+        if (list && !values.Next(p.type, v))
+          throw Error(path + ": truncated PLY " + e.name + " " + std::to_string(i));
+        ids.push_back(v);
+      }
+      const int axis = p.name == "x" ? 0 : p.name == "y" ? 1 : p.name == "z" ? 2 : -1;
+      if (vertex && !list && axis >= 0)
+        out.points[std::size_t(i)][std::size_t(axis)] = v;
+      else if (face && list && (p.name == "vertex_indices" || p.name == "vertex_index"))
+        AddPolygon(ids, out, path);
+    }
+}
+
+/// PLY (ASCII or binary of either byte order): vertex x, y, z and face vertex_indices lists; other
+/// elements and properties are skipped. Read here so that every count and index is checked.
+SurfaceMesh ReadPly(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string magic;
+  std::getline(in, magic);
+  if (magic != "ply" && magic != "ply\r")
+    throw Error(path + ": not a PLY file (no 'ply' first line)");
+  std::vector<PlyElement> elements;
+  const std::string format = ReadPlyHeader(in, elements, path);
+  if (format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+    throw Error(path + ": unsupported PLY format '" + format + "'");
+  NumberStream values({std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()}, format != "ascii",
+                      format == "binary_big_endian");
+  SurfaceMesh out;
+  for (const PlyElement& e : elements)
+  {
+    if (e.name == "vertex" && !out.points.empty())
+      throw Error(path + ": PLY file with two vertex elements");
+    ReadPlyElement(e, values, out, path);
+  }
+  return Checked(std::move(out), path);
+}
+/// ASCII STL: every "vertex x y z" adds a point, every "endloop" closes a polygon of the points since
+/// the last one; the other words (solid, facet normal, outer loop, names) carry nothing we keep.
+SurfaceMesh ReadAsciiStl(const std::string& path, const std::string& text)
+{
+  NumberStream words(text, false, false);
+  SurfaceMesh out;
+  std::vector<double> loop;
+  for (std::string w = words.Word(); !w.empty(); w = words.Word())
+    if (w == "vertex")
+    {
+      Vec3 p{0, 0, 0};
+      for (double& c : p)
+        if (!words.Next("float", c))
+          throw Error(path + ": malformed ASCII STL vertex " + std::to_string(out.points.size()));
+      loop.push_back(double(out.points.size()));
+      out.points.push_back(p);
+    }
+    else if (w == "endloop")
+    {
+      AddPolygon(loop, out, path);
+      loop.clear();
+    }
+  return Checked(std::move(out), path);
+}
+
+/// Binary STL: 80-byte header, a little-endian 4-byte count, then per triangle a normal, three
+/// corners (12 floats) and 2 attribute bytes. Checks the count against the file size first.
+SurfaceMesh ReadBinaryStl(const std::string& path, const std::string& bytes)
+{
+  if (bytes.size() < 84)
+    throw Error(path + ": not a mesh (" + std::to_string(bytes.size()) + " bytes is too short for an STL file)");
+  NumberStream data(bytes.substr(80), true, false);
+  double count = 0;
+  data.Next("uint", count);
+  const std::uintmax_t expected = 84 + 50ull * std::uintmax_t(count);
+  if (bytes.size() < expected)
+    throw Error(path + ": truncated binary STL: " + std::to_string(std::uintmax_t(count)) + " triangles need " +
+                std::to_string(expected) + " bytes, the file has " + std::to_string(bytes.size()));
+  SurfaceMesh out;
+  out.points.reserve(3 * std::size_t(count));
+  for (double t = 0, v = 0; t < count; ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+      data.Next("float", v); // the normal, recomputed from the corners where needed
+    std::vector<double> ids;
+    for (int k = 0; k < 3; ++k)
+    {
+      Vec3 p{0, 0, 0};
+      for (double& c : p)
+        data.Next("float", c);
+      ids.push_back(double(out.points.size()));
+      out.points.push_back(p);
+    }
+    data.Next("ushort", v);
+    AddPolygon(ids, out, path);
+  }
+  return Checked(std::move(out), path);
+}
+
+/// STL, ASCII when it starts with "solid" and has "facet" soon after (some binary headers also
+/// start with "solid"), binary otherwise. Corners are not merged: `check` merges and counts them.
+SurfaceMesh ReadStl(const std::string& path, std::uintmax_t size)
+{
+  const std::string bytes = ReadPrefix(path, size);
+  const std::string head = bytes.substr(0, 512);
+  if (head.rfind("solid", 0) == 0 && head.find("facet") != std::string::npos)
+    return ReadAsciiStl(path, bytes);
+  return ReadBinaryStl(path, bytes);
+}
+
+/// One OBJ face corner ("i", "i/t", "i//n" or "i/t/n") as a 0-based vertex id of the `count` read so
+/// far (negative ids count back from the last); -1 when malformed.
+double ObjCorner(const std::string& corner, std::size_t count)
+{
+  char* end = nullptr;
+  const double i = std::strtod(corner.c_str(), &end);
+  if (end == corner.c_str() || (*end != '\0' && *end != '/') || i == 0 || i != std::floor(i))
+    return -1;
+  return i > 0 ? i - 1 : double(count) + i;
+}
+
+/// OBJ: "v x y z" vertices and "f" polygons (fan-triangulated); texture coordinates, normals,
+/// groups and materials are ignored. Read here so that every index is checked.
+SurfaceMesh ReadObj(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  SurfaceMesh out;
+  std::vector<double> ids;
+  for (std::string line; std::getline(in, line);)
+  {
+    std::istringstream words(line);
+    std::string key, corner;
+    words >> key;
+    if (key == "v")
+    {
+      Vec3 p{0, 0, 0};
+      if (!(words >> p[0] >> p[1] >> p[2]))
+        throw Error(path + ": malformed OBJ vertex " + std::to_string(out.points.size() + 1));
+      out.points.push_back(p);
+    }
+    else if (key == "f")
+    {
+      ids.clear();
+      while (words >> corner)
+        ids.push_back(ObjCorner(corner, out.points.size()));
+      AddPolygon(ids, out, path);
+    }
+  }
+  return Checked(std::move(out), path);
+}
+
+/// A legacy VTK data type as a NumberStream type; empty if it is not supported.
+std::string LegacyType(const std::string& t)
+{
+  static const std::map<std::string, std::string> types = {
+    {"unsigned_char", "uchar"}, {"char", "char"},     {"unsigned_short", "ushort"}, {"short", "short"},
+    {"unsigned_int", "uint"},   {"int", "int"},       {"unsigned_long", "uint64"},  {"long", "int64"},
+    {"vtktypeint32", "int"},    {"vtktypeint64", "int64"}, {"vtkIdType", "int64"}, {"float", "float"},
+    {"double", "double"}};
+  const auto it = types.find(t);
+  return it == types.end() ? std::string() : it->second;
+}
+
+/// `word` as a count (a non-negative integer); -1 if it is not one.
+double Count(const std::string& word)
+{
+  char* end = nullptr;
+  const double v = std::strtod(word.c_str(), &end);
+  return !word.empty() && *end == '\0' && v >= 0 && v == std::floor(v) ? v : -1;
+}
+
+/// Reads `count` values of legacy type `type` that follow a keyword line; a count the rest of the
+/// file cannot hold (at least one byte per value) is refused before anything is allocated.
+std::vector<double> LegacyValues(NumberStream& data, const std::string& type, double count, const std::string& path,
+                                 const std::string& what)
+{
+  const std::string t = LegacyType(type);
+  if (t.empty())
+    throw Error(path + ": unsupported legacy VTK data type '" + type + "' in " + what);
+  if (!(count >= 0 && count <= double(data.Remaining())))
+    throw Error(path + ": legacy VTK " + what + " claims more values than the file holds");
+  data.EndKeywordLine();
+  std::vector<double> v(std::size_t(count), 0.0);
+  for (double& x : v)
+    if (!data.Next(t, x))
+      throw Error(path + ": truncated legacy VTK " + what);
+  return v;
+}
+
+/// The cells of one VTK 5.x cell section ("OFFSETS type" values, "CONNECTIVITY type" values).
+std::vector<std::vector<double>> LegacyCellsWithOffsets(NumberStream& data, double offsets, double size,
+                                                        const std::string& path, const std::string& key)
+{
+  if (data.Word() != "OFFSETS")
+    throw Error(path + ": legacy VTK " + key + " without OFFSETS");
+  const std::vector<double> off = LegacyValues(data, data.Word(), offsets, path, key + " offsets");
+  if (data.Word() != "CONNECTIVITY")
+    throw Error(path + ": legacy VTK " + key + " without CONNECTIVITY");
+  const std::vector<double> conn = LegacyValues(data, data.Word(), size, path, key + " connectivity");
+  std::vector<std::vector<double>> cells;
+  for (std::size_t i = 0; i + 1 < off.size(); ++i)
+  {
+    if (!(off[i] >= 0 && off[i] <= off[i + 1] && off[i + 1] <= size) || off[i] != std::floor(off[i]) ||
+        off[i + 1] != std::floor(off[i + 1]))
+      throw Error(path + ": legacy VTK " + key + " offsets are not increasing ids into the connectivity");
+    cells.emplace_back(conn.begin() + std::ptrdiff_t(off[i]), conn.begin() + std::ptrdiff_t(off[i + 1]));
+  }
+  return cells;
+}
+
+/// The cells of one classic cell section: `count` cells as "n id1 .. idn" in `size` ints.
+std::vector<std::vector<double>> LegacyCells(NumberStream& data, double count, double size, const std::string& path,
+                                             const std::string& key)
+{
+  const std::vector<double> v = LegacyValues(data, "int", size, path, key);
+  std::vector<std::vector<double>> cells;
+  std::size_t at = 0;
+  for (double c = 0; c < count; ++c)
+  {
+    const double n = at < v.size() ? v[at] : -1;
+    if (!(n >= 0 && n <= double(v.size() - at - 1)) || n != std::floor(n))
+      throw Error(path + ": legacy VTK " + key + " cell sizes do not add up to " + std::to_string(long(size)));
+    cells.emplace_back(v.begin() + std::ptrdiff_t(at + 1), v.begin() + std::ptrdiff_t(at + 1 + std::size_t(n)));
+    at += 1 + std::size_t(n);
+  }
+  return cells;
+}
+
+/// Reads one VERTICES, LINES, POLYGONS or TRIANGLE_STRIPS section; polygons and strips become triangles.
+void ReadLegacyCellSection(NumberStream& data, const std::string& key, bool withOffsets, SurfaceMesh& out,
+                           const std::string& path)
+{
+  const double a = Count(data.Word()), b = Count(data.Word());
+  if (a < 0 || b < 0)
+    throw Error(path + ": malformed legacy VTK " + key + " line");
+  const auto cells = withOffsets ? LegacyCellsWithOffsets(data, a, b, path, key) : LegacyCells(data, a, b, path, key);
+  for (const std::vector<double>& ids : cells)
+    if (key == "POLYGONS")
+      AddPolygon(ids, out, path);
+    else if (key == "TRIANGLE_STRIPS")
+      AddStrip(ids, out, path);
+}
+
+/// Skips a FIELD block: "FIELD name k", then k arrays "name components tuples type" and their values.
+void SkipLegacyField(NumberStream& data, const std::string& path)
+{
+  data.Word();
+  const double arrays = Count(data.Word());
+  if (!(arrays >= 0 && arrays <= double(data.Remaining())))
+    throw Error(path + ": malformed legacy VTK FIELD line");
+  for (double i = 0; i < arrays; ++i)
+  {
+    data.Word();
+    const double components = Count(data.Word()), tuples = Count(data.Word());
+    if (components < 0 || tuples < 0)
+      throw Error(path + ": malformed legacy VTK field array");
+    LegacyValues(data, data.Word(), components * tuples, path, "field array");
+    if (data.PeekWord() == "METADATA")
+    {
+      data.Word();
+      data.SkipPastBlankLine();
+    }
+  }
+}
+
+/// Legacy VTK POLYDATA (ASCII or big-endian binary, classic or 5.x cell layout): POINTS, POLYGONS and
+/// TRIANGLE_STRIPS; point and cell data are not read. Read here so that every count and id is checked.
+SurfaceMesh ReadLegacyVtk(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string version, title, encoding;
+  std::getline(in, version);
+  std::getline(in, title);
+  in >> encoding;
+  const std::string prefix = "# vtk DataFile Version ";
+  if (version.rfind(prefix, 0) != 0 || (encoding != "ASCII" && encoding != "BINARY"))
+    throw Error(path + ": not a legacy VTK file (no '# vtk DataFile' header with ASCII or BINARY)");
+  const bool withOffsets = std::atof(version.c_str() + prefix.size()) >= 5.0;
+  NumberStream data({std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()}, encoding == "BINARY", true);
+  if (data.Word() != "DATASET" || data.Word() != "POLYDATA")
+    throw Error(path + ": not a legacy VTK polydata file");
+  SurfaceMesh out;
+  for (std::string key = data.Word(); !key.empty() && key != "POINT_DATA" && key != "CELL_DATA"; key = data.Word())
+  {
+    if (key == "POINTS")
+    {
+      const double n = Count(data.Word());
+      const std::vector<double> v = LegacyValues(data, data.Word(), n < 0 ? -1 : 3 * n, path, "POINTS");
+      out.points.resize(v.size() / 3);
+      for (std::size_t i = 0; i < v.size(); ++i)
+        out.points[i / 3][i % 3] = v[i];
+    }
+    else if (key == "VERTICES" || key == "LINES" || key == "POLYGONS" || key == "TRIANGLE_STRIPS")
+      ReadLegacyCellSection(data, key, withOffsets, out, path);
+    else if (key == "FIELD")
+      SkipLegacyField(data, path);
+    else if (key == "METADATA")
+      data.SkipPastBlankLine();
+    else
+      throw Error(path + ": unexpected '" + key.substr(0, 40) + "' in legacy VTK file");
+  }
+  return Checked(std::move(out), path);
+}
+
+/// Throws unless every cell of `cells` names only points below `points` (VTK's readers do not check).
+void RequireValidIds(vtkCellArray* cells, vtkIdType points, const std::string& name)
+{
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  for (cells->InitTraversal(); cells->GetNextCell(n, ids);)
+    for (vtkIdType k = 0; k < n; ++k)
+      if (ids[k] < 0 || ids[k] >= points)
+        throw Error(name + ": a face names a vertex that does not exist (index " + std::to_string(ids[k]) + " of " +
+                    std::to_string(points) + " vertices)");
 }
 
 } // namespace
@@ -102,6 +639,8 @@ SurfaceMesh FromPolyData(vtkPolyData* polyData, const std::string& name)
 {
   if (!polyData || polyData->GetNumberOfPolys() == 0)
     throw Error(name + ": not a mesh (no polygons)");
+  RequireValidIds(polyData->GetPolys(), polyData->GetNumberOfPoints(), name);
+  RequireValidIds(polyData->GetStrips(), polyData->GetNumberOfPoints(), name);
   vtkNew<vtkTriangleFilter> triangles;
   triangles->SetInputData(polyData);
   triangles->PassLinesOff();
@@ -128,6 +667,29 @@ SurfaceMesh FromPolyData(vtkPolyData* polyData, const std::string& name)
   return out;
 }
 
+void RequireXmlCountsFit(const std::string& path)
+{
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  const std::string text = ec ? std::string() : ReadPrefix(path, bytes);
+  // zlib, LZ4 and LZMA expand at most ~1032 times; plain data needs at least a byte per value.
+  const double capacity = double(bytes) * (text.find("compressor=\"") != std::string::npos ? 1032.0 : 1.0);
+  double largest = 0, components = 1;
+  for (std::size_t at = text.find("NumberOf"); at != std::string::npos; at = text.find("NumberOf", at + 1))
+  {
+    const std::size_t quote = text.find("=\"", at);
+    if (quote == std::string::npos || quote > at + 40)
+      continue;
+    const double v = std::strtod(text.c_str() + quote + 2, nullptr);
+    if (text.compare(at, 18, "NumberOfComponents") == 0)
+      components = std::max(components, v);
+    else
+      largest = std::max(largest, v);
+  }
+  if (!(largest * components <= capacity))
+    throw Error(path + ": VTK XML header claims more points, cells or values than the file can hold");
+}
+
 SurfaceMesh ReadSurfaceMesh(const std::string& path)
 {
   namespace fs = std::filesystem;
@@ -144,60 +706,28 @@ SurfaceMesh ReadSurfaceMesh(const std::string& path)
     throw Error(path + ": cannot be opened for reading");
 
   const std::string ext = Extension(path);
-  vtkSmartPointer<vtkAbstractPolyDataReader> reader;
-  vtkSmartPointer<vtkXMLPolyDataReader> xml;
-  vtkSmartPointer<vtkPolyDataReader> legacy;
   vtkObject::GlobalWarningDisplayOff(); // VTK's own messages would be a second, less clear line
-  vtkPolyData* output = nullptr;
   if (ext == ".stl")
-  {
-    CheckStl(path, bytes);
-    auto r = vtkSmartPointer<vtkSTLReader>::New();
-    r->MergingOff(); // `check` merges exactly and reports how many it merged
-    reader = r;
-  }
-  else if (ext == ".obj")
-    reader = vtkSmartPointer<vtkOBJReader>::New();
-  else if (ext == ".ply")
-    reader = vtkSmartPointer<vtkPLYReader>::New();
-  else if (ext == ".off")
+    return ReadStl(path, bytes);
+  if (ext == ".obj")
+    return ReadObj(path);
+  if (ext == ".ply")
+    return ReadPly(path);
+  if (ext == ".off")
     return ReadOff(path);
-  else if (ext == ".vtp")
-    xml = vtkSmartPointer<vtkXMLPolyDataReader>::New();
-  else if (ext == ".vtk")
-    legacy = vtkSmartPointer<vtkPolyDataReader>::New();
-  else
+  if (ext == ".vtk")
+    return ReadLegacyVtk(path);
+  if (ext != ".vtp")
     throw Error(path + ": unsupported mesh format '" + ext + "' (use STL, OBJ, PLY, OFF, VTK or VTP)");
-
-  if (reader)
-  {
-    reader->SetFileName(path.c_str());
-    reader->Update();
-    if (reader->GetErrorCode() != 0)
-      throw Error(path + ": not a readable " + ext.substr(1) + " mesh");
-    output = reader->GetOutput();
-  }
-  else if (xml)
-  {
-    if (!xml->CanReadFile(path.c_str()))
-      throw Error(path + ": not a VTK XML PolyData file");
-    xml->SetFileName(path.c_str());
-    xml->Update();
-    if (xml->GetErrorCode() != 0)
-      throw Error(path + ": not a readable VTP mesh");
-    output = xml->GetOutput();
-  }
-  else
-  {
-    legacy->SetFileName(path.c_str());
-    if (!legacy->IsFilePolyData())
-      throw Error(path + ": not a legacy VTK polydata file");
-    legacy->Update();
-    if (legacy->GetErrorCode() != 0)
-      throw Error(path + ": not a readable VTK mesh");
-    output = legacy->GetOutput();
-  }
-  return FromPolyData(output, path);
+  vtkNew<vtkXMLPolyDataReader> xml;
+  if (!xml->CanReadFile(path.c_str()))
+    throw Error(path + ": not a VTK XML PolyData file");
+  RequireXmlCountsFit(path);
+  xml->SetFileName(path.c_str());
+  xml->Update();
+  if (xml->GetErrorCode() != 0)
+    throw Error(path + ": not a readable VTP mesh");
+  return FromPolyData(xml->GetOutput(), path);
 }
 
 } // namespace medialabc

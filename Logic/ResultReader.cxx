@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "ResultReader.h"
 
+#include "MedialABCIO.h"
 #include "Tetrahedralization.h"
 
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
+#include <vtkDataSet.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
+#include <vtkObject.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkCellType.h>
@@ -14,17 +17,41 @@
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
 
+#include <cmath>
 #include <filesystem>
+#include <limits>
 #include <map>
 
 namespace medialabc {
 namespace {
 
-vtkDataArray* RequireArray(vtkDataArray* a, const std::string& file, const char* name)
+/// `a` if it exists with one component and at least `tuples` tuples; throws Error naming `file` otherwise.
+vtkDataArray* RequireArray(vtkDataArray* a, vtkIdType tuples, const std::string& file, const char* name)
 {
   if (!a)
     throw Error(file + ": has no '" + name + "' array (not a medialabc result)");
+  if (a->GetNumberOfComponents() != 1 || a->GetNumberOfTuples() < tuples)
+    throw Error(file + ": the '" + std::string(name) + "' array is not one value per point or cell");
   return a;
+}
+
+/// Tuple i of `a` as an int; throws Error naming `file` if it is not an integer in int's range.
+int IntAt(vtkDataArray* a, vtkIdType i, const std::string& file)
+{
+  const double v = a->GetTuple1(i);
+  if (!(v >= std::numeric_limits<int>::min() && v <= std::numeric_limits<int>::max()) || v != std::floor(v))
+    throw Error(file + ": '" + std::string(a->GetName() ? a->GetName() : "") + "' value " + std::to_string(v) +
+                " is not an integer id");
+  return int(v);
+}
+
+/// Fills `ids` with the points of `cell`; throws Error naming `file` if one of them does not exist.
+void RequireCellPoints(vtkDataSet* data, vtkIdType cell, vtkIdList* ids, const std::string& file)
+{
+  data->GetCellPoints(cell, ids);
+  for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    if (ids->GetId(k) < 0 || ids->GetId(k) >= data->GetNumberOfPoints())
+      throw Error(file + ": cell " + std::to_string(cell) + " names a point that does not exist");
 }
 
 } // namespace
@@ -40,16 +67,20 @@ SavedResult ReadSavedResult(const std::string& dir)
   if (!fs::exists(lvFile))
     throw Error(lvFile + ": missing (the run had no --lv, so there is no territory to query)");
 
+  vtkObject::GlobalWarningDisplayOff(); // VTK's own messages would be more, less clear lines
+  RequireXmlCountsFit(clFile);
+  RequireXmlCountsFit(lvFile);
   vtkNew<vtkXMLPolyDataReader> clReader;
   clReader->SetFileName(clFile.c_str());
   clReader->Update();
   vtkPolyData* cl = clReader->GetOutput();
   if (clReader->GetErrorCode() != 0 || cl->GetNumberOfPoints() == 0)
     throw Error(clFile + ": not a readable centerline");
-  vtkDataArray* radius = RequireArray(cl->GetPointData()->GetArray("Radius"), clFile, "Radius");
-  vtkDataArray* nodeId = RequireArray(cl->GetPointData()->GetArray("NodeId"), clFile, "NodeId");
-  vtkDataArray* segmentId = RequireArray(cl->GetCellData()->GetArray("SegmentId"), clFile, "SegmentId");
-  vtkDataArray* arteryId = RequireArray(cl->GetCellData()->GetArray("ArteryId"), clFile, "ArteryId");
+  const vtkIdType points = cl->GetNumberOfPoints(), cells = cl->GetNumberOfCells();
+  vtkDataArray* radius = RequireArray(cl->GetPointData()->GetArray("Radius"), points, clFile, "Radius");
+  vtkDataArray* nodeId = RequireArray(cl->GetPointData()->GetArray("NodeId"), points, clFile, "NodeId");
+  vtkDataArray* segmentId = RequireArray(cl->GetCellData()->GetArray("SegmentId"), cells, clFile, "SegmentId");
+  vtkDataArray* arteryId = RequireArray(cl->GetCellData()->GetArray("ArteryId"), cells, clFile, "ArteryId");
 
   AxisForest f;
   const vtkIdType n = cl->GetNumberOfPoints();
@@ -63,20 +94,20 @@ SavedResult ReadSavedResult(const std::string& dir)
   {
     cl->GetPoint(i, f.position[i].data());
     f.radius[i] = radius->GetTuple1(i);
-    f.localNode[i] = int(nodeId->GetTuple1(i));
+    f.localNode[i] = IntAt(nodeId, i, clFile);
   }
   f.segmentEnd.assign(cl->GetNumberOfCells(), -1);
   vtkNew<vtkIdList> ids;
   for (vtkIdType c = 0; c < cl->GetNumberOfCells(); ++c)
   {
-    cl->GetCellPoints(c, ids);
-    const int s = int(segmentId->GetTuple1(c));
+    RequireCellPoints(cl, c, ids, clFile);
+    const int s = IntAt(segmentId, c, clFile);
     if (s < 0 || s >= cl->GetNumberOfCells() || ids->GetNumberOfIds() < 2)
       throw Error(clFile + ": malformed segment " + std::to_string(c));
     for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
     {
       const vtkIdType p = ids->GetId(k);
-      f.artery[p] = int(arteryId->GetTuple1(c));
+      f.artery[p] = IntAt(arteryId, c, clFile);
       if (k > 0)
       {
         f.parent[p] = int(ids->GetId(k - 1));
@@ -96,8 +127,9 @@ SavedResult ReadSavedResult(const std::string& dir)
   vtkUnstructuredGrid* lv = saved.lvTets;
   if (lvReader->GetErrorCode() != 0 || lv->GetNumberOfCells() == 0)
     throw Error(lvFile + ": not a readable tetrahedral mesh");
-  vtkDataArray* tetNode = RequireArray(lv->GetCellData()->GetArray("NodeId"), lvFile, "NodeId");
-  vtkDataArray* tetArtery = RequireArray(lv->GetCellData()->GetArray("ArteryId"), lvFile, "ArteryId");
+  const vtkIdType tets = lv->GetNumberOfCells();
+  vtkDataArray* tetNode = RequireArray(lv->GetCellData()->GetArray("NodeId"), tets, lvFile, "NodeId");
+  vtkDataArray* tetArtery = RequireArray(lv->GetCellData()->GetArray("ArteryId"), tets, lvFile, "ArteryId");
 
   std::map<std::pair<int, int>, int> global;
   for (vtkIdType i = 0; i < n; ++i)
@@ -107,10 +139,12 @@ SavedResult ReadSavedResult(const std::string& dir)
   saved.tetNode.resize(lv->GetNumberOfCells());
   for (vtkIdType t = 0; t < lv->GetNumberOfCells(); ++t)
   {
-    const auto it = global.find({int(tetArtery->GetTuple1(t)), int(tetNode->GetTuple1(t))});
+    const auto it = global.find({IntAt(tetArtery, t, lvFile), IntAt(tetNode, t, lvFile)});
     if (it == global.end() || lv->GetCellType(t) != VTK_TETRA)
       throw Error(lvFile + ": cell " + std::to_string(t) + " names no node of the centerline");
-    lv->GetCellPoints(t, ids);
+    RequireCellPoints(lv, t, ids, lvFile);
+    if (ids->GetNumberOfIds() != 4)
+      throw Error(lvFile + ": cell " + std::to_string(t) + " is a tetrahedron without 4 points");
     Vec3 p[4];
     for (int k = 0; k < 4; ++k)
       lv->GetPoint(ids->GetId(k), p[k].data());

@@ -311,34 +311,35 @@ nlohmann::json ArterySummary(const ArteryPipeline& artery)
   return j;
 }
 
-void WritePolyData(vtkPolyData* polyData, const std::string& path, const std::string& space)
+namespace {
+
+/// Tags `data` with its frame and writes it with the XML writer W (appended, zlib).
+template <typename W>
+void WriteTagged(vtkDataObject* data, const std::string& path, const std::string& space)
 {
   vtkNew<vtkStringArray> tag;
   tag->SetName("SPACE");
   tag->InsertNextValue(space);
-  polyData->GetFieldData()->AddArray(tag);
-  vtkNew<vtkXMLPolyDataWriter> writer;
+  data->GetFieldData()->AddArray(tag);
+  vtkNew<W> writer;
   writer->SetFileName(path.c_str());
-  writer->SetInputData(polyData);
+  writer->SetInputData(data);
   writer->SetDataModeToAppended();
   writer->SetCompressorTypeToZLib();
   if (writer->Write() != 1)
     throw Error(path + ": could not be written");
 }
 
+} // namespace
+
+void WritePolyData(vtkPolyData* polyData, const std::string& path, const std::string& space)
+{
+  WriteTagged<vtkXMLPolyDataWriter>(polyData, path, space);
+}
+
 void WriteUnstructuredGrid(vtkUnstructuredGrid* grid, const std::string& path, const std::string& space)
 {
-  vtkNew<vtkStringArray> tag;
-  tag->SetName("SPACE");
-  tag->InsertNextValue(space);
-  grid->GetFieldData()->AddArray(tag);
-  vtkNew<vtkXMLUnstructuredGridWriter> writer;
-  writer->SetFileName(path.c_str());
-  writer->SetInputData(grid);
-  writer->SetDataModeToAppended();
-  writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1)
-    throw Error(path + ": could not be written");
+  WriteTagged<vtkXMLUnstructuredGridWriter>(grid, path, space);
 }
 
 void WriteResults(const std::string& dir, const HeartPipeline& heart, nlohmann::json summary)

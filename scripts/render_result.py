@@ -21,6 +21,29 @@ def segment_lut(n):
     return lut
 
 
+def save_png(ren, path, size, direction, up, zoom):
+    """Render `ren` off screen, looking at the origin from `direction`, and write a PNG."""
+    w, h = (int(v) for v in size.split("x"))
+    win = vtk.vtkRenderWindow()
+    win.SetOffScreenRendering(1)
+    win.SetSize(w, h)
+    win.AddRenderer(ren)
+    cam = ren.GetActiveCamera()
+    cam.SetFocalPoint(0, 0, 0)
+    cam.SetPosition(*direction)
+    cam.SetViewUp(*up)
+    ren.ResetCamera()
+    cam.Zoom(zoom)
+    win.Render()
+    shot = vtk.vtkWindowToImageFilter()
+    shot.SetInput(win)
+    shot.Update()
+    png = vtk.vtkPNGWriter()
+    png.SetFileName(path)
+    png.SetInputConnection(shot.GetOutputPort())
+    png.Write()
+
+
 def read(path):
     r = vtk.vtkXMLPolyDataReader()
     r.SetFileName(path)
@@ -81,27 +104,8 @@ def main():
     ca.SetMapper(cm)
     ren.AddActor(ca)
 
-    w, h = (int(v) for v in a.size.split("x"))
-    win = vtk.vtkRenderWindow()
-    win.SetOffScreenRendering(1)
-    win.SetSize(w, h)
-    win.AddRenderer(ren)
-    cam = ren.GetActiveCamera()
     pos = {"x": (1, 0, 0), "y": (0, -1, 0), "z": (0, 0, 1)}[a.view]
-    cam.SetPosition(*pos)
-    cam.SetFocalPoint(0, 0, 0)
-    cam.SetViewUp(*((0, 0, 1) if a.view != "z" else (0, 1, 0)))
-    ren.ResetCamera()
-    cam.Zoom(a.zoom)
-    win.Render()
-    shot = vtk.vtkWindowToImageFilter()
-    shot.SetInput(win)
-    shot.Update()
-    png = vtk.vtkPNGWriter()
-    png.SetFileName(a.png)
-    png.SetInputConnection(shot.GetOutputPort())
-    png.Write()
-
+    save_png(ren, a.png, a.size, pos, (0, 0, 1) if a.view != "z" else (0, 1, 0), a.zoom)
 
 if __name__ == "__main__":
     main()

@@ -87,27 +87,8 @@ def main():
     text.SetPosition(20, 20)
     ren.AddActor2D(text)
 
-    w, h = (int(v) for v in a.size.split("x"))
-    win = vtk.vtkRenderWindow()
-    win.SetOffScreenRendering(1)
-    win.SetSize(w, h)
-    win.AddRenderer(ren)
-    cam = ren.GetActiveCamera()
-    cam.SetFocalPoint(0, 0, 0)
     pos = {"anterior": (0, -1, 0.15), "lateral": (1, 0, 0.15), "posterior": (0, 1, 0.15), "base": (0, 0, 1)}[a.view]
-    cam.SetPosition(*pos)
-    cam.SetViewUp(*((0, 0, 1) if a.view != "base" else (0, 1, 0)))
-    ren.ResetCamera()
-    cam.Zoom(1.3)
-    win.Render()
-    shot = vtk.vtkWindowToImageFilter()
-    shot.SetInput(win)
-    shot.Update()
-    png = vtk.vtkPNGWriter()
-    png.SetFileName(a.png)
-    png.SetInputConnection(shot.GetOutputPort())
-    png.Write()
-
+    render_result.save_png(ren, a.png, a.size, pos, (0, 0, 1) if a.view != "base" else (0, 1, 0), 1.3)
 
 if __name__ == "__main__":
     main()

@@ -24,6 +24,19 @@ const char* StageName(Stage stage)
   return names[int(stage)];
 }
 
+namespace {
+
+std::vector<int> Members(const Tree& tree)
+{
+  std::vector<int> nodes;
+  for (int n = 0; n < int(tree.parent.size()); ++n)
+    if (tree.Contains(n))
+      nodes.push_back(n);
+  return nodes;
+}
+
+} // namespace
+
 ArteryPipeline::ArteryPipeline(std::string name, std::string file, SurfaceMesh raw)
   : name_(std::move(name)), file_(std::move(file)), raw_(std::move(raw))
 {
@@ -158,10 +171,7 @@ void ArteryPipeline::Run(Stage stage)
       break;
     case Stage::SegmentAxis:
     {
-      std::vector<int> axisNodes;
-      for (std::size_t n = 0; n < r.axis.parent.size(); ++n)
-        if (r.axis.Contains(int(n)))
-          axisNodes.push_back(int(n));
+      const std::vector<int> axisNodes = Members(r.axis);
       const std::vector<int> splits = NearestNodes(parameters_.splitPoints, axisNodes, r.axisPosition);
       r.segments = SegmentAxis(r.axis, splits);
       size = r.segments.Count();
@@ -170,10 +180,7 @@ void ArteryPipeline::Run(Stage stage)
     }
     case Stage::SegmentArtery:
     {
-      std::vector<int> axisNodes;
-      for (std::size_t n = 0; n < r.axis.parent.size(); ++n)
-        if (r.axis.Contains(int(n)))
-          axisNodes.push_back(int(n));
+      const std::vector<int> axisNodes = Members(r.axis);
       if (parameters_.assignment == Assignment::Nearest)
         r.tetNode = AssignTetsToNearestNode(r.tets, axisNodes, r.axisPosition);
       else

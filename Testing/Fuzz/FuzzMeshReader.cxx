@@ -6,13 +6,18 @@
 #include "MeshCheck.h"
 
 #include <vtkCellArray.h>
+#include <vtkFieldData.h>
+#include <vtkFloatArray.h>
+#include <vtkIntArray.h>
 #include <vtkNew.h>
 #include <vtkOBJWriter.h>
 #include <vtkPLYWriter.h>
+#include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataWriter.h>
 #include <vtkSTLWriter.h>
+#include <vtkSmartPointer.h>
 #include <vtkXMLPolyDataWriter.h>
 
 namespace {
@@ -20,8 +25,8 @@ namespace {
 const char* const kExtensions[] = {".stl", ".obj", ".ply", ".off", ".vtk", ".vtp"};
 constexpr std::size_t kFormats = sizeof(kExtensions) / sizeof(kExtensions[0]);
 
-/// A closed, outward-facing unit tetrahedron.
-vtkNew<vtkPolyData> Tetrahedron()
+/// A closed, outward-facing tetrahedron.
+vtkSmartPointer<vtkPolyData> Tetrahedron()
 {
   vtkNew<vtkPoints> points;
   for (const auto& p : {std::array<double, 3>{0, 0, 0}, {10, 0, 0}, {0, 10, 0}, {0, 0, 10}})
@@ -29,7 +34,7 @@ vtkNew<vtkPolyData> Tetrahedron()
   vtkNew<vtkCellArray> polys;
   for (const auto& t : {std::array<vtkIdType, 3>{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}})
     polys->InsertNextCell(3, t.data());
-  vtkNew<vtkPolyData> mesh;
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
   mesh->SetPoints(points);
   mesh->SetPolys(polys);
   return mesh;
@@ -42,12 +47,28 @@ void Seed(const std::string& dir, const std::string& name, std::size_t format, c
   medialabc::fuzz::WriteFile(dir + "/" + name, bytes.data(), bytes.size());
 }
 
-/// Runs a VTK writer on the tetrahedron into the scratch folder and returns the file's bytes.
+/// `mesh` with a point array and a field array added.
+vtkSmartPointer<vtkPolyData> WithData(vtkSmartPointer<vtkPolyData> mesh)
+{
+  vtkNew<vtkFloatArray> scalars;
+  scalars->SetName("Thickness");
+  for (int i = 0; i < 4; ++i)
+    scalars->InsertNextValue(float(i));
+  mesh->GetPointData()->SetScalars(scalars);
+  vtkNew<vtkIntArray> field;
+  field->SetName("Label");
+  field->SetNumberOfComponents(2);
+  field->InsertNextTuple2(7, 8);
+  mesh->GetFieldData()->AddArray(field);
+  return mesh;
+}
+
+/// Runs a VTK writer on `mesh` (default: the tetrahedron) into the scratch folder and returns the file's bytes.
 template <class Writer>
-std::string Written(Writer& writer, const std::string& ext)
+std::string Written(Writer& writer, const std::string& ext, vtkSmartPointer<vtkPolyData> mesh = Tetrahedron())
 {
   const std::string path = medialabc::fuzz::Scratch() + "/seed" + ext;
-  writer->SetInputData(Tetrahedron());
+  writer->SetInputData(mesh);
   writer->SetFileName(path.c_str());
   writer->Write();
   return medialabc::fuzz::ReadFile(path);
@@ -69,6 +90,9 @@ void MakeCorpus(const std::string& dir)
     Seed(dir, "tet" + suffix + ".ply", 2, Written(ply, ".ply"));
     Seed(dir, "tet" + suffix + ".vtk", 4, Written(vtk, ".vtk"));
   }
+  vtkNew<vtkPolyDataWriter> v42; // classic cell layout, with point and field data to skip
+  v42->SetFileVersion(vtkPolyDataWriter::VTK_LEGACY_READER_VERSION_4_2);
+  Seed(dir, "tet-v42-with-data.vtk", 4, Written(v42, ".vtk", WithData(Tetrahedron())));
   vtkNew<vtkOBJWriter> obj;
   Seed(dir, "tet.obj", 1, Written(obj, ".obj"));
   Seed(dir, "tet.off", 3, "OFF\n4 4 6\n0 0 0\n10 0 0\n0 10 0\n0 0 10\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n");

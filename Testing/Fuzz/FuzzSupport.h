@@ -26,11 +26,17 @@ inline const std::string& Scratch()
   return dir;
 }
 
-/// Replaces `path` with exactly `size` bytes from `data`.
+/// Replaces `path` with exactly `size` bytes from `data`; aborts if it cannot, since every later
+/// input would then test nothing.
 inline void WriteFile(const std::string& path, const void* data, std::size_t size)
 {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out.write(static_cast<const char*>(data), std::streamsize(size));
+  if (!out.flush())
+  {
+    std::cerr << "cannot write the scratch file " << path << "\n";
+    std::abort();
+  }
 }
 
 /// The whole content of `path` (empty if it cannot be read).
