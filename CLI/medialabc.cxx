@@ -2,6 +2,7 @@
 // `medialabc run | query | check`: the batch command line of DESIGN.md. Exit status 0 only on success;
 // every failure is one line on stderr.
 #include "HeartPipeline.h"
+#include "InputLimits.h"
 #include "MedialABCIO.h"
 #include "ResultReader.h"
 #include "ResultWriter.h"
@@ -14,7 +15,6 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
-#include <unistd.h>
 #include <fstream>
 #include <cstdlib>
 #include <iostream>
@@ -29,8 +29,8 @@ const char* kUsage =
   "usage:\n"
   "  medialabc run --artery A.stl --root X,Y,Z [--root ...] [--artery B.stl --root ...] [--lv LV.stl] --out DIR\n"
   "                [--delta-min auto|MM] [--theta-max-percentile P | --theta-max DEG] [--no-prune] [--no-recenter]\n"
-  "                [--assignment nearest|paper] [--no-territory SEGMENT_ID ...] [--repair] [--scale S|SX,SY,SZ]\n"
-  "  medialabc query --result DIR --obstruction X,Y,Z [--obstruction ...] [--out QDIR]\n"
+  "                [--assignment nearest|paper] [--no-territory SEGMENT_ID ...] [--repair] [--scale S|SX,SY,SZ] [--ras]\n"
+  "  medialabc query --result DIR --obstruction X,Y,Z [--obstruction ...] [--out QDIR] [--ras]\n"
   "  medialabc check MESH [--repair] [--scale S|SX,SY,SZ]\n";
 
 struct UsageError : Error
@@ -87,66 +87,6 @@ Vec3 ParseScale(const std::string& text)
   return s;
 }
 
-/// The file itself, or the reader's own clear error (missing, a directory, empty) before any estimate.
-const std::string& ReadableOrThrow(const std::string& path)
-{
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec) || std::filesystem::is_directory(path, ec) ||
-      std::filesystem::file_size(path, ec) == 0)
-    (void)ReadSurfaceMesh(path); // throws the one-line reason
-  return path;
-}
-
-/// Faces a mesh file holds at most: a binary STL says so in its header; other formats need at
-/// least ~20 bytes per triangle (binary PLY/VTP, compressed), text formats far more.
-double FaceBound(const std::string& path)
-{
-  std::error_code ec;
-  const double bytes = double(std::filesystem::file_size(path, ec));
-  if (ec)
-    return 0.0;
-  std::ifstream in(path, std::ios::binary);
-  char head[84] = {};
-  in.read(head, 84);
-  const bool binaryStl = in.gcount() == 84 && std::string(head, 5) != "solid" &&
-                         std::filesystem::path(path).extension() == ".stl";
-  if (binaryStl)
-  {
-    std::uint32_t count = 0;
-    std::memcpy(&count, head + 80, 4);
-    return std::min(double(count), bytes / 50.0);
-  }
-  return bytes / 20.0;
-}
-
-/// Refuses, before reading anything, a set of meshes the machine cannot hold: a run needs about
-/// 2.5 kB per input triangle (measured: 204 MB for the 94k-face phantom, 1.4 GB for 750k faces).
-void RequireMemory(const std::vector<std::string>& files)
-{
-  double faces = 0.0;
-  for (const std::string& f : files)
-    faces += FaceBound(f);
-  const double needed = 50e6 + 2500.0 * faces;
-  double available = double(sysconf(_SC_AVPHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
-  std::ifstream meminfo("/proc/meminfo");
-  for (std::string key; meminfo >> key;)
-  {
-    double kb = 0;
-    meminfo >> kb;
-    if (key == "MemAvailable:")
-      available = kb * 1024.0;
-    meminfo.ignore(64, '\n');
-  }
-  if (needed > 0.9 * available)
-  {
-    std::ostringstream msg;
-    msg.precision(3);
-    msg << files.back() << ": too large: up to " << faces << " triangles in all would need about " << needed / 1e9
-        << " GB, and " << available / 1e9 << " GB are available";
-    throw Error(msg.str());
-  }
-}
-
 /// Warnings and repairs of a mesh, one stderr line each (the run still succeeds).
 void PrintNotes(const std::string& file, const MeshDiagnostics& d)
 {
@@ -176,7 +116,7 @@ int Check(const std::vector<std::string>& args)
   }
   if (file.empty())
     throw UsageError("check takes exactly one mesh file");
-  (void)ReadableOrThrow(file);
+  (void)RequireReadable(file);
   RequireMemory({file});
   MeshDiagnostics diag;
   const SurfaceMesh raw = Scaled(ReadSurfaceMesh(file), scale);
@@ -206,6 +146,7 @@ int Run(const std::vector<std::string>& args)
   std::vector<ArteryArgument> arteries;
   std::string out, lvFile;
   Vec3 scale{1, 1, 1};
+  Frame untagged = Frame::LPS; // of files without a SPACE tag (STL, OFF, most OBJ and PLY)
   ArteryParameters common;
   HeartParameters heartParameters;
   for (std::size_t i = 0; i < args.size(); ++i)
@@ -252,6 +193,8 @@ int Run(const std::vector<std::string>& args)
       common.repair = heartParameters.repairLV = true;
     else if (a == "--scale")
       scale = ParseScale(value());
+    else if (a == "--ras")
+      untagged = Frame::RAS;
     else if (a == "--assignment")
     {
       const std::string& v = value();
@@ -287,21 +230,28 @@ int Run(const std::vector<std::string>& args)
   if (!lvFile.empty())
     files.push_back(lvFile);
   for (const std::string& f : files)
-    (void)ReadableOrThrow(f);
+    (void)RequireReadable(f);
   RequireMemory(files);
 
   const auto start = std::chrono::steady_clock::now();
   HeartPipeline heart;
+  nlohmann::json frames;
   for (std::size_t k = 0; k < arteries.size(); ++k)
   {
+    Frame frame = untagged;
+    SurfaceMesh mesh = Scaled(ReadSurfaceMeshLPS(arteries[k].file, untagged, &frame), scale);
+    frames[arteries[k].file] = FrameName(frame);
     ArteryParameters p = common;
-    for (const Vec3& root : arteries[k].roots)
-      p.rootPoints.push_back(Scaled(root, scale));
-    heart.AddArtery("artery" + std::to_string(k), arteries[k].file, Scaled(ReadSurfaceMesh(arteries[k].file), scale))
-      .SetParameters(p);
+    for (const Vec3& root : arteries[k].roots) // given in the artery file's own frame
+      p.rootPoints.push_back(Scaled(frame == Frame::RAS ? FlipRasLps(root) : root, scale));
+    heart.AddArtery("artery" + std::to_string(k), arteries[k].file, std::move(mesh)).SetParameters(p);
   }
   if (!lvFile.empty())
-    heart.SetLV(lvFile, Scaled(ReadSurfaceMesh(lvFile), scale));
+  {
+    Frame frame = untagged;
+    heart.SetLV(lvFile, Scaled(ReadSurfaceMeshLPS(lvFile, untagged, &frame), scale));
+    frames[lvFile] = FrameName(frame);
+  }
   else if (!heartParameters.noTerritorySegments.empty())
     throw UsageError("--no-territory needs --lv");
   heart.SetParameters(heartParameters);
@@ -319,7 +269,9 @@ int Run(const std::vector<std::string>& args)
   nlohmann::json summary = {{"generator", "medialabc run"},
                             {"units", "mm"},
                             {"scale", {scale[0], scale[1], scale[2]}},
-                            {"frame", "LPS (STL carries no frame: assumed LPS)"}};
+                            {"frame", "LPS"},
+                            {"input_frames", frames},
+                            {"untagged_inputs_read_as", FrameName(untagged)}};
   WriteFolderAtomically(out, [&](const std::string& dir) {
     summary["total_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     WriteResults(dir, heart, summary);
@@ -351,6 +303,7 @@ int Query(const std::vector<std::string>& args)
 {
   std::string result, out;
   std::vector<Vec3> points;
+  bool ras = false; // points given in RAS
   for (std::size_t i = 0; i < args.size(); ++i)
   {
     const std::string& a = args[i];
@@ -365,9 +318,14 @@ int Query(const std::vector<std::string>& args)
       points.push_back(ParsePoint(value(), a));
     else if (a == "--out")
       out = value();
+    else if (a == "--ras")
+      ras = true;
     else
       throw UsageError("unknown option '" + a + "'");
   }
+  if (ras) // results are LPS
+    for (Vec3& p : points)
+      p = FlipRasLps(p);
   if (result.empty())
     throw UsageError("query needs --result DIR");
   if (points.empty())

@@ -33,6 +33,7 @@ set_target_properties(MedialABCCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # The VTK-facing logic: mesh reading, result files, the vtkObject facade.
 add_library(vtkSlicerMedialABCModuleLogic STATIC
+  InputLimits.cxx
   MedialABCIO.cxx
   ResultReader.cxx
   ResultWriter.cxx

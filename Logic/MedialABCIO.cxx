@@ -2,9 +2,11 @@
 #include "MedialABCIO.h"
 
 #include <vtkCellArray.h>
+#include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkObject.h>
 #include <vtkPolyData.h>
+#include <vtkStringArray.h>
 #include <vtkTriangleFilter.h>
 #include <vtkXMLPolyDataReader.h>
 
@@ -633,7 +635,53 @@ void RequireValidIds(vtkCellArray* cells, vtkIdType points, const std::string& n
                     std::to_string(points) + " vertices)");
 }
 
+/// The SPACE=RAS|LPS tag of a text header (`head`: the header bytes only).
+std::optional<Frame> HeaderTag(const std::string& head)
+{
+  if (head.find("SPACE=RAS") != std::string::npos)
+    return Frame::RAS;
+  if (head.find("SPACE=LPS") != std::string::npos)
+    return Frame::LPS;
+  return std::nullopt;
+}
+
+/// Where 3D Slicer puts the tag: a binary STL's 80-byte header or an ASCII STL's first line, a PLY
+/// header comment, an OBJ comment line, a legacy VTK file's title line.
+std::optional<Frame> FileHeaderTag(const std::string& path, const std::string& ext)
+{
+  const std::string head = ReadPrefix(path, 4096);
+  std::istringstream lines(head);
+  std::string line, header;
+  if (ext == ".stl")
+    header = head.compare(0, 5, "solid") == 0 ? head.substr(0, head.find('\n')) : head.substr(0, 80);
+  else if (ext == ".ply")
+    header = head.substr(0, head.find("end_header"));
+  else if (ext == ".vtk")
+    for (int i = 0; i < 2 && std::getline(lines, line); ++i)
+      header += line + "\n";
+  else if (ext == ".obj")
+    while (std::getline(lines, line))
+      if (!line.empty() && line[0] == '#')
+        header += line + "\n";
+  return HeaderTag(header);
+}
+
 } // namespace
+
+const char* FrameName(Frame frame) { return frame == Frame::RAS ? "RAS" : "LPS"; }
+
+SurfaceMesh ReadSurfaceMeshLPS(const std::string& path, Frame untagged, Frame* frame)
+{
+  std::optional<Frame> tag;
+  SurfaceMesh mesh = ReadSurfaceMesh(path, &tag);
+  const Frame f = tag.value_or(untagged);
+  if (f == Frame::RAS)
+    for (Vec3& p : mesh.points)
+      p = FlipRasLps(p);
+  if (frame)
+    *frame = f;
+  return mesh;
+}
 
 SurfaceMesh FromPolyData(vtkPolyData* polyData, const std::string& name)
 {
@@ -690,7 +738,7 @@ void RequireXmlCountsFit(const std::string& path)
     throw Error(path + ": VTK XML header claims more points, cells or values than the file can hold");
 }
 
-SurfaceMesh ReadSurfaceMesh(const std::string& path)
+SurfaceMesh ReadSurfaceMesh(const std::string& path, std::optional<Frame>* tag)
 {
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -707,6 +755,8 @@ SurfaceMesh ReadSurfaceMesh(const std::string& path)
 
   const std::string ext = Extension(path);
   vtkObject::GlobalWarningDisplayOff(); // VTK's own messages would be a second, less clear line
+  if (tag)
+    *tag = FileHeaderTag(path, ext);
   if (ext == ".stl")
     return ReadStl(path, bytes);
   if (ext == ".obj")
@@ -727,6 +777,9 @@ SurfaceMesh ReadSurfaceMesh(const std::string& path)
   xml->Update();
   if (xml->GetErrorCode() != 0)
     throw Error(path + ": not a readable VTP mesh");
+  if (auto* space = vtkStringArray::SafeDownCast(xml->GetOutput()->GetFieldData()->GetAbstractArray("SPACE"));
+      tag && space && space->GetNumberOfValues() > 0)
+    *tag = HeaderTag("SPACE=" + space->GetValue(0));
   return FromPolyData(xml->GetOutput(), path);
 }
 

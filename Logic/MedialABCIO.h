@@ -5,15 +5,36 @@
 
 #include "Types.h"
 
+#include <optional>
 #include <string>
 
 class vtkPolyData;
 
 namespace medialabc {
 
+/// Patient coordinate systems: LPS (DICOM, ITK, Slicer's files) and RAS (Slicer's world).
+enum class Frame
+{
+  LPS,
+  RAS
+};
+
 /// Reads a triangle surface in mm. Throws Error with one line naming the file and the problem
 /// (missing, a directory, empty, not a mesh, truncated binary STL, non-finite coordinates, ...).
-SurfaceMesh ReadSurfaceMesh(const std::string& path);
+/// When `tag` is given it receives the coordinate system the file declares, as 3D Slicer writes it:
+/// `SPACE=RAS` or `SPACE=LPS` in the header of an STL, OBJ, PLY or legacy VTK file, the `SPACE`
+/// field-data string of a VTP; empty when the file declares none (OFF never does).
+SurfaceMesh ReadSurfaceMesh(const std::string& path, std::optional<Frame>* tag = nullptr);
+
+/// The mesh in LPS, the frame the core and every output use: a tagged file by its tag, an untagged one
+/// as `untagged` (3D Slicer 5 reads untagged model files as LPS). `frame` receives the frame assumed.
+SurfaceMesh ReadSurfaceMeshLPS(const std::string& path, Frame untagged, Frame* frame = nullptr);
+
+/// "LPS" or "RAS".
+const char* FrameName(Frame frame);
+
+/// RAS <-> LPS: x and y change sign.
+inline Vec3 FlipRasLps(const Vec3& p) { return {-p[0], -p[1], p[2]}; }
 
 /// Throws Error naming `path` if a VTK XML file's header claims more points, cells or values than the
 /// file can hold (VTK's XML readers allocate them before reading any data).

@@ -158,6 +158,34 @@ assert risk and risk.GetRange() == (0.0, 1.0)
 PY
 then ok; else bad "run --lv and query"; fi
 
+# frames: the LV as a RAS-tagged VTP (as Slicer saves a model in RAS), the arteries as untagged STL (LPS);
+# the same territories as the all-LPS run, and query --ras with the RAS point gives the same answer
+/usr/bin/python3 - "$lv" "$work/lv-ras.vtp" <<'PY'
+import sys, vtk
+r = vtk.vtkSTLReader(); r.SetFileName(sys.argv[1]); r.Update(); m = r.GetOutput()
+t = vtk.vtkTransform(); t.Scale(-1, -1, 1)
+f = vtk.vtkTransformPolyDataFilter(); f.SetTransform(t); f.SetInputData(m); f.Update(); o = f.GetOutput()
+s = vtk.vtkStringArray(); s.SetName("SPACE"); s.InsertNextValue("RAS"); o.GetFieldData().AddArray(s)
+w = vtk.vtkXMLPolyDataWriter(); w.SetFileName(sys.argv[2]); w.SetInputData(o); w.Write()
+PY
+ladras=$(/usr/bin/python3 -c "x,y,z=map(float,'$lad'.split(',')); print(f'{-x!r},{-y!r},{z!r}')")
+if "$bin" run --artery "$lca" --root "$root" --artery "$rca" --root "$rroot" --lv "$work/lv-ras.vtp" --out "$work/heart-ras" >/dev/null 2>"$work/stderr" &&
+   "$bin" query --result "$work/heart-ras" --obstruction "$ladras" --ras > "$work/q-ras.json" 2>"$work/stderr" &&
+   "$bin" query --result "$work/heart" --obstruction "$lad" > "$work/q-lps.json" 2>"$work/stderr" &&
+   /usr/bin/python3 - "$work" <<'PY'
+import json, sys
+w = sys.argv[1]
+def rows(d):
+    return [l.split("\t") for l in open(f"{w}/{d}/segments.tsv").read().split("\n")[1:] if l]
+a, b = rows("heart"), rows("heart-ras")
+assert len(a) == len(b) and all(abs(float(x[-2]) - float(y[-2])) <= 1e-6 * max(1.0, float(x[-2])) for x, y in zip(a, b)), "territories differ"
+frames = json.load(open(f"{w}/heart-ras/summary.json"))["input_frames"]
+assert sorted(frames.values()) == ["LPS", "LPS", "RAS"], frames
+qa, qb = (json.load(open(f"{w}/{q}"))["union"]["at_risk_volume_mm3"] for q in ["q-lps.json", "q-ras.json"])
+assert abs(qa - qb) <= 1e-6 * qa, (qa, qb)
+PY
+then ok; else bad "RAS-tagged LV and query --ras"; fi
+
 expect_error far-obstruction "mm from every artery" -- query --result "$work/heart" --obstruction 500,500,500 --out "$work/out"
 expect_error no-lv-result    "no --lv"              -- query --result "$work/out-none" --obstruction "$lad"
 expect_error no-result       "no such result"       -- query --result "$work/nothing" --obstruction "$lad"

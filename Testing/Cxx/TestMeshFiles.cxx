@@ -1,0 +1,135 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Coordinate-system tags as 3D Slicer writes them into model files, and the conversion to LPS.
+#include "MedialABCIO.h"
+
+#include <gtest/gtest.h>
+#include <vtkCellArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPLYWriter.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataWriter.h>
+#include <vtkSTLWriter.h>
+#include <vtkStringArray.h>
+#include <vtkXMLPolyDataWriter.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace {
+
+using namespace medialabc;
+
+const double kCorner[4][3] = {{1, 2, 3}, {11, 2, 3}, {1, 12, 3}, {1, 2, 13}};
+
+/// A closed tetrahedron surface.
+vtkNew<vtkPolyData> Tetrahedron()
+{
+  vtkNew<vtkPolyData> mesh;
+  vtkNew<vtkPoints> points;
+  for (const auto& c : kCorner)
+    points->InsertNextPoint(c);
+  vtkNew<vtkCellArray> faces;
+  const vtkIdType f[4][3] = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3}};
+  for (const auto& t : f)
+    faces->InsertNextCell(3, t);
+  mesh->SetPoints(points);
+  mesh->SetPolys(faces);
+  return mesh;
+}
+
+std::string TempPath(const std::string& name)
+{
+  const auto dir = std::filesystem::temp_directory_path() / "medialabc-meshfiles";
+  std::filesystem::create_directories(dir);
+  return (dir / name).string();
+}
+
+/// Reads `path` and checks the tag found and that the LPS mesh has x, y flipped exactly when RAS.
+void ExpectFrame(const std::string& path, std::optional<Frame> expectedTag, Frame untagged, Frame expected)
+{
+  std::optional<Frame> tag;
+  (void)ReadSurfaceMesh(path, &tag);
+  EXPECT_EQ(tag, expectedTag) << path;
+  Frame frame = Frame::LPS;
+  const SurfaceMesh mesh = ReadSurfaceMeshLPS(path, untagged, &frame);
+  EXPECT_EQ(frame, expected) << path;
+  ASSERT_GE(mesh.points.size(), 4u) << path; // STL repeats corners per face
+  const double sign = expected == Frame::RAS ? -1.0 : 1.0;
+  bool found = false;
+  for (const Vec3& p : mesh.points)
+    found = found || (p[0] == sign * 11 && p[1] == sign * 2 && p[2] == 3);
+  EXPECT_TRUE(found) << path;
+}
+
+TEST(MeshFiles, SlicerSpaceTagsInEveryFormat)
+{
+  for (bool binary : {true, false})
+  {
+    const std::string path = TempPath(binary ? "binary.stl" : "ascii.stl");
+    vtkNew<vtkSTLWriter> stl;
+    stl->SetInputData(Tetrahedron());
+    stl->SetFileName(path.c_str());
+    stl->SetHeader("3D Slicer output. SPACE=RAS");
+    stl->SetFileType(binary ? VTK_BINARY : VTK_ASCII);
+    ASSERT_EQ(stl->Write(), 1);
+    ExpectFrame(path, Frame::RAS, Frame::LPS, Frame::RAS);
+  }
+  {
+    const std::string path = TempPath("tagged.ply");
+    vtkNew<vtkPLYWriter> ply;
+    ply->SetInputData(Tetrahedron());
+    ply->SetFileName(path.c_str());
+    ply->AddComment("SPACE=RAS");
+    ASSERT_EQ(ply->Write(), 1);
+    ExpectFrame(path, Frame::RAS, Frame::LPS, Frame::RAS);
+  }
+  {
+    const std::string path = TempPath("tagged.vtk");
+    vtkNew<vtkPolyDataWriter> vtk;
+    vtk->SetInputData(Tetrahedron());
+    vtk->SetFileName(path.c_str());
+    vtk->SetHeader("3D Slicer output. SPACE=LPS");
+    vtk->SetFileVersion(42);
+    ASSERT_EQ(vtk->Write(), 1);
+    ExpectFrame(path, Frame::LPS, Frame::RAS, Frame::LPS); // the tag wins over the untagged default
+  }
+  {
+    const std::string path = TempPath("tagged.vtp");
+    vtkNew<vtkPolyData> mesh;
+    mesh->DeepCopy(Tetrahedron());
+    vtkNew<vtkStringArray> space;
+    space->SetName("SPACE");
+    space->InsertNextValue("RAS");
+    mesh->GetFieldData()->AddArray(space);
+    vtkNew<vtkXMLPolyDataWriter> vtp;
+    vtp->SetInputData(mesh);
+    vtp->SetFileName(path.c_str());
+    ASSERT_EQ(vtp->Write(), 1);
+    ExpectFrame(path, Frame::RAS, Frame::LPS, Frame::RAS);
+  }
+  {
+    const std::string path = TempPath("tagged.obj");
+    std::ofstream obj(path);
+    obj << "# 3D Slicer output. SPACE=RAS\n";
+    for (const auto& c : kCorner)
+      obj << "v " << c[0] << " " << c[1] << " " << c[2] << "\n";
+    obj << "f 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+  }
+  ExpectFrame(TempPath("tagged.obj"), Frame::RAS, Frame::LPS, Frame::RAS);
+}
+
+TEST(MeshFiles, UntaggedFilesTakeTheGivenFrame)
+{
+  const std::string path = TempPath("untagged.stl");
+  vtkNew<vtkSTLWriter> stl;
+  stl->SetInputData(Tetrahedron());
+  stl->SetFileName(path.c_str());
+  stl->SetHeader("no frame here");
+  ASSERT_EQ(stl->Write(), 1);
+  ExpectFrame(path, std::nullopt, Frame::LPS, Frame::LPS);
+  ExpectFrame(path, std::nullopt, Frame::RAS, Frame::RAS);
+}
+
+} // namespace
