@@ -36,6 +36,7 @@ find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
 find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 
 add_subdirectory(Logic)
+add_subdirectory(MRML)
 add_subdirectory(CLI)
 add_subdirectory(Testing/Data)
 option(MEDIALABC_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)

@@ -51,3 +51,9 @@ add_executable(MedialABCTerritoryTests TestTerritories.cxx)
 target_link_libraries(MedialABCTerritoryTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantomTruth GTest::gtest_main)
 gtest_discover_tests(MedialABCTerritoryTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
+
+# The MRML layer: parameter node round trip, the Slicer scene folder on the phantom.
+add_executable(MedialABCMRMLTests TestMRML.cxx)
+target_link_libraries(MedialABCMRMLTests PRIVATE vtkSlicerMedialABCModuleMRML MedialABCPhantomTruth GTest::gtest_main)
+gtest_discover_tests(MedialABCMRMLTests DISCOVERY_TIMEOUT 60 PROPERTIES
+  LABELS "mrml" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
