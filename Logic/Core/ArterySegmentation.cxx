@@ -5,7 +5,6 @@
 #include "Tetrahedralization.h"
 
 #include <algorithm>
-#include <map>
 
 namespace medialabc {
 
@@ -26,7 +25,7 @@ std::vector<int> AssignTetsToNearestNode(const TetMesh& mesh, const std::vector<
 
 std::vector<int> BoundaryFaceTets(const TetMesh& mesh, const SurfaceMesh& surface)
 {
-  std::map<std::array<int, 3>, int> owner;
+  std::vector<std::pair<std::array<int, 3>, int>> owner; // sorted vertex ids of a boundary face, its tet
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
     for (int k = 0; k < 4; ++k)
       if (mesh.neighbors[t][k] < 0)
@@ -36,14 +35,16 @@ std::vector<int> BoundaryFaceTets(const TetMesh& mesh, const SurfaceMesh& surfac
           if (j != k)
             f[m++] = mesh.tets[t][j];
         std::sort(f.begin(), f.end());
-        owner[f] = int(t);
+        owner.push_back({f, int(t)});
       }
+  std::sort(owner.begin(), owner.end());
   std::vector<int> result(surface.triangles.size(), -1);
   for (std::size_t i = 0; i < surface.triangles.size(); ++i)
   {
     std::array<int, 3> f = surface.triangles[i];
     std::sort(f.begin(), f.end());
-    if (auto it = owner.find(f); it != owner.end())
+    const auto it = std::lower_bound(owner.begin(), owner.end(), std::make_pair(f, -1));
+    if (it != owner.end() && it->first == f)
       result[i] = it->second;
   }
   return result;

@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <map>
 #include <numeric>
 #include <unordered_map>
 #include <unordered_set>
@@ -56,36 +55,58 @@ int CountSelfIntersections(const SurfaceMesh& mesh)
 
 SurfaceMesh CleanMesh(const SurfaceMesh& mesh, MeshDiagnostics& diag)
 {
+  // Exact duplicates by sorting (ties by index, so each group's first is its earliest vertex); new ids
+  // in order of first occurrence. O(V log V), no per-vertex allocation.
+  const int n = int(mesh.points.size());
+  std::vector<int> order(n), first(n);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    return mesh.points[a] != mesh.points[b] ? mesh.points[a] < mesh.points[b] : a < b;
+  });
+  for (int k = 0; k < n; ++k)
+    first[order[k]] = k > 0 && mesh.points[order[k]] == mesh.points[order[k - 1]] ? first[order[k - 1]] : order[k];
   SurfaceMesh out;
-  std::map<Vec3, int> ids;
-  std::vector<int> remap(mesh.points.size());
-  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+  std::vector<int> remap(n);
+  for (int i = 0; i < n; ++i)
   {
-    auto [it, inserted] = ids.emplace(mesh.points[i], int(out.points.size()));
-    if (inserted)
+    if (first[i] == i)
+    {
+      remap[i] = int(out.points.size());
       out.points.push_back(mesh.points[i]);
-    remap[i] = it->second;
+    }
+    else
+      remap[i] = remap[first[i]];
   }
   diag.mergedVertices = int(mesh.points.size() - out.points.size());
 
-  std::unordered_set<std::string> seen;
+  // Degenerate faces dropped; of faces with the same three vertices, the first is kept.
+  std::vector<std::array<int, 3>> faces;
+  std::vector<std::pair<std::array<int, 3>, int>> keys; // sorted vertex ids, face index
   for (const auto& t : mesh.triangles)
   {
     std::array<int, 3> f{remap[t[0]], remap[t[1]], remap[t[2]]};
-    const Vec3 n = Cross(out.points[f[1]] - out.points[f[0]], out.points[f[2]] - out.points[f[0]]);
-    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2] || Norm(n) == 0.0)
+    const Vec3 normal = Cross(out.points[f[1]] - out.points[f[0]], out.points[f[2]] - out.points[f[0]]);
+    if (f[0] == f[1] || f[1] == f[2] || f[0] == f[2] || Norm(normal) == 0.0)
     {
       ++diag.degenerateFaces;
       continue;
     }
     std::array<int, 3> key = f;
     std::sort(key.begin(), key.end());
-    if (!seen.insert(std::to_string(key[0]) + "," + std::to_string(key[1]) + "," + std::to_string(key[2])).second)
-    {
+    keys.push_back({key, int(faces.size())});
+    faces.push_back(f);
+  }
+  std::sort(keys.begin(), keys.end());
+  std::vector<char> duplicate(faces.size(), 0);
+  for (std::size_t k = 1; k < keys.size(); ++k)
+    if (keys[k].first == keys[k - 1].first)
+      duplicate[keys[k].second] = 1;
+  for (std::size_t f = 0; f < faces.size(); ++f)
+  {
+    if (duplicate[f])
       ++diag.duplicateFaces;
-      continue;
-    }
-    out.triangles.push_back(f);
+    else
+      out.triangles.push_back(faces[f]);
   }
   // Vertices referenced by no face would become isolated TetGen points; drop them.
   std::vector<int> used(out.points.size(), -1);

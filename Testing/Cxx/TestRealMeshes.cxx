@@ -4,6 +4,7 @@
 #include "ArteryPipeline.h"
 #include "HeartPipeline.h"
 #include "MedialABCIO.h"
+#include "ResultWriter.h"
 #include "TreeUtils.h"
 
 #include <gtest/gtest.h>
@@ -14,6 +15,7 @@
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
+#include <vtkSphereSource.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkUnstructuredGridReader.h>
 #include <vtkXMLPolyDataReader.h>
@@ -180,6 +182,88 @@ TEST(RealMeshes, Narco119RootsAtBothOstia)
       ASSERT_TRUE(p.Surface().Inside(r.axisPosition[v]));
     }
   }
+}
+
+/// A solid ball of "myocardium" (narco119 comes without an LV; no public set has both of one patient).
+SurfaceMesh Ball(const Vec3& centre, double radius)
+{
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetCenter(centre[0], centre[1], centre[2]);
+  sphere->SetRadius(radius);
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(24);
+  sphere->Update();
+  return FromPolyData(sphere->GetOutput(), "ball");
+}
+
+TEST(RealMeshes, Narco119OneRootInTheAorta)
+{
+  const std::string dir = DataDir() + "/narco119";
+  REQUIRE_DATA(dir + "/NARCO_119.stl");
+  const Reference lca = ReadReference(dir + "/lca_cl.vtp"), rca = ReadReference(dir + "/rca_cl.vtp");
+  // The LV stand-in lies between the aortic inlet and the coronary outlets, so the aorta is the axis
+  // nearest to part of it.
+  Vec3 centre{0, 0, 0};
+  int outlets = 0;
+  for (const Reference* ref : {&lca, &rca})
+    for (const auto& path : ref->paths)
+    {
+      centre = centre + path.back();
+      ++outlets;
+    }
+  centre = 0.5 * ((1.0 / outlets) * centre + lca.paths[0][0]);
+
+  // One root at the aortic inlet (where every VMTK path starts); the trees hang off the aorta.
+  auto run = [&](const std::vector<int>& noTerritory, HeartPipeline& heart) {
+    ArteryParameters params;
+    params.rootPoints = {lca.paths[0][0]};
+    heart.AddArtery("narco119", dir + "/NARCO_119.stl", ReadSurfaceMesh(dir + "/NARCO_119.stl")).SetParameters(params);
+    heart.SetLV("ball", Ball(centre, 30.0));
+    HeartParameters hp;
+    hp.noTerritorySegments = noTerritory;
+    heart.SetParameters(hp);
+    heart.Update();
+  };
+  HeartPipeline first;
+  run({}, first);
+  const ArteryResult& r = first.Artery(0).Result();
+  ASSERT_EQ(r.rootNodes.size(), 1u);
+  for (const auto& [name, ref] : {std::pair{"LCA", &lca}, std::pair{"RCA", &rca}})
+  {
+    const ReferenceScore s = Score(r, *ref, OstiumIndex(*ref));
+    std::cout << "narco119 aortic root, " << name << " vs VMTK: mean d/r " << s.mean << ", p95 d/r " << s.p95
+              << "; outlets reached " << s.branchesFound << "/" << s.branches << std::endl;
+    EXPECT_GE(s.branchesFound, s.branches - 1) << name;
+    EXPECT_LE(s.mean, 0.2) << name;
+  }
+  // The aortic segments are the wide ones (the aorta's radius is over 10 mm, a coronary's under 3).
+  std::vector<int> aortic;
+  double unmarkedAorticVolume = 0;
+  for (const SegmentRow& row : BuildSegmentRows(first))
+    if (row.meanRadiusMm > 5.0)
+    {
+      aortic.push_back(row.segmentId);
+      unmarkedAorticVolume += row.territoryVolumeMm3;
+    }
+  // Unmarked, the aorta is the nearest axis to part of the ball: the marking has something to move.
+  EXPECT_GT(unmarkedAorticVolume, 0.0);
+  std::cout << "narco119 aortic root: " << r.segments.Count() << " segments, " << aortic.size() << " aortic, "
+            << EndPoints(r.axis) << " end points; unmarked, the aorta would supply "
+            << unmarkedAorticVolume / first.LV().volume * 100 << " % of the LV" << std::endl;
+  ASSERT_FALSE(aortic.empty());
+  ASSERT_LT(aortic.size(), std::size_t(r.segments.Count()));
+
+  HeartPipeline marked;
+  run(aortic, marked);
+  double total = 0, aorticVolume = 0;
+  for (const SegmentRow& row : BuildSegmentRows(marked))
+  {
+    total += row.territoryVolumeMm3;
+    if (std::find(aortic.begin(), aortic.end(), row.segmentId) != aortic.end())
+      aorticVolume += row.territoryVolumeMm3;
+  }
+  EXPECT_EQ(aorticVolume, 0.0);
+  EXPECT_NEAR(total / marked.LV().volume, 1.0, 1e-9); // the aorta's share went to the coronaries
 }
 
 TEST(RealMeshes, DfemLcaRunsClean)

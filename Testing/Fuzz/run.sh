@@ -46,10 +46,11 @@ make_corpora() {
 }
 
 # Fuzzes target $1 for $2 seconds; prints its executions; returns libFuzzer's status.
-# Leak checking is off: VTK's XML readers leak a few bytes on some error paths (VTK's, not ours).
+# Leak checking is off (libFuzzer's and ASan's at exit): VTK's XML readers leak a few bytes on some
+# error paths (VTK's, not ours).
 fuzz() {
   local log="$BUILD/logs/$1.log" status=0
-  "$BUILD/bin/$1" "$BUILD/corpus/$1" -max_total_time="$2" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -detect_leaks=0 \
+  ASAN_OPTIONS="detect_leaks=0${ASAN_OPTIONS:+:$ASAN_OPTIONS}" "$BUILD/bin/$1" "$BUILD/corpus/$1" -max_total_time="$2" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -detect_leaks=0 \
     -artifact_prefix="$BUILD/artifacts/$1-" -print_final_stats=1 >"$log" 2>&1 || status=$?
   echo "$1: $(grep -o 'number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$' || echo '?') executions," \
        "status $status (log: $log)"
@@ -58,6 +59,7 @@ fuzz() {
 
 install_missing
 build
+rm -rf "$BUILD/artifacts"
 mkdir -p "$BUILD/logs" "$BUILD/artifacts"
 TMPDIR=$(mktemp -d "$BUILD/tmp.XXXXXX") # this run's own scratch files
 export TMPDIR
