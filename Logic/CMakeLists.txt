@@ -37,6 +37,7 @@ add_library(vtkSlicerMedialABCModuleLogic STATIC
   MedialABCIO.cxx
   ResultReader.cxx
   ResultWriter.cxx
+  vtkSlicerMedialABCLogic.cxx
 )
 target_include_directories(vtkSlicerMedialABCModuleLogic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vtkSlicerMedialABCModuleLogic PUBLIC MedialABCCore ${VTK_LIBRARIES} nlohmann_json::nlohmann_json)

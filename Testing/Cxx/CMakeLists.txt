@@ -57,3 +57,9 @@ add_executable(MedialABCMRMLTests TestMRML.cxx)
 target_link_libraries(MedialABCMRMLTests PRIVATE vtkSlicerMedialABCModuleMRML MedialABCPhantomTruth GTest::gtest_main)
 gtest_discover_tests(MedialABCMRMLTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "mrml" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
+
+# The vtkObject facade against the core, its stage cache and its bad-input contract.
+add_executable(MedialABCLogicFacadeTests TestLogicFacade.cxx)
+target_link_libraries(MedialABCLogicFacadeTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantomTruth GTest::gtest_main)
+gtest_discover_tests(MedialABCLogicFacadeTests DISCOVERY_TIMEOUT 60 PROPERTIES
+  LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")

@@ -1,0 +1,849 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "vtkSlicerMedialABCLogic.h"
+
+#include "HeartPipeline.h"
+#include "InputLimits.h"
+#include "MedialABCIO.h"
+#include "ResultWriter.h"
+
+#include <vtkCellData.h>
+#include <vtkDoubleArray.h>
+#include <vtkIntArray.h>
+#include <vtkObjectFactory.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkTable.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <cmath>
+#include <cstring>
+#include <sstream>
+
+using namespace medialabc;
+
+namespace {
+
+/// Runs `work`; a thrown exception becomes false and its one line in `message`.
+template <typename F>
+bool Guarded(std::string& message, F&& work)
+{
+  try
+  {
+    work();
+    message.clear();
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    message = e.what();
+  }
+  catch (...)
+  {
+    message = "internal error (unknown exception)";
+  }
+  return false;
+}
+
+const char* const kLVStages[] = {"check", "cdt-lv", "segment-lv"};
+
+/// The artery stage of that name, or -1.
+int ArteryStage(const char* name)
+{
+  for (int s = 0; name && s < kStageCount; ++s)
+    if (std::strcmp(name, StageName(Stage(s))) == 0)
+      return s;
+  return -1;
+}
+
+bool IsLVStage(const char* name)
+{
+  for (const char* s : kLVStages)
+    if (name && std::strcmp(name, s) == 0)
+      return true;
+  return false;
+}
+
+template <typename A>
+vtkSmartPointer<A> NamedArray(const char* name)
+{
+  auto a = vtkSmartPointer<A>::New();
+  a->SetName(name);
+  return a;
+}
+
+std::string Number(double v)
+{
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+} // namespace
+
+struct vtkSlicerMedialABCLogic::Internals
+{
+  struct ArteryInput
+  {
+    std::string name; // as given: the file named in messages
+    std::vector<Vec3> roots, splits;
+  };
+  HeartPipeline heart;
+  std::vector<ArteryInput> arteries;
+  std::vector<int> noTerritory;
+  nlohmann::json frames = nlohmann::json::object(); // input -> the frame it was read in
+  bool hasResults = false;
+
+  // Outputs, built on first request after an Update().
+  vtkSmartPointer<vtkPolyData> centerline, arterySurfaces, lvSurface, atRiskSurface;
+  vtkSmartPointer<vtkUnstructuredGrid> lvTets, atRiskTets;
+  vtkSmartPointer<vtkTable> segmentTable;
+
+  // The last query.
+  bool hasQuery = false;
+  std::vector<AtRisk> single;
+  AtRisk all;
+
+  void ClearOutputs()
+  {
+    centerline = arterySurfaces = lvSurface = atRiskSurface = nullptr;
+    lvTets = atRiskTets = nullptr;
+    segmentTable = nullptr;
+    ClearQuery();
+  }
+  void ClearQuery()
+  {
+    hasQuery = false;
+    single.clear();
+    all = AtRisk();
+    atRiskSurface = nullptr;
+    atRiskTets = nullptr;
+  }
+  /// Per LV tet: 1 when at risk in the last query.
+  std::vector<int> AtRiskPerTet() const
+  {
+    const LVResult& lv = heart.LV();
+    const TerritoryIndex& index = heart.Index();
+    std::vector<int> risk(lv.tetNode.size(), 0);
+    for (std::size_t t = 0; t < risk.size(); ++t)
+      for (int v : all.nodes)
+        if (index.Below(v, lv.tetNode[t]))
+        {
+          risk[t] = 1;
+          break;
+        }
+    return risk;
+  }
+};
+
+vtkStandardNewMacro(vtkSlicerMedialABCLogic);
+
+vtkSlicerMedialABCLogic::vtkSlicerMedialABCLogic()
+  : Internal(std::make_unique<Internals>())
+{
+}
+
+vtkSlicerMedialABCLogic::~vtkSlicerMedialABCLogic() = default;
+
+void vtkSlicerMedialABCLogic::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Arteries: " << this->Internal->arteries.size() << "\n";
+  for (const Internals::ArteryInput& a : this->Internal->arteries)
+    os << indent.GetNextIndent() << a.name << ": " << a.roots.size() << " root(s), " << a.splits.size()
+       << " split point(s)\n";
+  os << indent << "LVSurface: " << (this->Internal->heart.HasLV() ? this->Internal->heart.LVFile() : "(none)") << "\n";
+  os << indent << "DeltaMin: " << (this->DeltaMinAuto ? std::string("auto") : Number(this->DeltaMin) + " mm") << "\n";
+  os << indent << "ThetaMax: "
+     << (this->ThetaMaxIsPercentile ? Number(this->ThetaMaxPercentile) + " percentile"
+                                    : Number(this->ThetaMaxDegrees) + " degrees")
+     << "\n";
+  os << indent << "Assignment: " << GetAssignmentAsString(this->Assignment) << "\n";
+  os << indent << "Prune: " << this->Prune << "\n";
+  os << indent << "Recenter: " << this->Recenter << "\n";
+  os << indent << "Repair: " << this->Repair << "\n";
+  os << indent << "NoTerritorySegments:";
+  for (int s : this->Internal->noTerritory)
+    os << " " << s;
+  os << "\n";
+  os << indent << "HasResults: " << this->Internal->hasResults << "\n";
+  os << indent << "LastErrorMessage: " << this->LastErrorMessage << "\n";
+}
+
+const char* vtkSlicerMedialABCLogic::GetAssignmentAsString(int assignment)
+{
+  switch (assignment)
+  {
+    case AssignmentNearest:
+      return "nearest";
+    case AssignmentPaper:
+      return "paper";
+    default:
+      return "";
+  }
+}
+
+int vtkSlicerMedialABCLogic::GetAssignmentFromString(const char* name)
+{
+  for (int a = 0; a < Assignment_Last; ++a)
+    if (name && std::strcmp(name, GetAssignmentAsString(a)) == 0)
+      return a;
+  return -1;
+}
+
+int vtkSlicerMedialABCLogic::GetNumberOfStages() { return kStageCount; }
+
+const char* vtkSlicerMedialABCLogic::GetStageName(int stage)
+{
+  return stage >= 0 && stage < kStageCount ? StageName(Stage(stage)) : "";
+}
+
+// Inputs -----------------------------------------------------------------------------------------------
+
+int vtkSlicerMedialABCLogic::AddArtery(vtkPolyData* surface, const char* name)
+{
+  Internals& in = *this->Internal;
+  const std::string label = name && *name ? name : "artery" + std::to_string(in.arteries.size());
+  int index = -1;
+  Guarded(this->LastErrorMessage, [&] {
+    SurfaceMesh mesh = FromPolyData(surface, label);
+    index = int(in.arteries.size());
+    in.heart.AddArtery("artery" + std::to_string(index), label, std::move(mesh));
+    in.arteries.push_back({label, {}, {}});
+    in.frames[label] = "LPS";
+  });
+  this->Modified();
+  return index;
+}
+
+int vtkSlicerMedialABCLogic::AddArteryFromFile(const char* path)
+{
+  Internals& in = *this->Internal;
+  int index = -1;
+  Guarded(this->LastErrorMessage, [&] {
+    const std::string file = path ? path : "";
+    RequireMemory({RequireReadable(file)});
+    Frame frame = Frame::LPS;
+    SurfaceMesh mesh = ReadSurfaceMeshLPS(file, Frame::LPS, &frame);
+    index = int(in.arteries.size());
+    in.heart.AddArtery("artery" + std::to_string(index), file, std::move(mesh));
+    in.arteries.push_back({file, {}, {}});
+    in.frames[file] = FrameName(frame);
+  });
+  this->Modified();
+  return index;
+}
+
+int vtkSlicerMedialABCLogic::GetNumberOfArteries() { return int(this->Internal->arteries.size()); }
+
+const char* vtkSlicerMedialABCLogic::GetArteryName(int artery)
+{
+  if (artery < 0 || artery >= this->GetNumberOfArteries())
+    return "";
+  return this->Internal->arteries[artery].name.c_str();
+}
+
+bool vtkSlicerMedialABCLogic::AddRootPoint(int artery, double x, double y, double z)
+{
+  if (artery < 0 || artery >= this->GetNumberOfArteries())
+  {
+    this->LastErrorMessage = "AddRootPoint: there is no artery " + std::to_string(artery);
+    return false;
+  }
+  this->Internal->arteries[artery].roots.push_back({x, y, z});
+  this->Modified();
+  return true;
+}
+
+bool vtkSlicerMedialABCLogic::RemoveAllRootPoints(int artery)
+{
+  if (artery < 0 || artery >= this->GetNumberOfArteries())
+    return false;
+  this->Internal->arteries[artery].roots.clear();
+  this->Modified();
+  return true;
+}
+
+int vtkSlicerMedialABCLogic::GetNumberOfRootPoints(int artery)
+{
+  if (artery < 0 || artery >= this->GetNumberOfArteries())
+    return 0;
+  return int(this->Internal->arteries[artery].roots.size());
+}
+
+bool vtkSlicerMedialABCLogic::AddSplitPoint(int artery, double x, double y, double z)
+{
+  if (artery < 0 || artery >= this->GetNumberOfArteries())
+  {
+    this->LastErrorMessage = "AddSplitPoint: there is no artery " + std::to_string(artery);
+    return false;
+  }
+  this->Internal->arteries[artery].splits.push_back({x, y, z});
+  this->Modified();
+  return true;
+}
+
+bool vtkSlicerMedialABCLogic::RemoveAllSplitPoints(int artery)
+{
+  if (artery < 0 || artery >= this->GetNumberOfArteries())
+    return false;
+  this->Internal->arteries[artery].splits.clear();
+  this->Modified();
+  return true;
+}
+
+bool vtkSlicerMedialABCLogic::SetLVSurface(vtkPolyData* surface) { return this->SetLVSurface(surface, "LV"); }
+
+bool vtkSlicerMedialABCLogic::SetLVSurface(vtkPolyData* surface, const char* name)
+{
+  Internals& in = *this->Internal;
+  const std::string label = name && *name ? name : "LV";
+  const bool ok = Guarded(this->LastErrorMessage, [&] {
+    in.heart.SetLV(label, FromPolyData(surface, label));
+    in.frames[label] = "LPS";
+  });
+  this->Modified();
+  return ok;
+}
+
+bool vtkSlicerMedialABCLogic::SetLVSurfaceFromFile(const char* path)
+{
+  Internals& in = *this->Internal;
+  const bool ok = Guarded(this->LastErrorMessage, [&] {
+    const std::string file = path ? path : "";
+    RequireMemory({RequireReadable(file)});
+    Frame frame = Frame::LPS;
+    in.heart.SetLV(file, ReadSurfaceMeshLPS(file, Frame::LPS, &frame));
+    in.frames[file] = FrameName(frame);
+  });
+  this->Modified();
+  return ok;
+}
+
+bool vtkSlicerMedialABCLogic::HasLVSurface() { return this->Internal->heart.HasLV(); }
+
+// Parameters -------------------------------------------------------------------------------------------
+
+void vtkSlicerMedialABCLogic::SetDeltaMin(double mm)
+{
+  if (!this->DeltaMinAuto && this->DeltaMin == mm)
+    return;
+  this->DeltaMinAuto = false;
+  this->DeltaMin = mm;
+  this->Modified();
+}
+
+void vtkSlicerMedialABCLogic::SetDeltaMinAuto()
+{
+  if (this->DeltaMinAuto)
+    return;
+  this->DeltaMinAuto = true;
+  this->Modified();
+}
+
+void vtkSlicerMedialABCLogic::SetThetaMaxPercentile(double percentile)
+{
+  if (this->ThetaMaxIsPercentile && this->ThetaMaxPercentile == percentile)
+    return;
+  this->ThetaMaxIsPercentile = true;
+  this->ThetaMaxPercentile = percentile;
+  this->Modified();
+}
+
+void vtkSlicerMedialABCLogic::SetThetaMaxDegrees(double degrees)
+{
+  if (!this->ThetaMaxIsPercentile && this->ThetaMaxDegrees == degrees)
+    return;
+  this->ThetaMaxIsPercentile = false;
+  this->ThetaMaxDegrees = degrees;
+  this->Modified();
+}
+
+void vtkSlicerMedialABCLogic::AddNoTerritorySegment(int segmentId)
+{
+  this->Internal->noTerritory.push_back(segmentId);
+  this->Modified();
+}
+
+void vtkSlicerMedialABCLogic::RemoveAllNoTerritorySegments()
+{
+  this->Internal->noTerritory.clear();
+  this->Modified();
+}
+
+// Running ----------------------------------------------------------------------------------------------
+
+bool vtkSlicerMedialABCLogic::Update()
+{
+  Internals& in = *this->Internal;
+  in.hasResults = false;
+  in.ClearOutputs();
+  return in.hasResults = Guarded(this->LastErrorMessage, [&] {
+    if (in.arteries.empty())
+      throw Error("no artery surface given");
+    if (!this->DeltaMinAuto && !(this->DeltaMin >= 0 && std::isfinite(this->DeltaMin)))
+      throw Error("delta_min must be auto or a length >= 0 mm, got " + Number(this->DeltaMin));
+    if (this->ThetaMaxIsPercentile && !(this->ThetaMaxPercentile > 0 && this->ThetaMaxPercentile < 100))
+      throw Error("the theta_max percentile must lie strictly between 0 and 100, got " +
+                  Number(this->ThetaMaxPercentile));
+    if (!this->ThetaMaxIsPercentile && !(this->ThetaMaxDegrees > 0 && this->ThetaMaxDegrees <= 180))
+      throw Error("theta_max must lie in (0, 180] degrees, got " + Number(this->ThetaMaxDegrees));
+    if (this->Assignment < 0 || this->Assignment >= Assignment_Last)
+      throw Error("the assignment must be nearest or paper, got " + std::to_string(this->Assignment));
+    if (!in.noTerritory.empty() && !in.heart.HasLV())
+      throw Error("segments without territory need an LV surface");
+    const medialabc::Assignment assignment = this->Assignment == AssignmentPaper ? Assignment::Paper : Assignment::Nearest;
+    for (std::size_t a = 0; a < in.arteries.size(); ++a)
+    {
+      if (in.arteries[a].roots.empty())
+        throw Error(in.arteries[a].name + ": no root point given for this artery");
+      ArteryParameters p;
+      p.rootPoints = in.arteries[a].roots;
+      p.splitPoints = in.arteries[a].splits;
+      if (!this->DeltaMinAuto)
+        p.deltaMin = this->DeltaMin;
+      p.thetaMaxPercentile = this->ThetaMaxIsPercentile ? this->ThetaMaxPercentile : 95.0;
+      if (!this->ThetaMaxIsPercentile)
+        p.thetaMaxDegrees = this->ThetaMaxDegrees;
+      p.prune = this->Prune;
+      p.recenter = this->Recenter;
+      p.assignment = assignment;
+      p.repair = this->Repair;
+      in.heart.Artery(int(a)).SetParameters(p);
+    }
+    HeartParameters hp;
+    hp.lvAssignment = assignment;
+    hp.noTerritorySegments = in.noTerritory;
+    hp.repairLV = this->Repair;
+    in.heart.SetParameters(hp);
+    in.heart.Update();
+  });
+}
+
+bool vtkSlicerMedialABCLogic::HasResults() { return this->Internal->hasResults; }
+
+// Outputs ----------------------------------------------------------------------------------------------
+
+vtkPolyData* vtkSlicerMedialABCLogic::GetCenterline()
+{
+  Internals& in = *this->Internal;
+  if (!in.hasResults)
+    return nullptr;
+  if (!in.centerline)
+    in.centerline = CenterlinePolyData(in.heart.Arteries());
+  return in.centerline;
+}
+
+vtkPolyData* vtkSlicerMedialABCLogic::GetArterySurfaces()
+{
+  Internals& in = *this->Internal;
+  if (!in.hasResults)
+    return nullptr;
+  if (!in.arterySurfaces)
+    in.arterySurfaces = ArterySurfacesPolyData(in.heart.Arteries());
+  return in.arterySurfaces;
+}
+
+vtkPolyData* vtkSlicerMedialABCLogic::GetLVSurface()
+{
+  Internals& in = *this->Internal;
+  if (!in.hasResults || !in.heart.HasLV())
+    return nullptr;
+  if (!in.lvSurface)
+    in.lvSurface = LVSurfacePolyData(in.heart);
+  return in.lvSurface;
+}
+
+vtkUnstructuredGrid* vtkSlicerMedialABCLogic::GetLVTets()
+{
+  Internals& in = *this->Internal;
+  if (!in.hasResults || !in.heart.HasLV())
+    return nullptr;
+  if (!in.lvTets)
+    in.lvTets = LVTetGrid(in.heart);
+  return in.lvTets;
+}
+
+vtkTable* vtkSlicerMedialABCLogic::GetSegmentTable()
+{
+  Internals& in = *this->Internal;
+  if (!in.hasResults)
+    return nullptr;
+  if (in.segmentTable)
+    return in.segmentTable;
+  const bool lv = in.heart.HasLV();
+  auto segmentId = NamedArray<vtkIntArray>("SegmentId");
+  auto arteryId = NamedArray<vtkIntArray>("ArteryId");
+  auto parentId = NamedArray<vtkIntArray>("ParentSegmentId");
+  auto length = NamedArray<vtkDoubleArray>("Length_mm");
+  auto radius = NamedArray<vtkDoubleArray>("MeanRadius_mm");
+  auto volume = NamedArray<vtkDoubleArray>("ArteryVolume_mm3");
+  auto area = NamedArray<vtkDoubleArray>("ArteryArea_mm2");
+  auto territory = NamedArray<vtkDoubleArray>("TerritoryVolume_mm3");
+  auto fraction = NamedArray<vtkDoubleArray>("TerritoryFraction");
+  for (const SegmentRow& r : BuildSegmentRows(in.heart))
+  {
+    segmentId->InsertNextValue(r.segmentId);
+    arteryId->InsertNextValue(r.arteryId);
+    parentId->InsertNextValue(r.parentSegmentId);
+    length->InsertNextValue(r.lengthMm);
+    radius->InsertNextValue(r.meanRadiusMm);
+    volume->InsertNextValue(r.arteryVolumeMm3);
+    area->InsertNextValue(r.arteryAreaMm2);
+    territory->InsertNextValue(r.territoryVolumeMm3);
+    fraction->InsertNextValue(r.territoryFraction);
+  }
+  in.segmentTable = vtkSmartPointer<vtkTable>::New();
+  for (vtkAbstractArray* a : {(vtkAbstractArray*)segmentId, (vtkAbstractArray*)arteryId, (vtkAbstractArray*)parentId,
+                              (vtkAbstractArray*)length, (vtkAbstractArray*)radius, (vtkAbstractArray*)volume,
+                              (vtkAbstractArray*)area})
+    in.segmentTable->AddColumn(a);
+  if (lv)
+  {
+    in.segmentTable->AddColumn(territory);
+    in.segmentTable->AddColumn(fraction);
+  }
+  return in.segmentTable;
+}
+
+int vtkSlicerMedialABCLogic::GetNumberOfSegments()
+{
+  return this->Internal->hasResults ? int(this->Internal->heart.Forest().segmentEnd.size()) : 0;
+}
+
+int vtkSlicerMedialABCLogic::GetNumberOfSegments(int artery)
+{
+  if (!this->Internal->hasResults || artery < 0 || artery >= this->GetNumberOfArteries())
+    return 0;
+  return this->Internal->heart.Artery(artery).Result().segments.Count();
+}
+
+int vtkSlicerMedialABCLogic::GetFirstSegmentId(int artery)
+{
+  if (!this->Internal->hasResults || artery < 0 || artery >= this->GetNumberOfArteries())
+    return -1;
+  return this->Internal->heart.SegmentOffsets()[artery];
+}
+
+#define MEDIALABC_ARTERY_RESULT(artery, otherwise)                                                          \
+  if (!this->Internal->hasResults || (artery) < 0 || (artery) >= this->GetNumberOfArteries())              \
+    return otherwise;                                                                                      \
+  const ArteryResult& r = this->Internal->heart.Artery(artery).Result()
+
+double vtkSlicerMedialABCLogic::GetDeltaMinUsed(int artery)
+{
+  MEDIALABC_ARTERY_RESULT(artery, std::nan(""));
+  return r.deltaMin;
+}
+
+double vtkSlicerMedialABCLogic::GetThetaMaxUsed(int artery)
+{
+  MEDIALABC_ARTERY_RESULT(artery, std::nan(""));
+  return r.thetaMax;
+}
+
+double vtkSlicerMedialABCLogic::GetLogNormalMu(int artery)
+{
+  MEDIALABC_ARTERY_RESULT(artery, std::nan(""));
+  return r.angleFit.mu;
+}
+
+double vtkSlicerMedialABCLogic::GetLogNormalSigma(int artery)
+{
+  MEDIALABC_ARTERY_RESULT(artery, std::nan(""));
+  return r.angleFit.sigma;
+}
+
+double vtkSlicerMedialABCLogic::GetLVVolume()
+{
+  return this->Internal->hasResults && this->Internal->heart.HasLV() ? this->Internal->heart.LV().volume : 0.0;
+}
+
+namespace {
+
+/// The record of `stage` of artery `artery` (-1: the LV), or null.
+const StageRecord* Record(const HeartPipeline& heart, int artery, const char* stage)
+{
+  if (artery == -1)
+    return heart.HasLV() && IsLVStage(stage) ? &heart.LVRecord(stage) : nullptr;
+  const int s = ArteryStage(stage);
+  if (artery < 0 || artery >= heart.ArteryCount() || s < 0)
+    return nullptr;
+  return &heart.Artery(artery).Record(Stage(s));
+}
+
+} // namespace
+
+double vtkSlicerMedialABCLogic::GetStageMilliseconds(int artery, const char* stage)
+{
+  const StageRecord* r = Record(this->Internal->heart, artery, stage);
+  return r ? r->milliseconds : -1.0;
+}
+
+bool vtkSlicerMedialABCLogic::GetStageRecomputed(int artery, const char* stage)
+{
+  const StageRecord* r = Record(this->Internal->heart, artery, stage);
+  return r && r->ran;
+}
+
+long long vtkSlicerMedialABCLogic::GetStageSize(int artery, const char* stage)
+{
+  const StageRecord* r = Record(this->Internal->heart, artery, stage);
+  return r ? r->size : -1;
+}
+
+namespace {
+
+/// The axis nodes of an artery in increasing NodeId order.
+std::vector<int> AxisNodes(const ArteryResult& r)
+{
+  std::vector<int> nodes;
+  for (int n = 0; n < int(r.axis.parent.size()); ++n)
+    if (r.axis.Contains(n))
+      nodes.push_back(n);
+  return nodes;
+}
+
+} // namespace
+
+bool vtkSlicerMedialABCLogic::GetAxisNodePositions(int artery, vtkPoints* positions)
+{
+  MEDIALABC_ARTERY_RESULT(artery, false);
+  if (!positions)
+    return false;
+  const std::vector<int> nodes = AxisNodes(r);
+  positions->SetDataTypeToDouble();
+  positions->SetNumberOfPoints(vtkIdType(nodes.size()));
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    positions->SetPoint(vtkIdType(i), r.axisPosition[nodes[i]].data());
+  return true;
+}
+
+bool vtkSlicerMedialABCLogic::GetAxisNodeRadii(int artery, vtkDoubleArray* radii)
+{
+  MEDIALABC_ARTERY_RESULT(artery, false);
+  if (!radii)
+    return false;
+  const std::vector<int> nodes = AxisNodes(r);
+  radii->SetNumberOfComponents(1);
+  radii->SetNumberOfValues(vtkIdType(nodes.size()));
+  if (!radii->GetName())
+    radii->SetName("Radius");
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    radii->SetValue(vtkIdType(i), r.radius[nodes[i]]);
+  return true;
+}
+
+bool vtkSlicerMedialABCLogic::GetAxisNodeIds(int artery, vtkIntArray* nodeIds)
+{
+  MEDIALABC_ARTERY_RESULT(artery, false);
+  if (!nodeIds)
+    return false;
+  const std::vector<int> nodes = AxisNodes(r);
+  nodeIds->SetNumberOfComponents(1);
+  nodeIds->SetNumberOfValues(vtkIdType(nodes.size()));
+  if (!nodeIds->GetName())
+    nodeIds->SetName("NodeId");
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    nodeIds->SetValue(vtkIdType(i), nodes[i]);
+  return true;
+}
+
+bool vtkSlicerMedialABCLogic::GetAxisNodeParents(int artery, vtkIntArray* parents)
+{
+  MEDIALABC_ARTERY_RESULT(artery, false);
+  if (!parents)
+    return false;
+  const std::vector<int> nodes = AxisNodes(r);
+  std::vector<int> indexOf(r.axis.parent.size(), -1);
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    indexOf[nodes[i]] = int(i);
+  parents->SetNumberOfComponents(1);
+  parents->SetNumberOfValues(vtkIdType(nodes.size()));
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+  {
+    const int p = r.axis.parent[nodes[i]];
+    parents->SetValue(vtkIdType(i), p >= 0 ? indexOf[p] : -1);
+  }
+  return true;
+}
+
+bool vtkSlicerMedialABCLogic::GetAxisNodeSegments(int artery, vtkIntArray* segments)
+{
+  MEDIALABC_ARTERY_RESULT(artery, false);
+  if (!segments)
+    return false;
+  const std::vector<int> nodes = AxisNodes(r);
+  const int offset = this->Internal->heart.SegmentOffsets()[artery];
+  segments->SetNumberOfComponents(1);
+  segments->SetNumberOfValues(vtkIdType(nodes.size()));
+  if (!segments->GetName())
+    segments->SetName("SegmentId");
+  for (std::size_t i = 0; i < nodes.size(); ++i)
+    segments->SetValue(vtkIdType(i), offset + r.segments.segmentOfNode[nodes[i]]);
+  return true;
+}
+
+bool vtkSlicerMedialABCLogic::GetDeltaProfile(int artery, vtkDoubleArray* deltas)
+{
+  MEDIALABC_ARTERY_RESULT(artery, false);
+  if (!deltas)
+    return false;
+  deltas->SetNumberOfComponents(1);
+  deltas->SetNumberOfValues(vtkIdType(r.contributions.delta.size()));
+  for (std::size_t i = 0; i < r.contributions.delta.size(); ++i)
+    deltas->SetValue(vtkIdType(i), r.contributions.delta[i]);
+  return true;
+}
+
+bool vtkSlicerMedialABCLogic::GetNodalAngles(int artery, vtkDoubleArray* degrees)
+{
+  MEDIALABC_ARTERY_RESULT(artery, false);
+  if (!degrees)
+    return false;
+  degrees->SetNumberOfComponents(1);
+  degrees->SetNumberOfValues(vtkIdType(r.nodalAngles.degrees.size()));
+  for (std::size_t i = 0; i < r.nodalAngles.degrees.size(); ++i)
+    degrees->SetValue(vtkIdType(i), r.nodalAngles.degrees[i]);
+  return true;
+}
+
+#undef MEDIALABC_ARTERY_RESULT
+
+// Obstructions -----------------------------------------------------------------------------------------
+
+bool vtkSlicerMedialABCLogic::QueryAtRisk(vtkPoints* obstructions)
+{
+  Internals& in = *this->Internal;
+  in.ClearQuery();
+  return in.hasQuery = Guarded(this->LastErrorMessage, [&] {
+    if (!in.hasResults)
+      throw Error("no results to query: Update() has not succeeded");
+    if (!in.heart.HasLV())
+      throw Error("obstruction queries need an LV surface");
+    if (!obstructions || obstructions->GetNumberOfPoints() == 0)
+      throw Error("no obstruction point given");
+    std::vector<AtRisk> single;
+    for (vtkIdType i = 0; i < obstructions->GetNumberOfPoints(); ++i)
+    {
+      Vec3 p;
+      obstructions->GetPoint(i, p.data());
+      single.push_back(in.heart.Index().Query(p));
+    }
+    in.all = in.heart.Index().Union(single);
+    in.single = std::move(single);
+  });
+}
+
+double vtkSlicerMedialABCLogic::GetAtRiskVolume() { return this->Internal->hasQuery ? this->Internal->all.volumeMm3 : 0.0; }
+
+double vtkSlicerMedialABCLogic::GetAtRiskFraction() { return this->Internal->hasQuery ? this->Internal->all.fraction : 0.0; }
+
+int vtkSlicerMedialABCLogic::GetNumberOfObstructions() { return int(this->Internal->single.size()); }
+
+double vtkSlicerMedialABCLogic::GetObstructionAtRiskVolume(int obstruction)
+{
+  if (obstruction < 0 || obstruction >= this->GetNumberOfObstructions())
+    return std::nan("");
+  return this->Internal->single[obstruction].volumeMm3;
+}
+
+int vtkSlicerMedialABCLogic::GetObstructionSegment(int obstruction)
+{
+  if (obstruction < 0 || obstruction >= this->GetNumberOfObstructions())
+    return -1;
+  return this->Internal->single[obstruction].segments.front();
+}
+
+double vtkSlicerMedialABCLogic::GetObstructionDistance(int obstruction)
+{
+  if (obstruction < 0 || obstruction >= this->GetNumberOfObstructions())
+    return std::nan("");
+  return this->Internal->single[obstruction].distanceMm;
+}
+
+bool vtkSlicerMedialABCLogic::GetAtRiskSegments(vtkIntArray* segments)
+{
+  if (!this->Internal->hasQuery || !segments)
+    return false;
+  const std::vector<int>& s = this->Internal->all.downstreamSegments;
+  segments->SetNumberOfComponents(1);
+  segments->SetNumberOfValues(vtkIdType(s.size()));
+  for (std::size_t i = 0; i < s.size(); ++i)
+    segments->SetValue(vtkIdType(i), s[i]);
+  return true;
+}
+
+vtkPolyData* vtkSlicerMedialABCLogic::GetAtRiskSurface()
+{
+  Internals& in = *this->Internal;
+  if (!in.hasQuery)
+    return nullptr;
+  if (!in.atRiskSurface)
+  {
+    const std::vector<int> risk = in.AtRiskPerTet();
+    const LVResult& lv = in.heart.LV();
+    in.atRiskSurface = LVSurfacePolyData(in.heart);
+    auto atRisk = NamedArray<vtkIntArray>("AtRisk");
+    atRisk->SetNumberOfValues(vtkIdType(lv.faceTet.size()));
+    for (std::size_t f = 0; f < lv.faceTet.size(); ++f)
+      atRisk->SetValue(vtkIdType(f), lv.faceTet[f] < 0 ? 0 : risk[lv.faceTet[f]]);
+    in.atRiskSurface->GetCellData()->AddArray(atRisk);
+    in.atRiskSurface->GetCellData()->SetActiveScalars("AtRisk");
+  }
+  return in.atRiskSurface;
+}
+
+vtkUnstructuredGrid* vtkSlicerMedialABCLogic::GetAtRiskTets()
+{
+  Internals& in = *this->Internal;
+  if (!in.hasQuery)
+    return nullptr;
+  if (!in.atRiskTets)
+  {
+    const std::vector<int> risk = in.AtRiskPerTet();
+    in.atRiskTets = LVTetGrid(in.heart, &risk);
+  }
+  return in.atRiskTets;
+}
+
+bool vtkSlicerMedialABCLogic::WriteResults(const char* dir)
+{
+  Internals& in = *this->Internal;
+  return Guarded(this->LastErrorMessage, [&] {
+    if (!in.hasResults)
+      throw Error("no results to write: Update() has not succeeded");
+    if (!dir || !*dir)
+      throw Error("WriteResults needs a folder");
+    const nlohmann::json summary = {{"generator", "vtkSlicerMedialABCLogic"},
+                                    {"units", "mm"},
+                                    {"frame", "LPS"},
+                                    {"input_frames", in.frames}};
+    WriteFolderAtomically(dir, [&](const std::string& tmp) { medialabc::WriteResults(tmp, in.heart, summary); });
+  });
+}
+
+// Static functions -------------------------------------------------------------------------------------
+
+bool vtkSlicerMedialABCLogic::ComputeMedialAxis(vtkPolyData* artery, vtkPoints* roots, vtkPolyData* centerline)
+{
+  std::string message;
+  const bool ok = Guarded(message, [&] {
+    if (!centerline)
+      throw Error("ComputeMedialAxis needs an output vtkPolyData");
+    ArteryPipeline pipeline("artery", "artery", FromPolyData(artery, "artery"));
+    ArteryParameters p;
+    for (vtkIdType i = 0; roots && i < roots->GetNumberOfPoints(); ++i)
+    {
+      Vec3 q;
+      roots->GetPoint(i, q.data());
+      p.rootPoints.push_back(q);
+    }
+    pipeline.SetParameters(p);
+    pipeline.Update();
+    centerline->ShallowCopy(CenterlinePolyData({&pipeline}));
+  });
+  if (!ok)
+    vtkGenericWarningMacro(<< message);
+  return ok;
+}

@@ -1,0 +1,208 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The vtkObject facade of the Medial-ABC core (DESIGN.md): vtkPolyData in; vtkPolyData,
+// vtkUnstructuredGrid and vtkTable out. It owns a medialabc::HeartPipeline, whose stage cache makes a
+// new delta_min re-run from `shave`, a new theta_max from `straighten`, a new root from `forward`; the
+// CDTs, graphs and LV tets are never rebuilt for a threshold.
+//
+// Contract: every point (surfaces, roots, obstructions) is in LPS millimetres. The public API uses only
+// VTK-wrappable types and no method lets an exception escape: a method that can fail on bad input returns
+// false (or -1) and leaves one line in GetLastErrorMessage() -- the same text `medialabc run` prints after
+// its "medialabc: " prefix. Outputs are built on first request after a successful Update() and belong to
+// the logic (valid until the next Update()).
+#pragma once
+
+#include <vtkObject.h>
+
+#include <memory>
+#include <string>
+
+class vtkDoubleArray;
+class vtkIntArray;
+class vtkPoints;
+class vtkPolyData;
+class vtkTable;
+class vtkUnstructuredGrid;
+
+class vtkSlicerMedialABCLogic : public vtkObject
+{
+public:
+  static vtkSlicerMedialABCLogic* New();
+  vtkTypeMacro(vtkSlicerMedialABCLogic, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum AssignmentType
+  {
+    AssignmentNearest = 0, // exact nearest axis node (default)
+    AssignmentPaper,       // the paper's seed-propagate-resolve heuristic (§5.2, §5.3)
+    Assignment_Last
+  };
+  static const char* GetAssignmentAsString(int assignment);
+  /// -1 for an unknown name.
+  static int GetAssignmentFromString(const char* name);
+
+  /// Stage names of DESIGN.md, in pipeline order (artery stages `check` .. `segment-artery`).
+  static int GetNumberOfStages();
+  static const char* GetStageName(int stage);
+
+  // Inputs -------------------------------------------------------------------------------------------
+  /// Adds an artery surface (triangles, LPS mm); `name` names it in messages (the CLI uses the file name).
+  /// Returns the artery's index, or -1 with the reason in GetLastErrorMessage().
+  int AddArtery(vtkPolyData* surface, const char* name);
+  /// Reads an artery mesh file as `medialabc run --artery` does (a SPACE tag is honoured, untagged files
+  /// are LPS). Returns the artery's index, or -1.
+  int AddArteryFromFile(const char* path);
+  int GetNumberOfArteries();
+  const char* GetArteryName(int artery);
+  /// A root point (ostium click), LPS mm. Several roots on one surface give a forest.
+  bool AddRootPoint(int artery, double x, double y, double z);
+  bool RemoveAllRootPoints(int artery);
+  int GetNumberOfRootPoints(int artery);
+  /// A manual split point of the medial axis (§5.1), snapped to the nearest axis node.
+  bool AddSplitPoint(int artery, double x, double y, double z);
+  bool RemoveAllSplitPoints(int artery);
+
+  /// The LV myocardium surface (LPS mm); replaces an earlier one.
+  bool SetLVSurface(vtkPolyData* surface);
+  bool SetLVSurface(vtkPolyData* surface, const char* name);
+  bool SetLVSurfaceFromFile(const char* path);
+  bool HasLVSurface();
+
+  // Parameters, common to all arteries (as on the command line) --------------------------------------
+  /// delta_min in mm (>= 0), or the default: the mean of the delta_i (Appendix A).
+  void SetDeltaMin(double mm);
+  void SetDeltaMinAuto();
+  vtkGetMacro(DeltaMinAuto, bool);
+  vtkGetMacro(DeltaMin, double);
+  /// theta_max as a percentile (0, 100) of the log-normal fit of the nodal angles (default 95), or in
+  /// degrees (0, 180].
+  void SetThetaMaxPercentile(double percentile);
+  void SetThetaMaxDegrees(double degrees);
+  vtkGetMacro(ThetaMaxIsPercentile, bool);
+  vtkGetMacro(ThetaMaxPercentile, double);
+  vtkGetMacro(ThetaMaxDegrees, double);
+  /// AssignmentNearest or AssignmentPaper, for `segment-artery` and `segment-lv`.
+  vtkSetMacro(Assignment, int);
+  vtkGetMacro(Assignment, int);
+  void SetAssignmentFromString(const char* name) { this->SetAssignment(GetAssignmentFromString(name)); }
+  const char* GetAssignmentAsString() { return GetAssignmentAsString(this->Assignment); }
+  /// The extra stages `prune` and `recenter` (on by default).
+  vtkSetMacro(Prune, bool);
+  vtkGetMacro(Prune, bool);
+  vtkBooleanMacro(Prune, bool);
+  vtkSetMacro(Recenter, bool);
+  vtkGetMacro(Recenter, bool);
+  vtkBooleanMacro(Recenter, bool);
+  /// `check` repairs what it can, and says so in the diagnostics (`--repair`).
+  vtkSetMacro(Repair, bool);
+  vtkGetMacro(Repair, bool);
+  vtkBooleanMacro(Repair, bool);
+  /// A global SegmentId whose nodes supply no myocardium (`--no-territory`); needs an LV.
+  void AddNoTerritorySegment(int segmentId);
+  void RemoveAllNoTerritorySegments();
+
+  // Running --------------------------------------------------------------------------------------------
+  /// Runs the stale stages. False on bad input, with one line in GetLastErrorMessage(); the previous
+  /// outputs are then gone (nothing half-computed is presented as a result).
+  bool Update();
+  /// Empty after a success.
+  const char* GetLastErrorMessage() { return this->LastErrorMessage.c_str(); }
+  /// Whether the last Update() succeeded (its outputs are available).
+  bool HasResults();
+
+  // Outputs (after a successful Update()) ---------------------------------------------------------------
+  /// centerline.vtp: a polyline per segment; point data Radius, NodeId; cell data SegmentId,
+  /// ParentSegmentId, ArteryId.
+  vtkPolyData* GetCenterline();
+  /// arteries.vtp: the artery surfaces with cell data SegmentId, ArteryId.
+  vtkPolyData* GetArterySurfaces();
+  /// lv_territories.vtp: the LV surface with cell data SegmentId (null without an LV).
+  vtkPolyData* GetLVSurface();
+  /// lv_territories.vtu: the LV tets with cell data SegmentId, NodeId, ArteryId (null without an LV).
+  vtkUnstructuredGrid* GetLVTets();
+  /// segments.tsv as a table, the same columns.
+  vtkTable* GetSegmentTable();
+  /// All arteries; SegmentIds are global, in artery order.
+  int GetNumberOfSegments();
+  int GetNumberOfSegments(int artery);
+  /// The global SegmentId of the artery's first segment.
+  int GetFirstSegmentId(int artery);
+  double GetDeltaMinUsed(int artery);
+  double GetThetaMaxUsed(int artery);
+  /// Log-normal MLE of the nodal angles (Appendix B): mean and standard deviation of ln(degrees).
+  double GetLogNormalMu(int artery);
+  double GetLogNormalSigma(int artery);
+  /// The LV volume (mm^3), 0 without an LV.
+  double GetLVVolume();
+
+  /// Per stage of the last Update(): wall time (ms), whether it was recomputed, and its size (faces, tets,
+  /// links, tree nodes, segments). `artery` -1 is the LV, whose stages are `check`, `cdt-lv`, `segment-lv`.
+  /// An unknown stage gives -1 (milliseconds, size) or false.
+  double GetStageMilliseconds(int artery, const char* stage);
+  bool GetStageRecomputed(int artery, const char* stage);
+  long long GetStageSize(int artery, const char* stage);
+
+  // Bulk per-node arrays of an artery's medial axis, in increasing NodeId order (for numpy via
+  // vtk.util.numpy_support). Each fills the object passed in; false on a bad artery or before results.
+  bool GetAxisNodePositions(int artery, vtkPoints* positions);
+  bool GetAxisNodeRadii(int artery, vtkDoubleArray* radii);
+  /// NodeId of each axis node.
+  bool GetAxisNodeIds(int artery, vtkIntArray* nodeIds);
+  /// Index (in this same order) of each node's parent, -1 at a root.
+  bool GetAxisNodeParents(int artery, vtkIntArray* parents);
+  /// Global SegmentId of each node (a junction: the segment it ends).
+  bool GetAxisNodeSegments(int artery, vtkIntArray* segments);
+  /// The delta_i profile of `shave` (Appendix A, Fig. A1), leaves in shaving order.
+  bool GetDeltaProfile(int artery, vtkDoubleArray* deltas);
+  /// The nodal angles (degrees) of `straighten` (Appendix B, Fig. B1).
+  bool GetNodalAngles(int artery, vtkDoubleArray* degrees);
+
+  // Obstructions (stage `query`, Fig. 20; needs an LV) --------------------------------------------------
+  /// Obstruction points (LPS mm) on the arteries; their union is at risk. False when a point lies more
+  /// than 5 mm from every artery, or without results or an LV.
+  bool QueryAtRisk(vtkPoints* obstructions);
+  /// Of the union, mm^3 and fraction of the LV volume.
+  double GetAtRiskVolume();
+  double GetAtRiskFraction();
+  /// Per obstruction of the last query: at-risk volume (mm^3), its segment, distance to the wall (mm).
+  int GetNumberOfObstructions();
+  double GetObstructionAtRiskVolume(int obstruction);
+  int GetObstructionSegment(int obstruction);
+  double GetObstructionDistance(int obstruction);
+  /// Global SegmentIds whose distal end lies at or below an obstruction.
+  bool GetAtRiskSegments(vtkIntArray* segments);
+  /// The LV surface with cell data SegmentId and AtRisk (0/1).
+  vtkPolyData* GetAtRiskSurface();
+  /// at_risk.vtu of `medialabc query`: the LV tets with cell data AtRisk (0/1).
+  vtkUnstructuredGrid* GetAtRiskTets();
+
+  /// Writes the result folder of `medialabc run` (centerline.vtp, arteries.vtp, lv_territories.vt[up],
+  /// segments.tsv + schema, summary.json) atomically: `dir` appears only when everything was written.
+  bool WriteResults(const char* dir);
+
+  // Static functions on raw VTK data ----------------------------------------------------------------------
+  /// The medial axis of one artery surface (LPS mm) from its root points, with the default parameters,
+  /// into `centerline` (as GetCenterline()). False on bad input (the reason goes to VTK's warning output).
+  static bool ComputeMedialAxis(vtkPolyData* artery, vtkPoints* roots, vtkPolyData* centerline);
+
+protected:
+  vtkSlicerMedialABCLogic();
+  ~vtkSlicerMedialABCLogic() override;
+
+  bool DeltaMinAuto = true;
+  double DeltaMin = 0.0;
+  bool ThetaMaxIsPercentile = true;
+  double ThetaMaxPercentile = 95.0;
+  double ThetaMaxDegrees = 0.0;
+  int Assignment = AssignmentNearest;
+  bool Prune = true;
+  bool Recenter = true;
+  bool Repair = false;
+  std::string LastErrorMessage;
+
+private:
+  vtkSlicerMedialABCLogic(const vtkSlicerMedialABCLogic&) = delete;
+  void operator=(const vtkSlicerMedialABCLogic&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
