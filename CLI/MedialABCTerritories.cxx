@@ -1,0 +1,652 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// `MedialABCTerritories`: the 3D Slicer CLI module (SlicerExecutionModel) of DESIGN.md's host integration.
+// Slicer runs it once with --xml to build its panel, then with `--flag value` per parameter: models as
+// LPS .vtp temporary files, points as repeated `--flag x,y,z` in RAS (coordinateSystem="ras"), and
+// --returnparameterfile for the scalar results. Progress is reported on stdout as <filter-progress>;
+// a failure is one line on stderr, a non-zero exit status and no output file at all.
+#include "HeartPipeline.h"
+#include "InputLimits.h"
+#include "MedialABCIO.h"
+#include "ResultWriter.h"
+
+#include <vtkCellData.h>
+#include <vtkIntArray.h>
+#include <vtkNew.h>
+#include <vtkPolyData.h>
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <sstream>
+#include <utility>
+
+#ifndef MEDIALABC_VERSION
+#define MEDIALABC_VERSION "unknown"
+#endif
+
+using namespace medialabc;
+
+namespace {
+
+// Element names and attributes are the ones SlicerExecutionModel's ModuleDescriptionParser accepts:
+// <channel> is an element, never an attribute; <table> takes no type but "color", so the generic
+// segment table has none (Slicer then makes a Table node and passes a .tsv file); return parameters
+// are outputs without flag, longflag or index.
+const char* const kXml = R"XML(<?xml version="1.0" encoding="UTF-8"?>
+<executable>
+  <category>Cardiac</category>
+  <title>MedialABC Territories</title>
+  <description><![CDATA[Coronary territories after Medial-ABC: the medial axis of each coronary artery model from the constrained Delaunay tetrahedralization of its surface, its segments, the artery and left-ventricle myocardium split into matching territories, and the myocardium at risk downstream of obstruction points (volume in mL and fraction of the LV).]]></description>
+  <version>)XML" MEDIALABC_VERSION R"XML(</version>
+  <contributor>MedialABC contributors</contributor>
+  <license>AGPL-3.0-or-later</license>
+  <acknowledgements><![CDATA[Implements Medial-ABC, an algorithm for the correspondence between myocardium and coronary artery mesh models based on the medial axis of the coronary artery. Uses TetGen (AGPL-3.0), CGAL, Eigen and VTK.]]></acknowledgements>
+  <parameters>
+    <label>Inputs</label>
+    <description><![CDATA[Artery and left-ventricle surface models, and where each artery starts.]]></description>
+    <geometry type="model" fileExtensions=".vtp">
+      <name>artery1</name>
+      <label>Artery 1</label>
+      <longflag>artery1</longflag>
+      <channel>input</channel>
+      <description><![CDATA[Closed surface of the first coronary artery tree (for example the LCA), or one surface holding the aortic root and both trees.]]></description>
+    </geometry>
+    <point multiple="true" coordinateSystem="ras">
+      <name>root1</name>
+      <label>Artery 1 root</label>
+      <longflag>root1</longflag>
+      <description><![CDATA[The ostium of artery 1: a point on or inside its surface near where it leaves the aorta. Several points (one per tree on a shared surface) give a forest.]]></description>
+    </point>
+    <geometry type="model" fileExtensions=".vtp">
+      <name>artery2</name>
+      <label>Artery 2</label>
+      <longflag>artery2</longflag>
+      <channel>input</channel>
+      <description><![CDATA[Closed surface of the second coronary artery tree (for example the RCA); optional.]]></description>
+    </geometry>
+    <point multiple="true" coordinateSystem="ras">
+      <name>root2</name>
+      <label>Artery 2 root</label>
+      <longflag>root2</longflag>
+      <description><![CDATA[The ostium of artery 2.]]></description>
+    </point>
+    <geometry type="model" fileExtensions=".vtp">
+      <name>lv</name>
+      <label>Left ventricle</label>
+      <longflag>lv</longflag>
+      <channel>input</channel>
+      <description><![CDATA[Closed surface of the left-ventricle myocardium; needed for the LV territories and the myocardium at risk.]]></description>
+    </geometry>
+  </parameters>
+  <parameters>
+    <label>Medial axis</label>
+    <description><![CDATA[Thresholds of hair shaving and straightening (paper appendices A and B).]]></description>
+    <double>
+      <name>deltaMin</name>
+      <label>Hair shaving threshold (mm)</label>
+      <longflag>deltaMin</longflag>
+      <description><![CDATA[Hair shaving drops branches whose delta (how much the distance to the wall grows along them) is below this length. 0 = automatic: the mean delta.]]></description>
+      <default>0</default>
+      <constraints>
+        <minimum>0</minimum>
+        <maximum>10</maximum>
+        <step>0.05</step>
+      </constraints>
+    </double>
+    <double>
+      <name>thetaMaxPercentile</name>
+      <label>Straightening percentile</label>
+      <longflag>thetaMaxPercentile</longflag>
+      <description><![CDATA[Straightening removes degree-2 nodes whose nodal angle exceeds theta_max, this percentile of the log-normal fit of the nodal angles. Strictly between 0 and 100.]]></description>
+      <default>95</default>
+      <constraints>
+        <minimum>50</minimum>
+        <maximum>99.9</maximum>
+        <step>0.1</step>
+      </constraints>
+    </double>
+    <string-enumeration>
+      <name>assignment</name>
+      <label>Assignment</label>
+      <longflag>assignment</longflag>
+      <description><![CDATA[How artery and LV tets are assigned to medial-axis nodes: the exact nearest node, or the paper's seed-propagate-resolve heuristic.]]></description>
+      <default>nearest</default>
+      <element>nearest</element>
+      <element>paper</element>
+    </string-enumeration>
+    <boolean>
+      <name>repair</name>
+      <label>Repair meshes</label>
+      <longflag>repair</longflag>
+      <description><![CDATA[Fill small holes and drop tiny components instead of refusing such a mesh (every repair is reported).]]></description>
+      <default>false</default>
+    </boolean>
+  </parameters>
+  <parameters>
+    <label>Obstruction</label>
+    <description><![CDATA[Where the arteries are obstructed.]]></description>
+    <point multiple="true" coordinateSystem="ras">
+      <name>obstruction</name>
+      <label>Obstruction points</label>
+      <longflag>obstruction</longflag>
+      <description><![CDATA[Points on the arteries (within 5 mm of a wall). The myocardium at risk is everything supplied downstream of any of them.]]></description>
+    </point>
+  </parameters>
+  <parameters>
+    <label>Outputs</label>
+    <description><![CDATA[Models and the segment table.]]></description>
+    <geometry type="model" fileExtensions=".vtp">
+      <name>centerline</name>
+      <label>Centerline</label>
+      <longflag>centerline</longflag>
+      <channel>output</channel>
+      <description><![CDATA[The medial axes: a polyline per segment; point data Radius (mm) and NodeId, cell data SegmentId, ParentSegmentId and ArteryId.]]></description>
+    </geometry>
+    <geometry type="model" fileExtensions=".vtp">
+      <name>arteryTerritories</name>
+      <label>Artery territories</label>
+      <longflag>arteryTerritories</longflag>
+      <channel>output</channel>
+      <description><![CDATA[The artery surfaces with cell data SegmentId and ArteryId.]]></description>
+    </geometry>
+    <geometry type="model" fileExtensions=".vtp">
+      <name>lvTerritories</name>
+      <label>LV territories</label>
+      <longflag>lvTerritories</longflag>
+      <channel>output</channel>
+      <description><![CDATA[The LV surface with cell data SegmentId: the segment supplying the myocardium behind each face.]]></description>
+    </geometry>
+    <geometry type="model" fileExtensions=".vtp">
+      <name>atRisk</name>
+      <label>Myocardium at risk</label>
+      <longflag>atRisk</longflag>
+      <channel>output</channel>
+      <description><![CDATA[The LV surface with cell data AtRisk: 1 where the myocardium behind the face lies downstream of an obstruction point, 0 elsewhere; and SegmentId.]]></description>
+    </geometry>
+    <table fileExtensions=".tsv">
+      <name>segmentTable</name>
+      <label>Segment table</label>
+      <longflag>segmentTable</longflag>
+      <channel>output</channel>
+      <description><![CDATA[A row per segment: SegmentId, ArteryId, ParentSegmentId, Length_mm, MeanRadius_mm, ArteryVolume_mm3, ArteryArea_mm2 and, with an LV, TerritoryVolume_mm3 and TerritoryFraction (the columns of medialabc run's segments.tsv).]]></description>
+    </table>
+  </parameters>
+  <parameters>
+    <label>Results</label>
+    <description><![CDATA[The myocardium at risk downstream of the obstruction points.]]></description>
+    <double>
+      <name>atRiskVolumeMl</name>
+      <label>Myocardium at risk (mL)</label>
+      <channel>output</channel>
+      <default>0</default>
+      <description><![CDATA[Volume of the LV myocardium downstream of the obstruction points, mL; 0 without obstruction points.]]></description>
+    </double>
+    <double>
+      <name>atRiskFraction</name>
+      <label>Fraction of the LV at risk</label>
+      <channel>output</channel>
+      <default>0</default>
+      <description><![CDATA[The myocardium at risk over the LV volume, 0 to 1.]]></description>
+    </double>
+    <double>
+      <name>lvVolumeMl</name>
+      <label>LV volume (mL)</label>
+      <channel>output</channel>
+      <default>0</default>
+      <description><![CDATA[Volume of the LV myocardium model, mL; 0 without an LV.]]></description>
+    </double>
+  </parameters>
+</executable>
+)XML";
+
+const char* const kName = "MedialABCTerritories";
+
+const char* const kUsage =
+  "usage: MedialABCTerritories --xml\n"
+  "       MedialABCTerritories --artery1 A.vtp --root1 R,A,S [--root1 ...] [--artery2 B.vtp --root2 R,A,S ...]\n"
+  "                            [--lv LV.vtp] [--deltaMin MM] [--thetaMaxPercentile P] [--assignment nearest|paper]\n"
+  "                            [--repair] [--obstruction R,A,S ...] [--centerline OUT.vtp] [--arteryTerritories OUT.vtp]\n"
+  "                            [--lvTerritories OUT.vtp] [--atRisk OUT.vtp] [--segmentTable OUT.tsv]\n"
+  "                            [--returnparameterfile FILE]\n"
+  "Models are read and written in LPS (a file tagged SPACE=RAS is converted); points are RAS, as Slicer passes them.\n";
+
+struct UsageError : Error
+{
+  using Error::Error;
+};
+
+Vec3 ParseRasPointAsLps(const std::string& text, const std::string& option)
+{
+  Vec3 p{};
+  std::istringstream in(text);
+  char comma1 = 0, comma2 = 0;
+  if (!(in >> p[0] >> comma1 >> p[1] >> comma2 >> p[2]) || comma1 != ',' || comma2 != ',' || !(in >> std::ws).eof() ||
+      !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+    throw UsageError(option + " expects R,A,S in mm, got '" + text + "'");
+  return FlipRasLps(p);
+}
+
+double ParseNumber(const std::string& text, const std::string& option)
+{
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(v))
+    throw UsageError(option + " expects a number, got '" + text + "'");
+  return v;
+}
+
+struct Arguments
+{
+  std::string artery[2], lv;
+  std::vector<Vec3> roots[2]; // LPS
+  double deltaMin = 0.0;      // <= 0: automatic
+  double thetaMaxPercentile = 95.0;
+  Assignment assignment = Assignment::Nearest;
+  bool repair = false;
+  std::vector<Vec3> obstructions; // LPS
+  std::string centerline, arteryTerritories, lvTerritories, atRisk, segmentTable, returnParameterFile;
+};
+
+Arguments Parse(const std::vector<std::string>& args)
+{
+  Arguments a;
+  for (std::size_t i = 0; i < args.size(); ++i)
+  {
+    const std::string& flag = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size())
+        throw UsageError(flag + " needs a value");
+      return args[++i];
+    };
+    if (flag == "--artery1")
+      a.artery[0] = value();
+    else if (flag == "--artery2")
+      a.artery[1] = value();
+    else if (flag == "--root1")
+      a.roots[0].push_back(ParseRasPointAsLps(value(), flag));
+    else if (flag == "--root2")
+      a.roots[1].push_back(ParseRasPointAsLps(value(), flag));
+    else if (flag == "--lv")
+      a.lv = value();
+    else if (flag == "--deltaMin")
+      a.deltaMin = ParseNumber(value(), flag);
+    else if (flag == "--thetaMaxPercentile")
+    {
+      a.thetaMaxPercentile = ParseNumber(value(), flag);
+      if (a.thetaMaxPercentile <= 0 || a.thetaMaxPercentile >= 100)
+        throw UsageError("--thetaMaxPercentile must lie strictly between 0 and 100");
+    }
+    else if (flag == "--assignment")
+    {
+      const std::string& v = value();
+      if (v != "nearest" && v != "paper")
+        throw UsageError("--assignment must be nearest or paper, got '" + v + "'");
+      a.assignment = v == "paper" ? Assignment::Paper : Assignment::Nearest;
+    }
+    else if (flag == "--repair")
+      a.repair = true;
+    else if (flag == "--obstruction")
+      a.obstructions.push_back(ParseRasPointAsLps(value(), flag));
+    else if (flag == "--centerline")
+      a.centerline = value();
+    else if (flag == "--arteryTerritories")
+      a.arteryTerritories = value();
+    else if (flag == "--lvTerritories")
+      a.lvTerritories = value();
+    else if (flag == "--atRisk")
+      a.atRisk = value();
+    else if (flag == "--segmentTable")
+      a.segmentTable = value();
+    else if (flag == "--returnparameterfile")
+      a.returnParameterFile = value();
+    else if (flag == "--processinformationaddress")
+      (void)value(); // shared-object modules only; an executable reports progress on stdout
+    else
+      throw UsageError("unknown option '" + flag + "'");
+  }
+
+  if (a.artery[0].empty())
+    throw UsageError("--artery1 is required");
+  for (int k = 0; k < 2; ++k)
+  {
+    const std::string n = std::to_string(k + 1);
+    if (!a.artery[k].empty() && a.roots[k].empty())
+      throw UsageError("--artery" + n + " " + a.artery[k] + ": no --root" + n + " point given for this artery");
+    if (a.artery[k].empty() && !a.roots[k].empty())
+      throw UsageError("--root" + n + " given without --artery" + n);
+  }
+  if (a.lv.empty())
+  {
+    if (!a.obstructions.empty())
+      throw UsageError("--obstruction needs the left-ventricle model (--lv)");
+    if (!a.lvTerritories.empty())
+      throw UsageError("--lvTerritories needs the left-ventricle model (--lv)");
+    if (!a.atRisk.empty())
+      throw UsageError("--atRisk needs the left-ventricle model (--lv)");
+  }
+  return a;
+}
+
+/// Fails before any work when an output could not be written: its folder is missing or read-only,
+/// or the path is a folder or one of the inputs.
+void RequireWritable(const std::string& path, const std::string& option, const std::vector<std::string>& inputs)
+{
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    throw Error(option + " " + path + ": is a directory");
+  for (const std::string& in : inputs)
+    if (fs::equivalent(path, in, ec))
+      throw Error(option + " " + path + ": is also an input");
+  const fs::path parent = fs::absolute(path, ec).parent_path();
+  if (!fs::is_directory(parent, ec))
+    throw Error(option + " " + path + ": no such folder " + parent.string());
+  if (access(parent.c_str(), W_OK) != 0)
+    throw Error(option + " " + path + ": folder " + parent.string() + " is not writable");
+}
+
+/// Output files written under temporary names beside their targets and renamed into place only
+/// when every one is written, so a failed run leaves none of them.
+class PendingOutputs
+{
+public:
+  ~PendingOutputs()
+  {
+    std::error_code ec;
+    for (const auto& [temporary, target] : files_)
+      std::filesystem::remove(temporary, ec);
+  }
+
+  /// Runs `write(temporary)` for `target`; a failure names the target, not the temporary name.
+  void Write(const std::string& target, const std::function<void(const std::string&)>& write)
+  {
+    const std::filesystem::path t(target);
+    const std::string temporary =
+      (t.parent_path() / ("." + t.filename().string() + ".partial-" + std::to_string(getpid()))).string();
+    files_.emplace_back(temporary, target);
+    try
+    {
+      write(temporary);
+    }
+    catch (const Error&)
+    {
+      throw Error(target + ": could not be written");
+    }
+  }
+
+  void Commit()
+  {
+    std::error_code ec;
+    for (std::size_t k = 0; k < files_.size(); ++k)
+    {
+      std::filesystem::rename(files_[k].first, files_[k].second, ec);
+      if (ec)
+      {
+        std::error_code ignored;
+        for (std::size_t j = 0; j < k; ++j)
+          std::filesystem::remove(files_[j].second, ignored);
+        throw Error(files_[k].second + ": could not be written (" + ec.message() + ")");
+      }
+    }
+    files_.clear();
+  }
+
+private:
+  std::vector<std::pair<std::string, std::string>> files_; // temporary, target
+};
+
+/// The columns of `medialabc run`'s segments.tsv.
+void WriteSegmentTable(const HeartPipeline& heart, const std::string& path)
+{
+  const bool lv = heart.HasLV();
+  std::ofstream tsv(path);
+  tsv.precision(10);
+  tsv << "SegmentId\tArteryId\tParentSegmentId\tLength_mm\tMeanRadius_mm\tArteryVolume_mm3\tArteryArea_mm2"
+      << (lv ? "\tTerritoryVolume_mm3\tTerritoryFraction" : "") << "\n";
+  for (const SegmentRow& r : BuildSegmentRows(heart))
+  {
+    tsv << r.segmentId << '\t' << r.arteryId << '\t' << r.parentSegmentId << '\t' << r.lengthMm << '\t'
+        << r.meanRadiusMm << '\t' << r.arteryVolumeMm3 << '\t' << r.arteryAreaMm2;
+    if (lv)
+      tsv << '\t' << r.territoryVolumeMm3 << '\t' << r.territoryFraction;
+    tsv << '\n';
+  }
+  tsv.close();
+  if (!tsv)
+    throw Error(path + ": could not be written");
+}
+
+/// The table's schema (segments.schema.tsv's text), which Slicer's table reader finds beside `X.tsv`
+/// as `X.schema.tsv` and takes the column types from.
+void WriteSegmentSchema(const HeartPipeline& heart, const std::string& path)
+{
+  std::ofstream schema(path);
+  schema << "columnName\ttype\tunit\tdescription\n"
+         << "SegmentId\tint\t\tsegment of the medial axis, unique over all arteries\n"
+         << "ArteryId\tint\t\t0-based artery, in the order given\n"
+         << "ParentSegmentId\tint\t\tproximal segment, -1 at a root\n"
+         << "Length_mm\tdouble\tmm\tlength of the segment's polyline\n"
+         << "MeanRadius_mm\tdouble\tmm\tmean distance from the segment's nodes to the wall\n"
+         << "ArteryVolume_mm3\tdouble\tmm3\tvolume of the artery tets assigned to the segment\n"
+         << "ArteryArea_mm2\tdouble\tmm2\tarea of the artery wall assigned to the segment\n";
+  if (heart.HasLV())
+    schema << "TerritoryVolume_mm3\tdouble\tmm3\tvolume of the LV tets assigned to the segment\n"
+           << "TerritoryFraction\tdouble\t\tTerritoryVolume_mm3 over the LV volume\n";
+  schema.close();
+  if (!schema)
+    throw Error(path + ": could not be written");
+}
+
+std::string SchemaPathFor(const std::string& tsv)
+{
+  const std::string ext = ".tsv";
+  if (tsv.size() > ext.size() && tsv.compare(tsv.size() - ext.size(), ext.size(), ext) == 0)
+    return tsv.substr(0, tsv.size() - ext.size()) + ".schema.tsv";
+  return tsv + ".schema.tsv";
+}
+
+/// The LV surface with cell data AtRisk (0/1: the face's tet lies below one of `risk`'s nodes) beside SegmentId.
+vtkSmartPointer<vtkPolyData> AtRiskPolyData(const HeartPipeline& heart, const AtRisk& risk)
+{
+  vtkSmartPointer<vtkPolyData> poly = LVSurfacePolyData(heart);
+  const LVResult& lv = heart.LV();
+  const TerritoryIndex& index = heart.Index();
+  vtkNew<vtkIntArray> flag;
+  flag->SetName("AtRisk");
+  flag->SetNumberOfValues(vtkIdType(lv.surface.triangles.size()));
+  for (std::size_t f = 0; f < lv.surface.triangles.size(); ++f)
+  {
+    const int tet = lv.faceTet[f];
+    bool below = false;
+    for (int n : risk.nodes)
+      below = below || (tet >= 0 && index.Below(n, lv.tetNode[tet]));
+    flag->SetValue(vtkIdType(f), below ? 1 : 0);
+  }
+  poly->GetCellData()->AddArray(flag);
+  poly->GetCellData()->SetActiveScalars("AtRisk");
+  return poly;
+}
+
+void Progress(double fraction)
+{
+  std::cout << "<filter-progress>" << fraction << "</filter-progress>" << std::endl;
+}
+
+/// A core message as a Slicer user reads it: the temporary file it names is given its parameter's
+/// label, and points (LPS, the meshes' frame) are said to be LPS, since the user picked them in RAS.
+std::string ForSlicerUser(std::string message, const Arguments& a)
+{
+  const std::pair<std::string, const char*> inputs[] = {
+    {a.artery[0], "artery 1 model "}, {a.artery[1], "artery 2 model "}, {a.lv, "left-ventricle model "}};
+  for (const auto& [path, label] : inputs)
+    if (!path.empty() && message.rfind(path + ":", 0) == 0)
+    {
+      message = label + message;
+      break;
+    }
+  if (message.find("root point (") != std::string::npos || message.find("obstruction point (") != std::string::npos)
+    message += " (LPS coordinates: Slicer shows R = -x, A = -y)";
+  return message;
+}
+
+int Run(const Arguments& a)
+{
+  const auto start = std::chrono::steady_clock::now();
+  std::cout << "<filter-start>\n<filter-name>" << kName << "</filter-name>\n"
+            << "<filter-comment>Medial-ABC coronary territories</filter-comment>\n</filter-start>" << std::endl;
+
+  std::vector<std::string> inputs;
+  for (const std::string& f : {a.artery[0], a.artery[1], a.lv})
+    if (!f.empty())
+      inputs.push_back(f);
+  for (const auto& [path, option] :
+       {std::pair{a.centerline, "--centerline"}, std::pair{a.arteryTerritories, "--arteryTerritories"},
+        std::pair{a.lvTerritories, "--lvTerritories"}, std::pair{a.atRisk, "--atRisk"},
+        std::pair{a.segmentTable, "--segmentTable"}, std::pair{a.returnParameterFile, "--returnparameterfile"}})
+    if (!path.empty())
+      RequireWritable(path, option, inputs);
+  for (const std::string& f : inputs)
+    (void)RequireReadable(f);
+  RequireMemory(inputs);
+
+  ArteryParameters common;
+  if (a.deltaMin > 0)
+    common.deltaMin = a.deltaMin;
+  common.thetaMaxPercentile = a.thetaMaxPercentile;
+  common.assignment = a.assignment;
+  common.repair = a.repair;
+  HeartParameters heartParameters;
+  heartParameters.lvAssignment = a.assignment;
+  heartParameters.repairLV = a.repair;
+
+  HeartPipeline heart;
+  for (int k = 0; k < 2; ++k)
+    if (!a.artery[k].empty())
+    {
+      ArteryParameters p = common;
+      p.rootPoints = a.roots[k];
+      // Slicer's temporary model files carry SPACE=LPS; a file tagged RAS is turned, an untagged one taken as LPS.
+      SurfaceMesh mesh = ReadSurfaceMeshLPS(a.artery[k], Frame::LPS);
+      heart.AddArtery("artery" + std::to_string(heart.ArteryCount()), a.artery[k], std::move(mesh)).SetParameters(p);
+    }
+  if (!a.lv.empty())
+    heart.SetLV(a.lv, ReadSurfaceMeshLPS(a.lv, Frame::LPS));
+  heart.SetParameters(heartParameters);
+  Progress(0.1);
+
+  heart.Update();
+  Progress(0.85);
+  for (int k = 0; k < heart.ArteryCount(); ++k)
+  {
+    const ArteryResult& r = heart.Artery(k).Result();
+    for (const std::string& w : r.diagnostics.repairs)
+      std::cout << "repaired " << heart.Artery(k).File() << ": " << w << std::endl;
+    for (const std::string& w : r.diagnostics.warnings)
+      std::cout << "warning: " << heart.Artery(k).File() << ": " << w << std::endl;
+    if (!r.cycleCuts.empty())
+      std::cout << "warning: " << heart.Artery(k).File() << ": " << r.cycleCuts.size()
+                << " loop(s) of the medial axis were cut" << std::endl;
+  }
+  if (heart.HasLV())
+  {
+    for (const std::string& w : heart.LV().diagnostics.repairs)
+      std::cout << "repaired " << heart.LVFile() << ": " << w << std::endl;
+    for (const std::string& w : heart.LV().diagnostics.warnings)
+      std::cout << "warning: " << heart.LVFile() << ": " << w << std::endl;
+  }
+
+  AtRisk risk;
+  if (!a.obstructions.empty())
+  {
+    std::vector<AtRisk> single;
+    for (const Vec3& p : a.obstructions)
+      single.push_back(heart.Index().Query(p));
+    risk = heart.Index().Union(single);
+  }
+  Progress(0.9);
+
+  PendingOutputs outputs;
+  const std::vector<const ArteryPipeline*> arteries = heart.Arteries();
+  auto model = [&](const std::string& target, vtkSmartPointer<vtkPolyData> poly) {
+    outputs.Write(target, [&](const std::string& path) { WritePolyData(poly, path, "LPS"); });
+  };
+  if (!a.centerline.empty())
+    model(a.centerline, CenterlinePolyData(arteries));
+  if (!a.arteryTerritories.empty())
+    model(a.arteryTerritories, ArterySurfacesPolyData(arteries));
+  if (!a.lvTerritories.empty())
+    model(a.lvTerritories, LVSurfacePolyData(heart));
+  if (!a.atRisk.empty())
+    model(a.atRisk, AtRiskPolyData(heart, risk));
+  if (!a.segmentTable.empty())
+  {
+    outputs.Write(a.segmentTable, [&](const std::string& path) { WriteSegmentTable(heart, path); });
+    outputs.Write(SchemaPathFor(a.segmentTable), [&](const std::string& path) { WriteSegmentSchema(heart, path); });
+  }
+  if (!a.returnParameterFile.empty())
+    outputs.Write(a.returnParameterFile, [&](const std::string& path) {
+      std::ofstream out(path);
+      out.precision(std::numeric_limits<double>::max_digits10);
+      out << "atRiskVolumeMl = " << risk.volumeMm3 / 1000.0 << "\n"
+          << "atRiskFraction = " << risk.fraction << "\n"
+          << "lvVolumeMl = " << (heart.HasLV() ? heart.LV().volume : 0.0) / 1000.0 << "\n";
+      out.close();
+      if (!out)
+        throw Error(path + ": could not be written");
+    });
+  outputs.Commit();
+  Progress(1.0);
+
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::cout << "<filter-end>\n<filter-name>" << kName << "</filter-name>\n<filter-time>" << seconds
+            << "</filter-time>\n</filter-end>" << std::endl;
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  try
+  {
+    if (std::find(args.begin(), args.end(), "--xml") != args.end())
+    {
+      std::cout << kXml;
+      return 0;
+    }
+    if (args.empty() || args[0] == "--help" || args[0] == "-h")
+    {
+      std::cout << kUsage;
+      return args.empty() ? 2 : 0;
+    }
+    const Arguments parsed = Parse(args);
+    try
+    {
+      return Run(parsed);
+    }
+    catch (const std::exception& e)
+    {
+      std::cerr << kName << ": " << ForSlicerUser(e.what(), parsed) << std::endl;
+      return 1;
+    }
+  }
+  catch (const UsageError& e)
+  {
+    std::cerr << kName << ": " << e.what() << std::endl;
+    return 2;
+  }
+  catch (const std::exception& e)
+  {
+    std::cerr << kName << ": " << e.what() << std::endl;
+    return 1;
+  }
+}
