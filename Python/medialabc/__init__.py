@@ -1,0 +1,158 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""Medial-ABC coronary territory analysis from Python.
+
+``vtkSlicerMedialABCLogic`` is the C++ facade wrapped by VTK's own Python wrapping (as 3D Slicer wraps
+its logic classes): VTK objects in and out, ``False`` plus ``GetLastErrorMessage()`` on bad input.
+``Session`` is the Pythonic face of the same object: failures raise ``MedialABCError`` (a
+``RuntimeError`` whose text is the line ``medialabc run`` prints after ``medialabc: ``), bulk results
+come as numpy arrays, and every other method of the logic is reachable through it.
+
+    import medialabc
+    s = medialabc.Session()
+    lca = s.add_artery("lca.stl", roots=[(x, y, z)])
+    s.set_lv("lv.stl")
+    s.run()
+    s.logic.SetDeltaMin(2.0); s.run()         # re-runs from `shave` only
+    volume_mm3, fraction = s.query_at_risk([(x, y, z)])
+
+All coordinates are LPS millimetres (3D Slicer's file convention; a file's SPACE tag is honoured).
+"""
+
+from vtkmodules.util import numpy_support as _numpy_support
+from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray, vtkPoints
+
+from .vtkSlicerMedialABCModuleLogic import vtkSlicerMedialABCLogic
+
+__all__ = ["MedialABCError", "Session", "vtkSlicerMedialABCLogic", "STAGES", "LV_STAGES"]
+
+#: The artery stages of DESIGN.md, in pipeline order.
+STAGES = tuple(vtkSlicerMedialABCLogic.GetStageName(i) for i in range(vtkSlicerMedialABCLogic.GetNumberOfStages()))
+#: The LV's stages (artery index -1).
+LV_STAGES = ("check", "cdt-lv", "segment-lv")
+
+
+class MedialABCError(RuntimeError):
+    """Bad input: the one-line message of the core (the CLI prints it after ``medialabc: ``)."""
+
+
+def _points(points):
+    """A vtkPoints from an iterable of (x, y, z), or the vtkPoints itself."""
+    if isinstance(points, vtkPoints):
+        return points
+    out = vtkPoints()
+    out.SetDataTypeToDouble()
+    for p in points:
+        x, y, z = (float(c) for c in p)
+        out.InsertNextPoint(x, y, z)
+    return out
+
+
+class Session:
+    """One case: artery surfaces with their roots, the LV, thresholds, results and queries.
+
+    Attribute access not defined here goes to the wrapped ``vtkSlicerMedialABCLogic`` (``self.logic``).
+    """
+
+    def __init__(self, logic=None):
+        self.logic = logic if logic is not None else vtkSlicerMedialABCLogic()
+
+    def __getattr__(self, name):
+        return getattr(self.logic, name)
+
+    def _check(self, ok):
+        if not ok:
+            raise MedialABCError(self.logic.GetLastErrorMessage())
+
+    # Inputs ---------------------------------------------------------------------------------------
+    def add_artery(self, surface, name=None, roots=()):
+        """An artery from a mesh file path or a vtkPolyData (LPS mm); returns its index."""
+        if isinstance(surface, str):
+            index = self.logic.AddArteryFromFile(surface)
+        else:
+            index = self.logic.AddArtery(surface, name or "")
+        self._check(index >= 0)
+        for root in roots:
+            self.add_root(index, root)
+        return index
+
+    def add_root(self, artery, point):
+        x, y, z = (float(c) for c in point)
+        self._check(self.logic.AddRootPoint(artery, x, y, z))
+
+    def set_lv(self, surface, name=None):
+        """The LV myocardium from a mesh file path or a vtkPolyData (LPS mm)."""
+        if isinstance(surface, str):
+            self._check(self.logic.SetLVSurfaceFromFile(surface))
+        else:
+            self._check(self.logic.SetLVSurface(surface, name or "LV"))
+
+    # Running --------------------------------------------------------------------------------------
+    def run(self):
+        """Runs the stale stages; raises MedialABCError on bad input."""
+        self._check(self.logic.Update())
+        return self
+
+    def stages(self, artery):
+        """{stage: (milliseconds, recomputed, size)} of the last run; artery -1 is the LV."""
+        names = LV_STAGES if artery == -1 else STAGES
+        return {
+            s: (self.logic.GetStageMilliseconds(artery, s), bool(self.logic.GetStageRecomputed(artery, s)),
+                int(self.logic.GetStageSize(artery, s)))
+            for s in names
+        }
+
+    def recomputed(self, artery):
+        """The stages the last run recomputed, in pipeline order."""
+        return [s for s, (_, ran, _) in self.stages(artery).items() if ran]
+
+    # Results as numpy -----------------------------------------------------------------------------
+    def axis(self, artery):
+        """The artery's medial-axis nodes: positions (N, 3) mm, radius (N,) mm, node_id, parent (index
+        into the same arrays, -1 at a root) and segment (global SegmentId), all numpy arrays."""
+        positions, radius = vtkPoints(), vtkDoubleArray()
+        node_id, parent, segment = vtkIntArray(), vtkIntArray(), vtkIntArray()
+        if not (self.logic.HasResults() and 0 <= artery < self.logic.GetNumberOfArteries()):
+            raise MedialABCError("no results for artery %d: run() has not succeeded" % artery)
+        self.logic.GetAxisNodePositions(artery, positions)
+        self.logic.GetAxisNodeRadii(artery, radius)
+        self.logic.GetAxisNodeIds(artery, node_id)
+        self.logic.GetAxisNodeParents(artery, parent)
+        self.logic.GetAxisNodeSegments(artery, segment)
+        return {
+            "positions": _numpy_support.vtk_to_numpy(positions.GetData()).reshape(-1, 3),
+            "radius": _numpy_support.vtk_to_numpy(radius),
+            "node_id": _numpy_support.vtk_to_numpy(node_id),
+            "parent": _numpy_support.vtk_to_numpy(parent),
+            "segment": _numpy_support.vtk_to_numpy(segment),
+        }
+
+    def delta_profile(self, artery):
+        """The delta_i of `shave` (Appendix A, Fig. A1) as a numpy array."""
+        a = vtkDoubleArray()
+        self._check(self.logic.GetDeltaProfile(artery, a))
+        return _numpy_support.vtk_to_numpy(a)
+
+    def nodal_angles(self, artery):
+        """The nodal angles (degrees) of `straighten` (Appendix B, Fig. B1) as a numpy array."""
+        a = vtkDoubleArray()
+        self._check(self.logic.GetNodalAngles(artery, a))
+        return _numpy_support.vtk_to_numpy(a)
+
+    def segments(self):
+        """segments.tsv as {column: numpy array}."""
+        table = self.logic.GetSegmentTable()
+        self._check(table is not None)
+        return {
+            table.GetColumnName(c): _numpy_support.vtk_to_numpy(table.GetColumn(c))
+            for c in range(table.GetNumberOfColumns())
+        }
+
+    # Obstructions ---------------------------------------------------------------------------------
+    def query_at_risk(self, points):
+        """Obstruction points (LPS mm); returns (at-risk volume mm^3, fraction of the LV) of their union."""
+        self._check(self.logic.QueryAtRisk(_points(points)))
+        return self.logic.GetAtRiskVolume(), self.logic.GetAtRiskFraction()
+
+    def write_results(self, folder):
+        """The result folder of `medialabc run`, written atomically."""
+        self._check(self.logic.WriteResults(str(folder)))
