@@ -59,9 +59,9 @@ vtkSmartPointer<vtkDoubleArray> DoubleColumn(const char* name, vtkIdType size)
   return a;
 }
 
-/// Fig. 20's labelling: cell data AtRisk (0/1) and SegmentOrAtRisk (the SegmentId, or `atRiskIndex`
-/// of the colour table where at risk), the active scalars.
-void AddAtRisk(vtkPolyData* poly, const std::vector<int>& atRisk, int atRiskIndex)
+/// Fig. 20's labelling: cell data AtRisk (0/1) and SegmentOrAtRisk, the active scalars: the colour-table
+/// index `atRiskIndex` where at risk, elsewhere the SegmentId plus `segmentOffset`.
+void AddAtRisk(vtkPolyData* poly, const std::vector<int>& atRisk, int atRiskIndex, int segmentOffset)
 {
   auto* segment = vtkIntArray::SafeDownCast(poly->GetCellData()->GetArray("SegmentId"));
   auto risk = IntColumn("AtRisk", vtkIdType(atRisk.size()));
@@ -69,7 +69,7 @@ void AddAtRisk(vtkPolyData* poly, const std::vector<int>& atRisk, int atRiskInde
   for (std::size_t f = 0; f < atRisk.size(); ++f)
   {
     risk->SetValue(vtkIdType(f), atRisk[f]);
-    label->SetValue(vtkIdType(f), atRisk[f] ? atRiskIndex : segment->GetValue(vtkIdType(f)));
+    label->SetValue(vtkIdType(f), atRisk[f] ? atRiskIndex : segmentOffset + segment->GetValue(vtkIdType(f)));
   }
   poly->GetCellData()->AddArray(risk);
   poly->GetCellData()->AddArray(label);
@@ -279,6 +279,12 @@ MRMLColorTable SegmentColorTable(int segments)
   }
   c.entries.push_back({segments, "Myocardium_at_risk", {0, 100, 0, 255}});
   c.entries.push_back({segments + 1, "Artery_at_risk", {215, 215, 215, 255}});
+  for (int s = 0; s < segments; ++s) // pastel territories around the myocardium at risk, as in Fig. 20
+  {
+    const auto& rgba = c.entries[s].rgba;
+    c.entries.push_back({segments + 2 + s, "Segment_" + std::to_string(s) + "_pastel",
+                         {150 + 105 * rgba[0] / 255, 150 + 105 * rgba[1] / 255, 150 + 105 * rgba[2] / 255, 255}});
+  }
   return c;
 }
 
@@ -356,8 +362,9 @@ void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, c
     return scene->GetModel(node->GetNthNodeReferenceID(role, node->GetNumberOfNodeReferences(role) - 1));
   };
   const bool atRisk = !obstructions.empty();
-  addModel(CenterlinePolyData(arteries), "MedialABC centerline", Node::CenterlineModelRole(), "SegmentId", true)
-    ->display.lineWidth = 3.0;
+  vtkSmartPointer<vtkPolyData> centerline = CenterlinePolyData(arteries);
+  centerline->GetCellData()->SetActiveScalars("SegmentId"); // the point data's stay Radius
+  addModel(centerline, "MedialABC centerline", Node::CenterlineModelRole(), "SegmentId", true)->display.lineWidth = 3.0;
   addModel(ArterySurfacesPolyData(arteries), "MedialABC artery territories", Node::ArteryTerritoriesModelRole(),
            "SegmentId", !atRisk);
   if (heart.HasLV())
@@ -398,10 +405,10 @@ void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, c
     }
   }
   vtkSmartPointer<vtkPolyData> myocardium = LVSurfacePolyData(heart);
-  AddAtRisk(myocardium, lvRisk, segments);
+  AddAtRisk(myocardium, lvRisk, segments, segments + 2);
   addModel(myocardium, "MedialABC myocardium at risk", Node::AtRiskModelRole(), "SegmentOrAtRisk", true);
   vtkSmartPointer<vtkPolyData> vessels = ArterySurfacesPolyData(arteries);
-  AddAtRisk(vessels, arteryRisk, segments + 1);
+  AddAtRisk(vessels, arteryRisk, segments + 1, 0);
   addModel(vessels, "MedialABC arteries at risk", Node::AtRiskModelRole(), "SegmentOrAtRisk", true);
 
   const vtkIdType rows = vtkIdType(single.size() + 1);

@@ -58,7 +58,9 @@ RunInputs GetSceneInputs(vtkMRMLMedialABCScene* scene);
 void SetPipelineInputs(HeartPipeline& heart, const RunInputs& inputs);
 
 /// Colours of the segments (index = SegmentId, the palette of scripts/render_result.py), then the
-/// two at-risk colours of Fig. 20: myocardium at risk (dark green), at-risk artery (light grey).
+/// colours of Fig. 20 (scripts/render_territories.py): myocardium at risk (dark green, index
+/// `segments`), at-risk artery (light grey, `segments` + 1), and the pastel territories around the
+/// myocardium at risk (`segments` + 2 + SegmentId).
 MRMLColorTable SegmentColorTable(int segments);
 /// segments.tsv as a table node.
 MRMLTable SegmentTable(const std::vector<SegmentRow>& rows, bool withLV);

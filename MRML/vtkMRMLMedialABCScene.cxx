@@ -217,12 +217,12 @@ XmlElement StorageElement(const std::string& tag, const std::string& id, const s
   return e.Set("useCompression", "1").Set("defaultWriteFileExtension", extension).Set("readState", "0").Set("writeState", "0");
 }
 
-nlohmann::json Color(const std::array<double, 3>& c) { return {c[0], c[1], c[2]}; }
+nlohmann::ordered_json Color(const std::array<double, 3>& c) { return {c[0], c[1], c[2]}; }
 
 /// The .mrk.json Slicer 5 writes for a fiducial list (schema v1.0.3).
-nlohmann::json MarkupsJson(const MRMLMarkups& m)
+nlohmann::ordered_json MarkupsJson(const MRMLMarkups& m)
 {
-  nlohmann::json points = nlohmann::json::array();
+  nlohmann::ordered_json points = nlohmann::ordered_json::array();
   for (std::size_t i = 0; i < m.points.size(); ++i)
   {
     const Vec3& p = m.points[i];
@@ -238,7 +238,7 @@ nlohmann::json MarkupsJson(const MRMLMarkups& m)
                       {"positionStatus", "defined"}});
   }
   const MRMLDisplay& d = m.display;
-  nlohmann::json display = {{"visibility", d.visibility},
+  nlohmann::ordered_json display = {{"visibility", d.visibility},
                             {"opacity", d.opacity},
                             {"color", Color(d.color)},
                             {"selectedColor", Color(d.selectedColor)},
@@ -262,7 +262,7 @@ nlohmann::json MarkupsJson(const MRMLMarkups& m)
                             {"lineColorFadingHueOffset", 0.0},
                             {"handlesInteractive", false},
                             {"snapMode", "toVisibleSurface"}};
-  nlohmann::json markup = {{"type", "Fiducial"},
+  nlohmann::ordered_json markup = {{"type", "Fiducial"},
                            {"coordinateSystem", m.coordinateSystem},
                            {"coordinateUnits", "mm"},
                            {"locked", m.locked},
@@ -270,9 +270,9 @@ nlohmann::json MarkupsJson(const MRMLMarkups& m)
                            {"labelFormat", "%N-%d"},
                            {"lastUsedControlPointNumber", m.points.size()},
                            {"controlPoints", points},
-                           {"measurements", nlohmann::json::array()},
+                           {"measurements", nlohmann::ordered_json::array()},
                            {"display", display}};
-  return {{"@schema", kSchemaURL}, {"markups", nlohmann::json::array({markup})}};
+  return {{"@schema", kSchemaURL}, {"markups", nlohmann::ordered_json::array({markup})}};
 }
 
 const char* TypeName(vtkAbstractArray* a)

@@ -425,7 +425,7 @@ TEST_F(MRMLScene, HoldsInputsAndOutputs)
   EXPECT_EQ(centerline->polyData->GetNumberOfLines(), vtkIdType(heart_->Forest().segmentEnd.size()));
   const MRMLColorTable* colors = scene_->GetColorTable(n->GetNodeReferenceID(Node::SegmentColorTableRole()));
   ASSERT_NE(colors, nullptr);
-  EXPECT_EQ(colors->NumberOfColors(), int(heart_->Forest().segmentEnd.size()) + 2);
+  EXPECT_EQ(colors->NumberOfColors(), 2 * int(heart_->Forest().segmentEnd.size()) + 2);
   EXPECT_EQ(centerline->display.colorNodeID, colors->id);
 
   // The at-risk table's union row is the index's answer, and the myocardium model marks exactly the
