@@ -422,6 +422,8 @@ bool vtkSlicerMedialABCLogic::Update()
 
 bool vtkSlicerMedialABCLogic::HasResults() { return this->Internal->hasResults; }
 
+const HeartPipeline& vtkSlicerMedialABCLogic::GetPipeline() const { return this->Internal->heart; }
+
 // Outputs ----------------------------------------------------------------------------------------------
 
 vtkPolyData* vtkSlicerMedialABCLogic::GetCenterline()

@@ -22,6 +22,11 @@ class vtkPoints;
 class vtkPolyData;
 class vtkTable;
 class vtkUnstructuredGrid;
+#ifndef __VTK_WRAP__
+namespace medialabc {
+class HeartPipeline;
+}
+#endif
 
 class vtkSlicerMedialABCLogic : public vtkObject
 {
@@ -183,6 +188,11 @@ public:
   /// The medial axis of one artery surface (LPS mm) from its root points, with the default parameters,
   /// into `centerline` (as GetCenterline()). False on bad input (the reason goes to VTK's warning output).
   static bool ComputeMedialAxis(vtkPolyData* artery, vtkPoints* roots, vtkPolyData* centerline);
+
+#ifndef __VTK_WRAP__
+  /// The pipeline behind the facade, for the C++ layers above Logic (MRML node adapters); not wrapped.
+  const medialabc::HeartPipeline& GetPipeline() const;
+#endif
 
 protected:
   vtkSlicerMedialABCLogic();

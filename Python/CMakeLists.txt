@@ -40,4 +40,11 @@ foreach(f ${_medialabc_package_files})
   configure_file(medialabc/${f} ${CMAKE_BINARY_DIR}/${MEDIALABC_PYTHON_DESTINATION}/medialabc/${f} COPYONLY)
   install(FILES medialabc/${f} DESTINATION ${MEDIALABC_PYTHON_DESTINATION}/medialabc COMPONENT python)
 endforeach()
-set(MEDIALABC_PYTHONPATH ${CMAKE_BINARY_DIR}/${MEDIALABC_PYTHON_DESTINATION} PARENT_SCOPE)
+
+# The scripted module tests and the examples' test (testing is enabled here because this folder is
+# added before the top level enables it).
+if(MEDIALABC_BUILD_TESTING)
+  enable_testing()
+  set(MEDIALABC_PYTHONPATH ${CMAKE_BINARY_DIR}/${MEDIALABC_PYTHON_DESTINATION})
+  add_subdirectory(${PROJECT_SOURCE_DIR}/Testing/Python ${CMAKE_BINARY_DIR}/Testing/Python)
+endif()

@@ -1,0 +1,13 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+# Scripted module tests (pytest), run through the build tree's medialabc package on the phantoms.
+set(_medialabc_python_test_env
+  "PYTHONPATH=${MEDIALABC_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}"
+  "MEDIALABC_PHANTOM_DIR=${CMAKE_BINARY_DIR}/Testing/phantoms"
+  "MEDIALABC_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
+foreach(name session tuning obstructions bad_input)
+  add_test(NAME python.${name}
+           COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/test_medialabc_${name}.py)
+  set_tests_properties(python.${name} PROPERTIES LABELS "python" FIXTURES_REQUIRED phantoms
+                       ENVIRONMENT "${_medialabc_python_test_env}")
+endforeach()

@@ -1,0 +1,50 @@
+# SPDX-License-Identifier: AGPL-3.0-or-later
+"""Obstruction points clicked on the LAD (paper Fig. 20): the myocardium at risk downstream."""
+import pytest
+
+from conftest import branch, session_on
+
+
+@pytest.fixture(scope="module")
+def session(phantom):
+    folder, truth = phantom
+    return session_on(folder, truth)
+
+
+@pytest.fixture(scope="module")
+def lad(phantom):
+    _, truth = phantom
+    return branch(truth, 0, "LAD")["points"]
+
+
+def test_distal_obstruction_puts_less_at_risk(session, lad):
+    proximal, distal = lad[len(lad) * 3 // 10], lad[len(lad) * 7 // 10]
+    v_proximal, f_proximal = session.query_at_risk([proximal])
+    v_distal, f_distal = session.query_at_risk([distal])
+    assert 0 < v_distal < v_proximal
+    assert 0 < f_distal < f_proximal < 1
+    assert f_proximal == pytest.approx(v_proximal / session.GetLVVolume(), rel=1e-12)
+    # Both together: the union is the proximal answer.
+    v_both, _ = session.query_at_risk([proximal, distal])
+    assert v_both == pytest.approx(v_proximal, rel=1e-12)
+    assert session.GetNumberOfObstructions() == 2
+    assert session.GetObstructionAtRiskVolume(1) == pytest.approx(v_distal, rel=1e-12)
+
+
+def test_at_risk_surface_marks_the_territory(session, lad):
+    session.query_at_risk([lad[len(lad) // 3]])
+    surface = session.GetAtRiskSurface()
+    risk = surface.GetCellData().GetArray("AtRisk")
+    assert risk is not None and risk.GetNumberOfTuples() == surface.GetNumberOfCells()
+    marked = sum(1 for i in range(risk.GetNumberOfTuples()) if risk.GetValue(i))
+    assert 0 < marked < surface.GetNumberOfCells()
+    tets = session.GetAtRiskTets()
+    assert tets.GetCellData().GetArray("AtRisk") is not None
+
+
+def test_further_downstream_never_puts_more_at_risk(session, lad):
+    previous = float("inf")
+    for k in range(1, 10):
+        volume, _ = session.query_at_risk([lad[k * (len(lad) - 1) // 10]])
+        assert volume <= previous + 1e-9
+        previous = volume
