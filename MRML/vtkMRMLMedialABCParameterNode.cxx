@@ -232,9 +232,10 @@ std::map<std::string, std::string> vtkMRMLMedialABCParameterNode::Parameters() c
 
 void vtkMRMLMedialABCParameterNode::SetParameter(const std::string& name, const std::string& value)
 {
-  auto number = [&](double& out) {
-    if (!medialabc::ParseDouble(value, out))
-      throw BadValue(name, value, "a number");
+  // The ranges `medialabc run` accepts: a scene file is input like any other.
+  auto number = [&](double& out, double low, double high, bool lowOpen, bool highOpen, const char* expected) {
+    if (!medialabc::ParseDouble(value, out) || out < low || out > high || (lowOpen && out == low) || (highOpen && out == high))
+      throw BadValue(name, value, expected);
   };
   auto boolean = [&](bool& out) {
     if (value != "true" && value != "false")
@@ -251,13 +252,13 @@ void vtkMRMLMedialABCParameterNode::SetParameter(const std::string& name, const 
   if (name == "DeltaMinMode")
     this->SetDeltaMinMode(enumeration(GetDeltaMinModeFromString(value.c_str()), "Auto or Value"));
   else if (name == "DeltaMin")
-    number(d), this->SetDeltaMin(d);
+    number(d, 0.0, 1e9, false, false, "a length >= 0 mm"), this->SetDeltaMin(d);
   else if (name == "ThetaMaxMode")
     this->SetThetaMaxMode(enumeration(GetThetaMaxModeFromString(value.c_str()), "Percentile or Degrees"));
   else if (name == "ThetaMaxPercentile")
-    number(d), this->SetThetaMaxPercentile(d);
+    number(d, 0.0, 100.0, true, true, "a percentile strictly between 0 and 100"), this->SetThetaMaxPercentile(d);
   else if (name == "ThetaMaxDegrees")
-    number(d), this->SetThetaMaxDegrees(d);
+    number(d, 0.0, 180.0, true, false, "an angle in (0, 180] degrees"), this->SetThetaMaxDegrees(d);
   else if (name == "Assignment")
     this->SetAssignment(enumeration(GetAssignmentFromString(value.c_str()), "Nearest or Paper"));
   else if (name == "Prune")

@@ -19,6 +19,7 @@
 #include <vtkXMLUtilities.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -523,7 +524,11 @@ MRMLTable ReadTable(const std::string& path, const std::string& schemaPath)
       else if (!cell.empty() && !ParseDouble(cell, v))
         throw Error(path + ": row " + std::to_string(r) + ", column " + name + ": '" + cell + "' is not a number");
       else if (auto* ints = vtkIntArray::SafeDownCast(column))
+      {
+        if (v != std::floor(v) || std::abs(v) > 2147483647.0)
+          throw Error(path + ": row " + std::to_string(r) + ", column " + name + ": '" + cell + "' is not an int");
         ints->SetValue(vtkIdType(r - 1), int(v));
+      }
       else
         vtkDoubleArray::SafeDownCast(column)->SetValue(vtkIdType(r - 1), v);
     }
@@ -543,11 +548,22 @@ MRMLColorTable ReadColorTable(const std::string& path)
     ++lineNumber;
     if (line.empty() || line[0] == '#')
       continue;
+    // Slicer writes the components as 255 * the lookup table's doubles, so they need not be integers.
     std::istringstream fields(line);
     MRMLColorTable::Entry e;
-    if (!(fields >> e.index >> e.name >> e.rgba[0] >> e.rgba[1] >> e.rgba[2] >> e.rgba[3]) ||
-        (!c.entries.empty() && e.index <= c.entries.back().index))
-      throw Error(path + ": line " + std::to_string(lineNumber) + " is not 'index name r g b a' in increasing index order");
+    std::string index, rgba[4];
+    double v[5] = {};
+    bool ok = bool(fields >> index >> e.name >> rgba[0] >> rgba[1] >> rgba[2] >> rgba[3]) && ParseDouble(index, v[0]) &&
+              v[0] == std::floor(v[0]) && v[0] >= 0 && v[0] < 1e6 &&
+              (c.entries.empty() || v[0] > c.entries.back().index);
+    for (int k = 0; ok && k < 4; ++k)
+      ok = ParseDouble(rgba[k], v[k + 1]) && v[k + 1] >= 0 && v[k + 1] <= 255;
+    if (!ok)
+      throw Error(path + ": line " + std::to_string(lineNumber) +
+                  " is not 'index name r g b a' (0-255) with indices increasing from 0");
+    e.index = int(v[0]);
+    for (int k = 0; k < 4; ++k)
+      e.rgba[k] = int(std::lround(v[k + 1]));
     c.entries.push_back(e);
   }
   return c;

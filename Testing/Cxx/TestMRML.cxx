@@ -202,7 +202,8 @@ TEST(MRMLParameterNode, BadValuesAreRefused)
   for (const char* bad : {"parameter0=\"DeltaMin abc\"", "parameter0=\"DeltaMinMode Sometimes\"",
                           "parameter0=\"ThetaMaxMode percentile\"", "parameter0=\"Assignment Best\"",
                           "parameter0=\"Prune maybe\"", "parameter0=\"NoTerritorySegments 1 -2\"",
-                          "parameter0=\"ThetaMaxDegrees nan\""})
+                          "parameter0=\"ThetaMaxDegrees nan\"", "parameter0=\"ThetaMaxDegrees 0\"",
+                          "parameter0=\"ThetaMaxPercentile 100\"", "parameter0=\"DeltaMin -1\""})
   {
     vtkNew<Node> n;
     EXPECT_THROW(ReadBack(bad, n), Error) << bad;
