@@ -3,11 +3,12 @@
 set(_medialabc_python_test_env
   "PYTHONPATH=${MEDIALABC_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}"
   "MEDIALABC_PHANTOM_DIR=${CMAKE_BINARY_DIR}/Testing/phantoms"
-  "MEDIALABC_BIN_DIR=${CMAKE_BINARY_DIR}/bin")
-foreach(name session tuning obstructions bad_input)
+  "MEDIALABC_BIN_DIR=${CMAKE_BINARY_DIR}/bin"
+  "MEDIALABC_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/Examples")
+foreach(name session tuning obstructions bad_input examples)
   add_test(NAME python.${name}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
-                   ${CMAKE_CURRENT_SOURCE_DIR}/test_medialabc_${name}.py)
+                   ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
   set_tests_properties(python.${name} PROPERTIES LABELS "python" FIXTURES_REQUIRED phantoms
                        ENVIRONMENT "${_medialabc_python_test_env}")
 endforeach()
