@@ -46,6 +46,11 @@ add_test(NAME cli.contract_and_bad_input
                  ${PHANTOM_DIR}/seed1 ${CMAKE_BINARY_DIR}/Testing/cli)
 set_tests_properties(cli.contract_and_bad_input PROPERTIES FIXTURES_REQUIRED phantoms LABELS "cli")
 
+# Inputs the fuzzers found crashing a reader, each now refused with one clear line.
+add_test(NAME fuzz.regressions
+         COMMAND bash ${PROJECT_SOURCE_DIR}/Testing/Fuzz/regressions.sh ${CMAKE_BINARY_DIR}/bin)
+set_tests_properties(fuzz.regressions PROPERTIES LABELS "cli")
+
 # Territories and queries on the phantoms.
 add_executable(MedialABCTerritoryTests TestTerritories.cxx)
 target_link_libraries(MedialABCTerritoryTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantomTruth GTest::gtest_main)
