@@ -6,3 +6,7 @@ target_link_libraries(medialabc PRIVATE vtkSlicerMedialABCModuleLogic)
 add_executable(MedialABCTerritories MedialABCTerritories.cxx)
 target_link_libraries(MedialABCTerritories PRIVATE vtkSlicerMedialABCModuleLogic)
 target_compile_definitions(MedialABCTerritories PRIVATE MEDIALABC_VERSION="${PROJECT_VERSION}")
+# Slicer runs every executable of a module folder with --xml: the module gets a folder of its own.
+add_custom_command(TARGET MedialABCTerritories POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/slicer-modules
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different $<TARGET_FILE:MedialABCTerritories> ${CMAKE_BINARY_DIR}/slicer-modules/)

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
-# libFuzzer targets for the file readers: a standalone clang project (Testing/Fuzz/run.sh builds it),
+# libFuzzer targets for the file readers (meshes, truth JSON, saved results, MRML scenes): a standalone clang project (Testing/Fuzz/run.sh builds it),
 # never part of the main GCC build. It compiles only the Logic sources the readers and `check` need.
 cmake_minimum_required(VERSION 3.20)
 project(MedialABCFuzz LANGUAGES C CXX)
@@ -21,28 +21,30 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(MPI COMPONENTS C) # Debian's VTK links VTK::mpi to MPI::MPI_C
-find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore IOGeometry IOLegacy IOPLY IOXML)
+find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel FiltersCore FiltersGeneral IOGeometry IOLegacy IOPLY IOXML IOXMLParser)
 find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
 find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 
 get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+# The readers and what they call; the scene reader needs the result writer, hence the whole core.
+file(GLOB CORE_SOURCES ${ROOT}/Logic/Core/*.cxx)
 add_library(FuzzLogic STATIC
+  ${CORE_SOURCES}
+  ${ROOT}/Logic/InputLimits.cxx
   ${ROOT}/Logic/MedialABCIO.cxx
   ${ROOT}/Logic/ResultReader.cxx
-  ${ROOT}/Logic/Core/MeshCheck.cxx
-  ${ROOT}/Logic/Core/MeshRepair.cxx
-  ${ROOT}/Logic/Core/NodeLocator.cxx
-  ${ROOT}/Logic/Core/Territories.cxx
-  ${ROOT}/Logic/Core/Tetrahedralization.cxx
+  ${ROOT}/Logic/ResultWriter.cxx
+  ${ROOT}/MRML/vtkMRMLMedialABCParameterNode.cxx
+  ${ROOT}/MRML/vtkMRMLMedialABCScene.cxx
   ${ROOT}/Testing/Data/PhantomTruth.cxx
 )
-target_include_directories(FuzzLogic PUBLIC ${ROOT}/Logic ${ROOT}/Logic/Core ${ROOT}/Testing/Data)
+target_include_directories(FuzzLogic PUBLIC ${ROOT}/Logic ${ROOT}/Logic/Core ${ROOT}/MRML ${ROOT}/Testing/Data)
 target_include_directories(FuzzLogic SYSTEM PRIVATE ${TETGEN_INCLUDE_DIR})
 target_compile_definitions(FuzzLogic PRIVATE TETLIBRARY)
 target_link_libraries(FuzzLogic PUBLIC CGAL::CGAL Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
                       ${VTK_LIBRARIES} PRIVATE ${TETGEN_LIBRARY})
 
-foreach(target FuzzMeshReader FuzzTruthReader FuzzSavedResult)
+foreach(target FuzzMeshReader FuzzTruthReader FuzzSavedResult FuzzSceneReader)
   add_executable(${target} ${target}.cxx)
   target_link_libraries(${target} PRIVATE FuzzLogic)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer,${SANITIZERS})

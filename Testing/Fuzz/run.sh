@@ -8,7 +8,7 @@ SECONDS_TOTAL=${1:-60}
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
 BUILD=${MEDIALABC_FUZZ_BUILD:-$ROOT/build-fuzz}
-TARGETS=(FuzzMeshReader FuzzTruthReader FuzzSavedResult)
+TARGETS=(FuzzMeshReader FuzzTruthReader FuzzSavedResult FuzzSceneReader)
 PACKAGES=(clang libclang-rt-14-dev cmake make libvtk9-dev libcgal-dev libeigen3-dev nlohmann-json3-dev libtet1.5-dev)
 
 # Installs the Debian packages that are missing (apt-get update only when one is).
