@@ -371,6 +371,15 @@ void vtkSlicerMedialABCLogic::RemoveAllNoTerritorySegments()
   this->Modified();
 }
 
+int vtkSlicerMedialABCLogic::GetNumberOfNoTerritorySegments() { return int(this->Internal->noTerritory.size()); }
+
+int vtkSlicerMedialABCLogic::GetNoTerritorySegment(int index)
+{
+  if (index < 0 || index >= this->GetNumberOfNoTerritorySegments())
+    return -1;
+  return this->Internal->noTerritory[index];
+}
+
 // Running ----------------------------------------------------------------------------------------------
 
 bool vtkSlicerMedialABCLogic::Update()

@@ -104,6 +104,8 @@ public:
   /// A global SegmentId whose nodes supply no myocardium (`--no-territory`); needs an LV.
   void AddNoTerritorySegment(int segmentId);
   void RemoveAllNoTerritorySegments();
+  int GetNumberOfNoTerritorySegments();
+  int GetNoTerritorySegment(int index);
 
   // Running --------------------------------------------------------------------------------------------
   /// Runs the stale stages. False on bad input, with one line in GetLastErrorMessage(); the previous

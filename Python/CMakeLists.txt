@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 # Python bindings made with VTK's own wrapping (vtkWrapPython), as 3D Slicer wraps its logic classes:
 #   medialabc.vtkSlicerMedialABCModuleLogic  -- the wrapped facade vtkSlicerMedialABCLogic
+#   medialabc.vtkSlicerMedialABCModuleMRML   -- the wrapped vtkMRMLMedialABCParameterNode
 #   medialabc                                -- Python/medialabc: errors as exceptions, numpy views
 # Built into ${CMAKE_BINARY_DIR}/${MEDIALABC_PYTHON_DESTINATION} (PYTHONPATH for the build tree) and
 # installed to the same path under the install prefix.
@@ -15,9 +16,15 @@ set(MEDIALABC_PYTHON_DESTINATION "${_medialabc_python_destination}" CACHE STRING
 # Python extension: VTK's warning about shared Python modules over static VTK modules (several extensions
 # holding copies of one library) does not apply.
 set(BUILD_SHARED_LIBS ON)
+set(_medialabc_module_files ${CMAKE_CURRENT_SOURCE_DIR}/Logic/vtk.module)
+set(_medialabc_requested MedialABC::LogicWrapping)
+if(TARGET vtkSlicerMedialABCModuleMRML)
+  list(APPEND _medialabc_module_files ${CMAKE_CURRENT_SOURCE_DIR}/MRML/vtk.module)
+  list(APPEND _medialabc_requested MedialABC::MRMLWrapping)
+endif()
 vtk_module_scan(
-  MODULE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/Logic/vtk.module
-  REQUEST_MODULES MedialABC::LogicWrapping
+  MODULE_FILES ${_medialabc_module_files}
+  REQUEST_MODULES ${_medialabc_requested}
   PROVIDES_MODULES _medialabc_modules
   HIDE_MODULES_FROM_CACHE ON)
 vtk_module_build(

@@ -23,7 +23,13 @@ from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray, vtkPoints
 
 from .vtkSlicerMedialABCModuleLogic import vtkSlicerMedialABCLogic
 
-__all__ = ["MedialABCError", "Session", "vtkSlicerMedialABCLogic", "STAGES", "LV_STAGES"]
+try:  # built where the MRML layer is
+    from .vtkSlicerMedialABCModuleMRML import vtkMRMLMedialABCParameterNode
+except ImportError:  # pragma: no cover
+    vtkMRMLMedialABCParameterNode = None
+
+__all__ = ["MedialABCError", "Session", "vtkSlicerMedialABCLogic", "vtkMRMLMedialABCParameterNode", "STAGES",
+           "LV_STAGES"]
 
 #: The artery stages of DESIGN.md, in pipeline order.
 STAGES = tuple(vtkSlicerMedialABCLogic.GetStageName(i) for i in range(vtkSlicerMedialABCLogic.GetNumberOfStages()))
@@ -85,6 +91,47 @@ class Session:
             self._check(self.logic.SetLVSurfaceFromFile(surface))
         else:
             self._check(self.logic.SetLVSurface(surface, name or "LV"))
+
+    # Parameters <-> the module's parameter node ----------------------------------------------------
+    def apply_parameter_node(self, node):
+        """Thresholds, assignment, prune / recenter / repair and no-territory segments from a
+        vtkMRMLMedialABCParameterNode (the logic reacts to the node, as in Slicer)."""
+        N, logic = type(node), self.logic
+        if node.GetDeltaMinMode() == N.DeltaMinModeAuto:
+            logic.SetDeltaMinAuto()
+        else:
+            logic.SetDeltaMin(node.GetDeltaMin())
+        if node.GetThetaMaxMode() == N.ThetaMaxModePercentile:
+            logic.SetThetaMaxPercentile(node.GetThetaMaxPercentile())
+        else:
+            logic.SetThetaMaxDegrees(node.GetThetaMaxDegrees())
+        logic.SetAssignmentFromString(N.GetAssignmentAsString(node.GetAssignment()).lower())
+        logic.SetPrune(node.GetPrune())
+        logic.SetRecenter(node.GetRecenter())
+        logic.SetRepair(node.GetRepair())
+        logic.RemoveAllNoTerritorySegments()
+        for segment in node.GetNoTerritorySegments():
+            logic.AddNoTerritorySegment(segment)
+
+    def parameter_node(self):
+        """A vtkMRMLMedialABCParameterNode holding the session's parameters."""
+        if vtkMRMLMedialABCParameterNode is None:
+            raise MedialABCError("this build has no MRML layer")
+        N, logic = vtkMRMLMedialABCParameterNode, self.logic
+        node = N()
+        node.SetDeltaMinMode(N.DeltaMinModeAuto if logic.GetDeltaMinAuto() else N.DeltaMinModeValue)
+        node.SetDeltaMin(logic.GetDeltaMin())
+        node.SetThetaMaxMode(N.ThetaMaxModePercentile if logic.GetThetaMaxIsPercentile() else N.ThetaMaxModeDegrees)
+        node.SetThetaMaxPercentile(logic.GetThetaMaxPercentile())
+        if not logic.GetThetaMaxIsPercentile():
+            node.SetThetaMaxDegrees(logic.GetThetaMaxDegrees())
+        node.SetAssignment(N.GetAssignmentFromString(logic.GetAssignmentAsString().capitalize()))
+        node.SetPrune(logic.GetPrune())
+        node.SetRecenter(logic.GetRecenter())
+        node.SetRepair(logic.GetRepair())
+        for i in range(logic.GetNumberOfNoTerritorySegments()):
+            node.AddNoTerritorySegment(logic.GetNoTerritorySegment(i))
+        return node
 
     # Running --------------------------------------------------------------------------------------
     def run(self):
