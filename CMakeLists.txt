@@ -38,12 +38,18 @@ find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 add_subdirectory(Logic)
 add_subdirectory(MRML)
 add_subdirectory(CLI)
-# Python bindings with VTK's own wrapping (Python/): on where Python 3 and VTK's wrapping tools are found.
+# Python bindings with VTK's own wrapping (Python/): on where Python 3, VTK's wrapping tools and VTK's Python
+# modules are found (Debian: /usr/bin/python3; pass -DPython3_EXECUTABLE=/usr/bin/python3 beside a pyenv).
 find_package(Python3 COMPONENTS Interpreter Development.Module)
+set(_medialabc_python_default OFF)
 if(Python3_FOUND AND TARGET VTK::WrapPython AND TARGET VTK::WrapPythonInit)
-  set(_medialabc_python_default ON)
-else()
-  set(_medialabc_python_default OFF)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import vtkmodules.vtkCommonCore"
+                  RESULT_VARIABLE _medialabc_python_vtk OUTPUT_QUIET ERROR_QUIET)
+  if(_medialabc_python_vtk EQUAL 0)
+    set(_medialabc_python_default ON)
+  else()
+    message(STATUS "MedialABC: ${Python3_EXECUTABLE} cannot import vtkmodules: Python bindings off by default")
+  endif()
 endif()
 option(MEDIALABC_BUILD_PYTHON "Build the Python bindings (medialabc package), their tests and examples" ${_medialabc_python_default})
 if(MEDIALABC_BUILD_PYTHON)
