@@ -45,6 +45,25 @@ bool Guarded(std::string& message, F&& work)
   return false;
 }
 
+/// Runs `work` and returns its value; a thrown exception becomes `fallback` and its line in `message`.
+template <typename T, typename F>
+T Protected(std::string& message, T fallback, F&& work)
+{
+  try
+  {
+    return work();
+  }
+  catch (const std::exception& e)
+  {
+    message = e.what();
+  }
+  catch (...)
+  {
+    message = "internal error (unknown exception)";
+  }
+  return fallback;
+}
+
 const char* const kLVStages[] = {"check", "cdt-lv", "segment-lv"};
 
 /// The artery stage of that name, or -1.
@@ -437,84 +456,94 @@ const HeartPipeline& vtkSlicerMedialABCLogic::GetPipeline() const { return this-
 
 vtkPolyData* vtkSlicerMedialABCLogic::GetCenterline()
 {
-  Internals& in = *this->Internal;
-  if (!in.hasResults)
-    return nullptr;
-  if (!in.centerline)
-    in.centerline = CenterlinePolyData(in.heart.Arteries());
-  return in.centerline;
+  return Protected(this->LastErrorMessage, static_cast<vtkPolyData*>(nullptr), [&]() -> vtkPolyData* {
+    Internals& in = *this->Internal;
+    if (!in.hasResults)
+      return nullptr;
+    if (!in.centerline)
+      in.centerline = CenterlinePolyData(in.heart.Arteries());
+    return in.centerline;
+  });
 }
 
 vtkPolyData* vtkSlicerMedialABCLogic::GetArterySurfaces()
 {
-  Internals& in = *this->Internal;
-  if (!in.hasResults)
-    return nullptr;
-  if (!in.arterySurfaces)
-    in.arterySurfaces = ArterySurfacesPolyData(in.heart.Arteries());
-  return in.arterySurfaces;
+  return Protected(this->LastErrorMessage, static_cast<vtkPolyData*>(nullptr), [&]() -> vtkPolyData* {
+    Internals& in = *this->Internal;
+    if (!in.hasResults)
+      return nullptr;
+    if (!in.arterySurfaces)
+      in.arterySurfaces = ArterySurfacesPolyData(in.heart.Arteries());
+    return in.arterySurfaces;
+  });
 }
 
 vtkPolyData* vtkSlicerMedialABCLogic::GetLVSurface()
 {
-  Internals& in = *this->Internal;
-  if (!in.hasResults || !in.heart.HasLV())
-    return nullptr;
-  if (!in.lvSurface)
-    in.lvSurface = LVSurfacePolyData(in.heart);
-  return in.lvSurface;
+  return Protected(this->LastErrorMessage, static_cast<vtkPolyData*>(nullptr), [&]() -> vtkPolyData* {
+    Internals& in = *this->Internal;
+    if (!in.hasResults || !in.heart.HasLV())
+      return nullptr;
+    if (!in.lvSurface)
+      in.lvSurface = LVSurfacePolyData(in.heart);
+    return in.lvSurface;
+  });
 }
 
 vtkUnstructuredGrid* vtkSlicerMedialABCLogic::GetLVTets()
 {
-  Internals& in = *this->Internal;
-  if (!in.hasResults || !in.heart.HasLV())
-    return nullptr;
-  if (!in.lvTets)
-    in.lvTets = LVTetGrid(in.heart);
-  return in.lvTets;
+  return Protected(this->LastErrorMessage, static_cast<vtkUnstructuredGrid*>(nullptr), [&]() -> vtkUnstructuredGrid* {
+    Internals& in = *this->Internal;
+    if (!in.hasResults || !in.heart.HasLV())
+      return nullptr;
+    if (!in.lvTets)
+      in.lvTets = LVTetGrid(in.heart);
+    return in.lvTets;
+  });
 }
 
 vtkTable* vtkSlicerMedialABCLogic::GetSegmentTable()
 {
-  Internals& in = *this->Internal;
-  if (!in.hasResults)
-    return nullptr;
-  if (in.segmentTable)
+  return Protected(this->LastErrorMessage, static_cast<vtkTable*>(nullptr), [&]() -> vtkTable* {
+    Internals& in = *this->Internal;
+    if (!in.hasResults)
+      return nullptr;
+    if (in.segmentTable)
+      return in.segmentTable;
+    const bool lv = in.heart.HasLV();
+    auto segmentId = NamedArray<vtkIntArray>("SegmentId");
+    auto arteryId = NamedArray<vtkIntArray>("ArteryId");
+    auto parentId = NamedArray<vtkIntArray>("ParentSegmentId");
+    auto length = NamedArray<vtkDoubleArray>("Length_mm");
+    auto radius = NamedArray<vtkDoubleArray>("MeanRadius_mm");
+    auto volume = NamedArray<vtkDoubleArray>("ArteryVolume_mm3");
+    auto area = NamedArray<vtkDoubleArray>("ArteryArea_mm2");
+    auto territory = NamedArray<vtkDoubleArray>("TerritoryVolume_mm3");
+    auto fraction = NamedArray<vtkDoubleArray>("TerritoryFraction");
+    for (const SegmentRow& r : BuildSegmentRows(in.heart))
+    {
+      segmentId->InsertNextValue(r.segmentId);
+      arteryId->InsertNextValue(r.arteryId);
+      parentId->InsertNextValue(r.parentSegmentId);
+      length->InsertNextValue(r.lengthMm);
+      radius->InsertNextValue(r.meanRadiusMm);
+      volume->InsertNextValue(r.arteryVolumeMm3);
+      area->InsertNextValue(r.arteryAreaMm2);
+      territory->InsertNextValue(r.territoryVolumeMm3);
+      fraction->InsertNextValue(r.territoryFraction);
+    }
+    in.segmentTable = vtkSmartPointer<vtkTable>::New();
+    for (vtkAbstractArray* a : {(vtkAbstractArray*)segmentId, (vtkAbstractArray*)arteryId, (vtkAbstractArray*)parentId,
+                                (vtkAbstractArray*)length, (vtkAbstractArray*)radius, (vtkAbstractArray*)volume,
+                                (vtkAbstractArray*)area})
+      in.segmentTable->AddColumn(a);
+    if (lv)
+    {
+      in.segmentTable->AddColumn(territory);
+      in.segmentTable->AddColumn(fraction);
+    }
     return in.segmentTable;
-  const bool lv = in.heart.HasLV();
-  auto segmentId = NamedArray<vtkIntArray>("SegmentId");
-  auto arteryId = NamedArray<vtkIntArray>("ArteryId");
-  auto parentId = NamedArray<vtkIntArray>("ParentSegmentId");
-  auto length = NamedArray<vtkDoubleArray>("Length_mm");
-  auto radius = NamedArray<vtkDoubleArray>("MeanRadius_mm");
-  auto volume = NamedArray<vtkDoubleArray>("ArteryVolume_mm3");
-  auto area = NamedArray<vtkDoubleArray>("ArteryArea_mm2");
-  auto territory = NamedArray<vtkDoubleArray>("TerritoryVolume_mm3");
-  auto fraction = NamedArray<vtkDoubleArray>("TerritoryFraction");
-  for (const SegmentRow& r : BuildSegmentRows(in.heart))
-  {
-    segmentId->InsertNextValue(r.segmentId);
-    arteryId->InsertNextValue(r.arteryId);
-    parentId->InsertNextValue(r.parentSegmentId);
-    length->InsertNextValue(r.lengthMm);
-    radius->InsertNextValue(r.meanRadiusMm);
-    volume->InsertNextValue(r.arteryVolumeMm3);
-    area->InsertNextValue(r.arteryAreaMm2);
-    territory->InsertNextValue(r.territoryVolumeMm3);
-    fraction->InsertNextValue(r.territoryFraction);
-  }
-  in.segmentTable = vtkSmartPointer<vtkTable>::New();
-  for (vtkAbstractArray* a : {(vtkAbstractArray*)segmentId, (vtkAbstractArray*)arteryId, (vtkAbstractArray*)parentId,
-                              (vtkAbstractArray*)length, (vtkAbstractArray*)radius, (vtkAbstractArray*)volume,
-                              (vtkAbstractArray*)area})
-    in.segmentTable->AddColumn(a);
-  if (lv)
-  {
-    in.segmentTable->AddColumn(territory);
-    in.segmentTable->AddColumn(fraction);
-  }
-  return in.segmentTable;
+  });
 }
 
 int vtkSlicerMedialABCLogic::GetNumberOfSegments()
@@ -619,104 +648,118 @@ std::vector<int> AxisNodes(const ArteryResult& r)
 
 bool vtkSlicerMedialABCLogic::GetAxisNodePositions(int artery, vtkPoints* positions)
 {
-  MEDIALABC_ARTERY_RESULT(artery, false);
-  if (!positions)
-    return false;
-  const std::vector<int> nodes = AxisNodes(r);
-  positions->SetDataTypeToDouble();
-  positions->SetNumberOfPoints(vtkIdType(nodes.size()));
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-    positions->SetPoint(vtkIdType(i), r.axisPosition[nodes[i]].data());
-  return true;
+  return Protected(this->LastErrorMessage, false, [&]() -> bool {
+    MEDIALABC_ARTERY_RESULT(artery, false);
+    if (!positions)
+      return false;
+    const std::vector<int> nodes = AxisNodes(r);
+    positions->SetDataTypeToDouble();
+    positions->SetNumberOfPoints(vtkIdType(nodes.size()));
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      positions->SetPoint(vtkIdType(i), r.axisPosition[nodes[i]].data());
+    return true;
+  });
 }
 
 bool vtkSlicerMedialABCLogic::GetAxisNodeRadii(int artery, vtkDoubleArray* radii)
 {
-  MEDIALABC_ARTERY_RESULT(artery, false);
-  if (!radii)
-    return false;
-  const std::vector<int> nodes = AxisNodes(r);
-  radii->SetNumberOfComponents(1);
-  radii->SetNumberOfValues(vtkIdType(nodes.size()));
-  if (!radii->GetName())
-    radii->SetName("Radius");
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-    radii->SetValue(vtkIdType(i), r.radius[nodes[i]]);
-  return true;
+  return Protected(this->LastErrorMessage, false, [&]() -> bool {
+    MEDIALABC_ARTERY_RESULT(artery, false);
+    if (!radii)
+      return false;
+    const std::vector<int> nodes = AxisNodes(r);
+    radii->SetNumberOfComponents(1);
+    radii->SetNumberOfValues(vtkIdType(nodes.size()));
+    if (!radii->GetName())
+      radii->SetName("Radius");
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      radii->SetValue(vtkIdType(i), r.radius[nodes[i]]);
+    return true;
+  });
 }
 
 bool vtkSlicerMedialABCLogic::GetAxisNodeIds(int artery, vtkIntArray* nodeIds)
 {
-  MEDIALABC_ARTERY_RESULT(artery, false);
-  if (!nodeIds)
-    return false;
-  const std::vector<int> nodes = AxisNodes(r);
-  nodeIds->SetNumberOfComponents(1);
-  nodeIds->SetNumberOfValues(vtkIdType(nodes.size()));
-  if (!nodeIds->GetName())
-    nodeIds->SetName("NodeId");
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-    nodeIds->SetValue(vtkIdType(i), nodes[i]);
-  return true;
+  return Protected(this->LastErrorMessage, false, [&]() -> bool {
+    MEDIALABC_ARTERY_RESULT(artery, false);
+    if (!nodeIds)
+      return false;
+    const std::vector<int> nodes = AxisNodes(r);
+    nodeIds->SetNumberOfComponents(1);
+    nodeIds->SetNumberOfValues(vtkIdType(nodes.size()));
+    if (!nodeIds->GetName())
+      nodeIds->SetName("NodeId");
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      nodeIds->SetValue(vtkIdType(i), nodes[i]);
+    return true;
+  });
 }
 
 bool vtkSlicerMedialABCLogic::GetAxisNodeParents(int artery, vtkIntArray* parents)
 {
-  MEDIALABC_ARTERY_RESULT(artery, false);
-  if (!parents)
-    return false;
-  const std::vector<int> nodes = AxisNodes(r);
-  std::vector<int> indexOf(r.axis.parent.size(), -1);
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-    indexOf[nodes[i]] = int(i);
-  parents->SetNumberOfComponents(1);
-  parents->SetNumberOfValues(vtkIdType(nodes.size()));
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-  {
-    const int p = r.axis.parent[nodes[i]];
-    parents->SetValue(vtkIdType(i), p >= 0 ? indexOf[p] : -1);
-  }
-  return true;
+  return Protected(this->LastErrorMessage, false, [&]() -> bool {
+    MEDIALABC_ARTERY_RESULT(artery, false);
+    if (!parents)
+      return false;
+    const std::vector<int> nodes = AxisNodes(r);
+    std::vector<int> indexOf(r.axis.parent.size(), -1);
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      indexOf[nodes[i]] = int(i);
+    parents->SetNumberOfComponents(1);
+    parents->SetNumberOfValues(vtkIdType(nodes.size()));
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+    {
+      const int p = r.axis.parent[nodes[i]];
+      parents->SetValue(vtkIdType(i), p >= 0 ? indexOf[p] : -1);
+    }
+    return true;
+  });
 }
 
 bool vtkSlicerMedialABCLogic::GetAxisNodeSegments(int artery, vtkIntArray* segments)
 {
-  MEDIALABC_ARTERY_RESULT(artery, false);
-  if (!segments)
-    return false;
-  const std::vector<int> nodes = AxisNodes(r);
-  const int offset = this->Internal->heart.SegmentOffsets()[artery];
-  segments->SetNumberOfComponents(1);
-  segments->SetNumberOfValues(vtkIdType(nodes.size()));
-  if (!segments->GetName())
-    segments->SetName("SegmentId");
-  for (std::size_t i = 0; i < nodes.size(); ++i)
-    segments->SetValue(vtkIdType(i), offset + r.segments.segmentOfNode[nodes[i]]);
-  return true;
+  return Protected(this->LastErrorMessage, false, [&]() -> bool {
+    MEDIALABC_ARTERY_RESULT(artery, false);
+    if (!segments)
+      return false;
+    const std::vector<int> nodes = AxisNodes(r);
+    const int offset = this->Internal->heart.SegmentOffsets()[artery];
+    segments->SetNumberOfComponents(1);
+    segments->SetNumberOfValues(vtkIdType(nodes.size()));
+    if (!segments->GetName())
+      segments->SetName("SegmentId");
+    for (std::size_t i = 0; i < nodes.size(); ++i)
+      segments->SetValue(vtkIdType(i), offset + r.segments.segmentOfNode[nodes[i]]);
+    return true;
+  });
 }
 
 bool vtkSlicerMedialABCLogic::GetDeltaProfile(int artery, vtkDoubleArray* deltas)
 {
-  MEDIALABC_ARTERY_RESULT(artery, false);
-  if (!deltas)
-    return false;
-  deltas->SetNumberOfComponents(1);
-  deltas->SetNumberOfValues(vtkIdType(r.contributions.delta.size()));
-  for (std::size_t i = 0; i < r.contributions.delta.size(); ++i)
-    deltas->SetValue(vtkIdType(i), r.contributions.delta[i]);
-  return true;
+  return Protected(this->LastErrorMessage, false, [&]() -> bool {
+    MEDIALABC_ARTERY_RESULT(artery, false);
+    if (!deltas)
+      return false;
+    deltas->SetNumberOfComponents(1);
+    deltas->SetNumberOfValues(vtkIdType(r.contributions.delta.size()));
+    for (std::size_t i = 0; i < r.contributions.delta.size(); ++i)
+      deltas->SetValue(vtkIdType(i), r.contributions.delta[i]);
+    return true;
+  });
 }
 
 bool vtkSlicerMedialABCLogic::GetNodalAngles(int artery, vtkDoubleArray* degrees)
 {
-  MEDIALABC_ARTERY_RESULT(artery, false);
-  if (!degrees)
-    return false;
-  degrees->SetNumberOfComponents(1);
-  degrees->SetNumberOfValues(vtkIdType(r.nodalAngles.degrees.size()));
-  for (std::size_t i = 0; i < r.nodalAngles.degrees.size(); ++i)
-    degrees->SetValue(vtkIdType(i), r.nodalAngles.degrees[i]);
-  return true;
+  return Protected(this->LastErrorMessage, false, [&]() -> bool {
+    MEDIALABC_ARTERY_RESULT(artery, false);
+    if (!degrees)
+      return false;
+    degrees->SetNumberOfComponents(1);
+    degrees->SetNumberOfValues(vtkIdType(r.nodalAngles.degrees.size()));
+    for (std::size_t i = 0; i < r.nodalAngles.degrees.size(); ++i)
+      degrees->SetValue(vtkIdType(i), r.nodalAngles.degrees[i]);
+    return true;
+  });
 }
 
 #undef MEDIALABC_ARTERY_RESULT
@@ -775,47 +818,53 @@ double vtkSlicerMedialABCLogic::GetObstructionDistance(int obstruction)
 
 bool vtkSlicerMedialABCLogic::GetAtRiskSegments(vtkIntArray* segments)
 {
-  if (!this->Internal->hasQuery || !segments)
-    return false;
-  const std::vector<int>& s = this->Internal->all.downstreamSegments;
-  segments->SetNumberOfComponents(1);
-  segments->SetNumberOfValues(vtkIdType(s.size()));
-  for (std::size_t i = 0; i < s.size(); ++i)
-    segments->SetValue(vtkIdType(i), s[i]);
-  return true;
+  return Protected(this->LastErrorMessage, false, [&]() -> bool {
+    if (!this->Internal->hasQuery || !segments)
+      return false;
+    const std::vector<int>& s = this->Internal->all.downstreamSegments;
+    segments->SetNumberOfComponents(1);
+    segments->SetNumberOfValues(vtkIdType(s.size()));
+    for (std::size_t i = 0; i < s.size(); ++i)
+      segments->SetValue(vtkIdType(i), s[i]);
+    return true;
+  });
 }
 
 vtkPolyData* vtkSlicerMedialABCLogic::GetAtRiskSurface()
 {
-  Internals& in = *this->Internal;
-  if (!in.hasQuery)
-    return nullptr;
-  if (!in.atRiskSurface)
-  {
-    const std::vector<int> risk = in.AtRiskPerTet();
-    const LVResult& lv = in.heart.LV();
-    in.atRiskSurface = LVSurfacePolyData(in.heart);
-    auto atRisk = NamedArray<vtkIntArray>("AtRisk");
-    atRisk->SetNumberOfValues(vtkIdType(lv.faceTet.size()));
-    for (std::size_t f = 0; f < lv.faceTet.size(); ++f)
-      atRisk->SetValue(vtkIdType(f), lv.faceTet[f] < 0 ? 0 : risk[lv.faceTet[f]]);
-    in.atRiskSurface->GetCellData()->AddArray(atRisk);
-    in.atRiskSurface->GetCellData()->SetActiveScalars("AtRisk");
-  }
-  return in.atRiskSurface;
+  return Protected(this->LastErrorMessage, static_cast<vtkPolyData*>(nullptr), [&]() -> vtkPolyData* {
+    Internals& in = *this->Internal;
+    if (!in.hasQuery)
+      return nullptr;
+    if (!in.atRiskSurface)
+    {
+      const std::vector<int> risk = in.AtRiskPerTet();
+      const LVResult& lv = in.heart.LV();
+      in.atRiskSurface = LVSurfacePolyData(in.heart);
+      auto atRisk = NamedArray<vtkIntArray>("AtRisk");
+      atRisk->SetNumberOfValues(vtkIdType(lv.faceTet.size()));
+      for (std::size_t f = 0; f < lv.faceTet.size(); ++f)
+        atRisk->SetValue(vtkIdType(f), lv.faceTet[f] < 0 ? 0 : risk[lv.faceTet[f]]);
+      in.atRiskSurface->GetCellData()->AddArray(atRisk);
+      in.atRiskSurface->GetCellData()->SetActiveScalars("AtRisk");
+    }
+    return in.atRiskSurface;
+  });
 }
 
 vtkUnstructuredGrid* vtkSlicerMedialABCLogic::GetAtRiskTets()
 {
-  Internals& in = *this->Internal;
-  if (!in.hasQuery)
-    return nullptr;
-  if (!in.atRiskTets)
-  {
-    const std::vector<int> risk = in.AtRiskPerTet();
-    in.atRiskTets = LVTetGrid(in.heart, &risk);
-  }
-  return in.atRiskTets;
+  return Protected(this->LastErrorMessage, static_cast<vtkUnstructuredGrid*>(nullptr), [&]() -> vtkUnstructuredGrid* {
+    Internals& in = *this->Internal;
+    if (!in.hasQuery)
+      return nullptr;
+    if (!in.atRiskTets)
+    {
+      const std::vector<int> risk = in.AtRiskPerTet();
+      in.atRiskTets = LVTetGrid(in.heart, &risk);
+    }
+    return in.atRiskTets;
+  });
 }
 
 bool vtkSlicerMedialABCLogic::WriteResults(const char* dir)
