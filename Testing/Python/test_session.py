@@ -5,8 +5,11 @@ import os
 
 import numpy as np
 import pytest
+from vtkmodules.vtkCommonCore import vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkPolyData
 
-from conftest import expected_segments, run_cli, session_on
+import medialabc
+from conftest import expected_segments, read_stl, run_cli, session_on
 
 
 @pytest.fixture(scope="module")
@@ -92,3 +95,21 @@ def test_result_folder_is_the_command_line_one(phantom, tmp_path):
         assert (ours / name).is_file(), name
     assert (ours / "segments.tsv").read_text() == (tmp_path / "cli" / "segments.tsv").read_text()
     assert (ours / "segments.schema.tsv").read_text() == (tmp_path / "cli" / "segments.schema.tsv").read_text()
+
+
+def test_static_medial_axis_on_raw_vtk_data(phantom, session):
+    """The static function on raw VTK data, as MarkupsToModel offers them: one artery, default parameters."""
+    folder, truth = phantom
+    roots, centerline = vtkPoints(), vtkPolyData()
+    roots.InsertNextPoint(*truth["arteries"][0]["root_click"])
+    lca = read_stl(os.path.join(folder, truth["arteries"][0]["file"]))
+    assert medialabc.vtkSlicerMedialABCLogic.ComputeMedialAxis(lca, roots, centerline)
+    assert centerline.GetNumberOfLines() == session.GetNumberOfSegments(0)
+    assert centerline.GetPointData().GetArray("Radius") is not None
+    # Bad input: False, not an exception through the wrapping.
+    assert not medialabc.vtkSlicerMedialABCLogic.ComputeMedialAxis(vtkPolyData(), roots, centerline)
+
+
+def test_the_logic_prints_its_state(session):
+    text = str(session.logic)
+    assert "vtkSlicerMedialABCLogic" in text and "DeltaMin: auto" in text and "HasResults: 1" in text
