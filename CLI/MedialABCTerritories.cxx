@@ -403,48 +403,6 @@ private:
   std::vector<std::pair<std::string, std::string>> files_; // temporary, target
 };
 
-/// The columns of `medialabc run`'s segments.tsv.
-void WriteSegmentTable(const HeartPipeline& heart, const std::string& path)
-{
-  const bool lv = heart.HasLV();
-  std::ofstream tsv(path);
-  tsv.precision(10);
-  tsv << "SegmentId\tArteryId\tParentSegmentId\tLength_mm\tMeanRadius_mm\tArteryVolume_mm3\tArteryArea_mm2"
-      << (lv ? "\tTerritoryVolume_mm3\tTerritoryFraction" : "") << "\n";
-  for (const SegmentRow& r : BuildSegmentRows(heart))
-  {
-    tsv << r.segmentId << '\t' << r.arteryId << '\t' << r.parentSegmentId << '\t' << r.lengthMm << '\t'
-        << r.meanRadiusMm << '\t' << r.arteryVolumeMm3 << '\t' << r.arteryAreaMm2;
-    if (lv)
-      tsv << '\t' << r.territoryVolumeMm3 << '\t' << r.territoryFraction;
-    tsv << '\n';
-  }
-  tsv.close();
-  if (!tsv)
-    throw Error(path + ": could not be written");
-}
-
-/// The table's schema (segments.schema.tsv's text), which Slicer's table reader finds beside `X.tsv`
-/// as `X.schema.tsv` and takes the column types from.
-void WriteSegmentSchema(const HeartPipeline& heart, const std::string& path)
-{
-  std::ofstream schema(path);
-  schema << "columnName\ttype\tunit\tdescription\n"
-         << "SegmentId\tint\t\tsegment of the medial axis, unique over all arteries\n"
-         << "ArteryId\tint\t\t0-based artery, in the order given\n"
-         << "ParentSegmentId\tint\t\tproximal segment, -1 at a root\n"
-         << "Length_mm\tdouble\tmm\tlength of the segment's polyline\n"
-         << "MeanRadius_mm\tdouble\tmm\tmean distance from the segment's nodes to the wall\n"
-         << "ArteryVolume_mm3\tdouble\tmm3\tvolume of the artery tets assigned to the segment\n"
-         << "ArteryArea_mm2\tdouble\tmm2\tarea of the artery wall assigned to the segment\n";
-  if (heart.HasLV())
-    schema << "TerritoryVolume_mm3\tdouble\tmm3\tvolume of the LV tets assigned to the segment\n"
-           << "TerritoryFraction\tdouble\t\tTerritoryVolume_mm3 over the LV volume\n";
-  schema.close();
-  if (!schema)
-    throw Error(path + ": could not be written");
-}
-
 std::string SchemaPathFor(const std::string& tsv)
 {
   const std::string ext = ".tsv";

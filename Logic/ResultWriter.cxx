@@ -342,19 +342,10 @@ void WriteUnstructuredGrid(vtkUnstructuredGrid* grid, const std::string& path, c
   WriteTagged<vtkXMLUnstructuredGridWriter>(grid, path, space);
 }
 
-void WriteResults(const std::string& dir, const HeartPipeline& heart, nlohmann::json summary)
+void WriteSegmentTable(const HeartPipeline& heart, const std::string& path)
 {
-  const std::vector<const ArteryPipeline*> arteries = heart.Arteries();
-  WritePolyData(CenterlinePolyData(arteries), dir + "/centerline.vtp");
-  WritePolyData(ArterySurfacesPolyData(arteries), dir + "/arteries.vtp");
-  if (heart.HasLV())
-  {
-    WriteUnstructuredGrid(LVTetGrid(heart), dir + "/lv_territories.vtu");
-    WritePolyData(LVSurfacePolyData(heart), dir + "/lv_territories.vtp");
-  }
-
   const bool lv = heart.HasLV();
-  std::ofstream tsv(dir + "/segments.tsv");
+  std::ofstream tsv(path);
   tsv.precision(10);
   tsv << "SegmentId\tArteryId\tParentSegmentId\tLength_mm\tMeanRadius_mm\tArteryVolume_mm3\tArteryArea_mm2"
       << (lv ? "\tTerritoryVolume_mm3\tTerritoryFraction" : "") << "\n";
@@ -366,7 +357,14 @@ void WriteResults(const std::string& dir, const HeartPipeline& heart, nlohmann::
       tsv << '\t' << r.territoryVolumeMm3 << '\t' << r.territoryFraction;
     tsv << '\n';
   }
-  std::ofstream schema(dir + "/segments.schema.tsv");
+  tsv.close();
+  if (!tsv)
+    throw Error(path + ": could not be written");
+}
+
+void WriteSegmentSchema(const HeartPipeline& heart, const std::string& path)
+{
+  std::ofstream schema(path);
   schema << "columnName\ttype\tunit\tdescription\n"
          << "SegmentId\tint\t\tsegment of the medial axis, unique over all arteries\n"
          << "ArteryId\tint\t\t0-based artery, in the order given\n"
@@ -375,9 +373,28 @@ void WriteResults(const std::string& dir, const HeartPipeline& heart, nlohmann::
          << "MeanRadius_mm\tdouble\tmm\tmean distance from the segment's nodes to the wall\n"
          << "ArteryVolume_mm3\tdouble\tmm3\tvolume of the artery tets assigned to the segment\n"
          << "ArteryArea_mm2\tdouble\tmm2\tarea of the artery wall assigned to the segment\n";
-  if (lv)
+  if (heart.HasLV())
     schema << "TerritoryVolume_mm3\tdouble\tmm3\tvolume of the LV tets assigned to the segment\n"
            << "TerritoryFraction\tdouble\t\tTerritoryVolume_mm3 over the LV volume\n";
+  schema.close();
+  if (!schema)
+    throw Error(path + ": could not be written");
+}
+
+void WriteResults(const std::string& dir, const HeartPipeline& heart, nlohmann::json summary)
+{
+  const std::vector<const ArteryPipeline*> arteries = heart.Arteries();
+  WritePolyData(CenterlinePolyData(arteries), dir + "/centerline.vtp");
+  WritePolyData(ArterySurfacesPolyData(arteries), dir + "/arteries.vtp");
+  if (heart.HasLV())
+  {
+    WriteUnstructuredGrid(LVTetGrid(heart), dir + "/lv_territories.vtu");
+    WritePolyData(LVSurfacePolyData(heart), dir + "/lv_territories.vtp");
+  }
+
+  WriteSegmentTable(heart, dir + "/segments.tsv");
+  WriteSegmentSchema(heart, dir + "/segments.schema.tsv");
+  const bool lv = heart.HasLV();
 
   nlohmann::json list = nlohmann::json::array();
   for (const ArteryPipeline* a : arteries)
@@ -399,9 +416,11 @@ void WriteResults(const std::string& dir, const HeartPipeline& heart, nlohmann::
                      {"no_territory_segments", heart.Parameters().noTerritorySegments},
                      {"stages", stages}};
   }
-  std::ofstream(dir + "/summary.json") << summary.dump(2) << '\n';
-  if (!tsv || !schema)
-    throw Error(dir + ": could not write segments.tsv");
+  std::ofstream json(dir + "/summary.json");
+  json << summary.dump(2) << '\n';
+  json.close();
+  if (!json)
+    throw Error(dir + "/summary.json: could not be written");
 }
 
 void WriteFolderAtomically(const std::string& dir, const std::function<void(const std::string&)>& write)

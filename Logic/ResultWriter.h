@@ -58,6 +58,13 @@ void WritePolyData(vtkPolyData* polyData, const std::string& path, const std::st
 /// Writes an XML UnstructuredGrid file with the SPACE field-data tag; throws Error on failure.
 void WriteUnstructuredGrid(vtkUnstructuredGrid* grid, const std::string& path, const std::string& space = "LPS");
 
+/// segments.tsv: a row of BuildSegmentRows per segment (territory columns with an LV only).
+void WriteSegmentTable(const HeartPipeline& heart, const std::string& path);
+
+/// segments.schema.tsv: type, unit and description of each column, as Slicer's table reader takes them
+/// from `X.schema.tsv` beside `X.tsv`.
+void WriteSegmentSchema(const HeartPipeline& heart, const std::string& path);
+
 /// Writes the result files into `dir` (which must exist).
 void WriteResults(const std::string& dir, const HeartPipeline& heart, nlohmann::json summary);
 
