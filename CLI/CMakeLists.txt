@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 add_executable(medialabc medialabc.cxx)
-target_link_libraries(medialabc PRIVATE vtkSlicerMedialABCModuleLogic)
+target_link_libraries(medialabc PRIVATE vtkSlicerMedialABCModuleMRML)
 
 # The 3D Slicer CLI module (SlicerExecutionModel: --xml, LPS .vtp models, RAS points, return parameters).
 add_executable(MedialABCTerritories MedialABCTerritories.cxx)

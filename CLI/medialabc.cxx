@@ -6,6 +6,8 @@
 #include "MedialABCIO.h"
 #include "ResultReader.h"
 #include "ResultWriter.h"
+#include "vtkMRMLMedialABCNodeAdapters.h"
+#include "vtkMRMLMedialABCScene.h"
 
 #include <vtkCellData.h>
 #include <vtkIntArray.h>
@@ -19,6 +21,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <set>
 #include <sstream>
 
 using namespace medialabc;
@@ -30,6 +33,14 @@ const char* kUsage =
   "  medialabc run --artery A.stl --root X,Y,Z [--root ...] [--artery B.stl --root ...] [--lv LV.stl] --out DIR\n"
   "                [--delta-min auto|MM] [--theta-max-percentile P | --theta-max DEG] [--no-prune] [--no-recenter]\n"
   "                [--assignment nearest|paper] [--no-territory SEGMENT_ID ...] [--repair] [--scale S|SX,SY,SZ] [--ras]\n"
+  "                [--obstruction X,Y,Z ...] [--scene SCENEDIR]   (--out or --scene or both)\n"
+  "  medialabc run --from-scene SCENEDIR [--delta-min ...] [--theta-max-percentile P | --theta-max DEG]\n"
+  "                [--assignment ...] [--no-territory ID ...] [--no-prune] [--no-recenter] [--repair]\n"
+  "                [--obstruction X,Y,Z ...] [--ras] [--scene NEWDIR] [--out DIR]\n"
+  "      --scene writes a 3D Slicer scene folder (SCENEDIR/Scene.mrml + Data/: the input models, roots,\n"
+  "      obstructions, parameters and every result). --from-scene re-opens one: its input models, roots,\n"
+  "      parameters and obstructions, the options given replacing the scene's (--obstruction replaces the\n"
+  "      list), and recomputes everything from the stored input models (the CDTs too).\n"
   "  medialabc query --result DIR --obstruction X,Y,Z [--obstruction ...] [--out QDIR] [--ras]\n"
   "  medialabc check MESH [--repair] [--scale S|SX,SY,SZ]\n";
 
@@ -149,9 +160,13 @@ int Run(const std::vector<std::string>& args)
   Frame untagged = Frame::LPS; // of files without a SPACE tag (STL, OFF, most OBJ and PLY)
   ArteryParameters common;
   HeartParameters heartParameters;
+  std::string sceneDir, fromScene;
+  std::vector<Vec3> obstructions; // like --root: in the first artery file's frame and units
+  std::set<std::string> given;    // options given, which --from-scene lets replace the scene's
   for (std::size_t i = 0; i < args.size(); ++i)
   {
     const std::string& a = args[i];
+    given.insert(a);
     auto value = [&]() -> const std::string& {
       if (i + 1 >= args.size())
         throw UsageError(a + " needs a value");
@@ -213,13 +228,25 @@ int Run(const std::vector<std::string>& args)
       common.prune = false;
     else if (a == "--no-recenter")
       common.recenter = false;
+    else if (a == "--scene")
+      sceneDir = value();
+    else if (a == "--from-scene")
+      fromScene = value();
+    else if (a == "--obstruction")
+      obstructions.push_back(ParsePoint(value(), a));
     else
       throw UsageError("unknown option '" + a + "'");
   }
-  if (arteries.empty())
+  if (!fromScene.empty() && (!arteries.empty() || !lvFile.empty() || given.count("--scale")))
+    throw UsageError("--from-scene takes the input models and roots from the scene: no --artery, --root, --lv or --scale");
+  if (arteries.empty() && fromScene.empty())
     throw UsageError("run needs at least one --artery");
-  if (out.empty())
-    throw UsageError("run needs --out DIR");
+  if (out.empty() && sceneDir.empty())
+    throw UsageError("run needs --out DIR (or --scene DIR, or both)");
+  if (!obstructions.empty() && sceneDir.empty())
+    throw UsageError("--obstruction needs --scene DIR (for a result folder, use medialabc query)");
+  if (!obstructions.empty() && fromScene.empty() && lvFile.empty())
+    throw UsageError("--obstruction needs --lv (the myocardium at risk is measured on it)");
   for (const ArteryArgument& a : arteries)
     if (a.roots.empty())
       throw UsageError(a.file + ": no --root given for this artery");
@@ -236,6 +263,38 @@ int Run(const std::vector<std::string>& args)
   const auto start = std::chrono::steady_clock::now();
   HeartPipeline heart;
   nlohmann::json frames;
+  RunInputs inputs; // what --scene stores: the meshes and points as the pipeline gets them (LPS, mm)
+  if (!fromScene.empty())
+  {
+    vtkNew<vtkMRMLMedialABCScene> saved;
+    saved->Read(fromScene);
+    inputs = GetSceneInputs(saved);
+    if (given.count("--delta-min"))
+      inputs.common.deltaMin = common.deltaMin;
+    if (given.count("--theta-max-percentile"))
+      inputs.common.thetaMaxPercentile = common.thetaMaxPercentile, inputs.common.thetaMaxDegrees.reset();
+    if (given.count("--theta-max"))
+      inputs.common.thetaMaxDegrees = common.thetaMaxDegrees;
+    if (given.count("--assignment"))
+      inputs.common.assignment = inputs.heart.lvAssignment = common.assignment;
+    if (given.count("--no-territory"))
+      inputs.heart.noTerritorySegments = heartParameters.noTerritorySegments;
+    if (given.count("--no-prune"))
+      inputs.common.prune = false;
+    if (given.count("--no-recenter"))
+      inputs.common.recenter = false;
+    if (given.count("--repair"))
+      inputs.common.repair = inputs.heart.repairLV = true;
+    if (given.count("--obstruction")) // the scene is LPS; --ras: the points given are RAS
+    {
+      inputs.obstructions.clear();
+      for (const Vec3& p : obstructions)
+        inputs.obstructions.push_back(untagged == Frame::RAS ? FlipRasLps(p) : p);
+    }
+    if (!inputs.hasLV && !inputs.heart.noTerritorySegments.empty())
+      throw UsageError("--no-territory needs an LV, and the scene has none");
+    SetPipelineInputs(heart, inputs);
+  }
   for (std::size_t k = 0; k < arteries.size(); ++k)
   {
     Frame frame = untagged;
@@ -244,17 +303,29 @@ int Run(const std::vector<std::string>& args)
     ArteryParameters p = common;
     for (const Vec3& root : arteries[k].roots) // given in the artery file's own frame
       p.rootPoints.push_back(Scaled(frame == Frame::RAS ? FlipRasLps(root) : root, scale));
+    if (k == 0)
+      for (const Vec3& o : obstructions)
+        inputs.obstructions.push_back(Scaled(frame == Frame::RAS ? FlipRasLps(o) : o, scale));
+    if (!sceneDir.empty())
+      inputs.arteries.push_back({std::filesystem::path(arteries[k].file).stem().string(), arteries[k].file, mesh, p.rootPoints});
     heart.AddArtery("artery" + std::to_string(k), arteries[k].file, std::move(mesh)).SetParameters(p);
   }
   if (!lvFile.empty())
   {
     Frame frame = untagged;
-    heart.SetLV(lvFile, Scaled(ReadSurfaceMeshLPS(lvFile, untagged, &frame), scale));
+    SurfaceMesh mesh = Scaled(ReadSurfaceMeshLPS(lvFile, untagged, &frame), scale);
+    if (!sceneDir.empty())
+      inputs.hasLV = true, inputs.lvName = std::filesystem::path(lvFile).stem().string(), inputs.lvFile = lvFile, inputs.lv = mesh;
+    heart.SetLV(lvFile, std::move(mesh));
     frames[lvFile] = FrameName(frame);
   }
-  else if (!heartParameters.noTerritorySegments.empty())
+  else if (!heartParameters.noTerritorySegments.empty() && fromScene.empty())
     throw UsageError("--no-territory needs --lv");
-  heart.SetParameters(heartParameters);
+  if (fromScene.empty())
+  {
+    heart.SetParameters(heartParameters);
+    inputs.common = common, inputs.heart = heartParameters;
+  }
   heart.Update();
   for (int a = 0; a < heart.ArteryCount(); ++a)
   {
@@ -272,12 +343,31 @@ int Run(const std::vector<std::string>& args)
                             {"frame", "LPS"},
                             {"input_frames", frames},
                             {"untagged_inputs_read_as", FrameName(untagged)}};
-  WriteFolderAtomically(out, [&](const std::string& dir) {
-    summary["total_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    WriteResults(dir, heart, summary);
-  });
-  std::cout << "medialabc: results in " << out << " (" << heart.Forest().segmentEnd.size() << " segments"
-            << (heart.HasLV() ? ", LV territories" : "") << ")" << std::endl;
+  if (!fromScene.empty())
+    summary["input_scene"] = fromScene;
+  // The scene is complete in memory (an obstruction far from every artery fails here) before anything is written.
+  vtkNew<vtkMRMLMedialABCScene> scene;
+  if (!sceneDir.empty())
+  {
+    SetSceneInputs(scene, inputs);
+    SetSceneResults(scene, heart, inputs.obstructions);
+  }
+  if (!out.empty())
+  {
+    WriteFolderAtomically(out, [&](const std::string& dir) {
+      summary["total_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      WriteResults(dir, heart, summary);
+    });
+    std::cout << "medialabc: results in " << out << " (" << heart.Forest().segmentEnd.size() << " segments"
+              << (heart.HasLV() ? ", LV territories" : "") << ")" << std::endl;
+  }
+  if (!sceneDir.empty())
+  {
+    WriteFolderAtomically(sceneDir, [&](const std::string& dir) { scene->Write(dir); });
+    std::cout << "medialabc: 3D Slicer scene in " << sceneDir << "/Scene.mrml (" << scene->GetModels().size()
+              << " models, " << scene->GetMarkupsNodes().size() << " point lists, " << scene->GetTables().size()
+              << " tables)" << std::endl;
+  }
   return 0;
 }
 

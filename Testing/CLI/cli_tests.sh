@@ -199,5 +199,41 @@ rm -rf "$work/out"; cp -r "$work/out-none" "$work/out"
 "$bin" run --artery "$lca" --root 500,500,500 --out "$work/out" 2>/dev/null
 if [ -f "$work/out/summary.json" ] && ! ls "$work" | grep -q partial; then ok; else bad "failed run damaged the previous result"; fi
 
+# run --scene: a Slicer scene folder (Scene.mrml + Data/) with the inputs and results, valid for Slicer
+# (validate_scene.py); --from-scene with another delta_min gives the segments of a fresh run with it
+mrml=$(dirname "$0")/../MRML
+if "$bin" run --artery "$lca" --root "$root" --artery "$rca" --root "$rroot" --lv "$lv" --obstruction "$lad" \
+              --scene "$work/scene" --out "$work/scene-out" >/dev/null 2>"$work/stderr" &&
+   /usr/bin/python3 "$mrml/validate_scene.py" "$work/scene" >/dev/null &&
+   /usr/bin/python3 - "$work" <<'PY'
+import sys, xml.etree.ElementTree as ET
+w = sys.argv[1]
+root = ET.parse(f"{w}/scene/Scene.mrml").getroot()
+tags = [e.tag for e in root]
+for t in ["Model", "ModelDisplay", "ModelStorage", "MarkupsFiducial", "MarkupsJsonStorage", "Table", "TableStorage",
+          "ColorTable", "ColorTableStorage", "ScriptedModule"]:
+    assert t in tags, t
+assert tags.count("Model") == 8, tags.count("Model")  # 2 arteries, LV, centerline, 2 territories, 2 at risk
+# the scene's segment table holds the result folder's rows
+ours = [l.split("\t") for l in open(f"{w}/scene/Data/MedialABC_segments.tsv").read().split("\n")[1:] if l]
+theirs = [l.split("\t") for l in open(f"{w}/scene-out/segments.tsv").read().split("\n")[1:] if l]
+assert len(ours) == len(theirs)
+for x, y in zip(ours, theirs):
+    assert all(abs(float(a) - float(b)) <= 1e-9 * max(1.0, abs(float(b))) for a, b in zip(x, y)), (x, y)
+PY
+then ok; else bad "run --scene"; fi
+if "$bin" run --from-scene "$work/scene" --delta-min 2 --scene "$work/scene2" --out "$work/continued" >/dev/null 2>"$work/stderr" &&
+   "$bin" run --artery "$lca" --root "$root" --artery "$rca" --root "$rroot" --lv "$lv" --delta-min 2 --out "$work/fresh" >/dev/null 2>&1 &&
+   cmp -s "$work/continued/segments.tsv" "$work/fresh/segments.tsv" &&
+   /usr/bin/python3 "$mrml/validate_scene.py" "$work/scene2" >/dev/null &&
+   grep -q 'parameter[0-9]*="DeltaMin 2"' "$work/scene2/Scene.mrml" && grep -q 'DeltaMinMode Value' "$work/scene2/Scene.mrml"
+then ok; else bad "run --from-scene --delta-min 2 differs from a fresh run"; fi
+
+expect_error no-scene        "no such scene"        -- run --from-scene "$work/nothing" --scene "$work/out"
+expect_error scene-and-input "from-scene"           -- run --from-scene "$work/scene" --artery "$lca" --root "$root" --scene "$work/out"
+expect_error obstruction-lv  "needs --lv"           -- run --artery "$lca" --root "$root" --obstruction "$lad" --scene "$work/out"
+expect_error obstruction-far "mm from every artery" -- run --artery "$lca" --root "$root" --lv "$lv" --obstruction 500,500,500 --scene "$work/out"
+expect_error obstruction-no-scene "needs --scene"   -- run --artery "$lca" --root "$root" --obstruction "$lad" --out "$work/out"
+
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -63,6 +63,17 @@ target_link_libraries(MedialABCMRMLTests PRIVATE vtkSlicerMedialABCModuleMRML Me
 gtest_discover_tests(MedialABCMRMLTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "mrml" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
 
+# The scene folder as 3D Slicer 5 reads it (Scene.mrml, every referenced file, .mrk.json against
+# Slicer's schema), written by `medialabc run --scene` and by a continuation with --from-scene.
+add_test(NAME mrml.scene.make
+         COMMAND bash ${PROJECT_SOURCE_DIR}/Testing/MRML/make_scene.sh ${CMAKE_BINARY_DIR}/bin ${PHANTOM_DIR}/seed1
+                 ${CMAKE_BINARY_DIR}/Testing/mrml)
+set_tests_properties(mrml.scene.make PROPERTIES FIXTURES_SETUP mrml_scene FIXTURES_REQUIRED phantoms LABELS "mrml")
+add_test(NAME mrml.scene.slicer_formats
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/Testing/MRML/validate_scene.py
+                 ${CMAKE_BINARY_DIR}/Testing/mrml/scene ${CMAKE_BINARY_DIR}/Testing/mrml/continued)
+set_tests_properties(mrml.scene.slicer_formats PROPERTIES FIXTURES_REQUIRED mrml_scene LABELS "mrml")
+
 # The vtkObject facade against the core, its stage cache and its bad-input contract.
 add_executable(MedialABCLogicFacadeTests TestLogicFacade.cxx)
 target_link_libraries(MedialABCLogicFacadeTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantomTruth GTest::gtest_main)
