@@ -61,9 +61,23 @@ if(MEDIALABC_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif()
 
+# The Qt host application and the module panel (App/, Widgets/), on when Qt 5 and VTK's GUISupportQt are there.
+find_package(Qt5 QUIET COMPONENTS Widgets OpenGL Test)
+find_file(MEDIALABC_QVTK_HEADER QVTKOpenGLNativeWidget.h PATH_SUFFIXES vtk-${VTK_MAJOR_VERSION}.${VTK_MINOR_VERSION})
+set(MEDIALABC_GUI_DEFAULT OFF)
+if(Qt5_FOUND AND MEDIALABC_QVTK_HEADER)
+  set(MEDIALABC_GUI_DEFAULT ON)
+endif()
+option(MEDIALABC_BUILD_GUI "Build the workbench application and the MedialABC module panel (Qt 5)" ${MEDIALABC_GUI_DEFAULT})
+
 if(MEDIALABC_BUILD_TESTING)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(Testing/Cxx)
   add_subdirectory(Testing/SlicerCLI)
+endif()
+
+if(MEDIALABC_BUILD_GUI)
+  add_subdirectory(Widgets)
+  add_subdirectory(App)
 endif()

@@ -1,0 +1,506 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "qMedialABCMainWindow.h"
+
+#include "MedialABCIO.h"
+#include "ResultWriter.h"
+#include "qMedialABCSceneView.h"
+#include "vtkMRMLMedialABCNodeAdapters.h"
+#include "vtkMRMLMedialABCScene.h"
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCamera.h>
+#include <vtkCellPicker.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+
+#include <QAction>
+#include <QApplication>
+#include <QDateTime>
+#include <QDir>
+#include <QDockWidget>
+#include <QElapsedTimer>
+#include <QFile>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMouseEvent>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPageSize>
+#include <QPainter>
+#include <QPdfWriter>
+#include <QPluginLoader>
+#include <QProcess>
+#include <QScrollArea>
+#include <QStatusBar>
+#include <QTabWidget>
+#include <QTextStream>
+#include <QThread>
+#include <QToolBar>
+
+#include <cmath>
+#include <iostream>
+
+using namespace medialabc;
+
+qMedialABCMainWindow::qMedialABCMainWindow(QWidget* parent)
+  : QMainWindow(parent)
+  , Scene(vtkSmartPointer<vtkMRMLMedialABCScene>::New())
+{
+  this->setWindowTitle("MedialABC Workbench");
+  this->View = new QVTKOpenGLNativeWidget(this);
+  this->View->setObjectName("View3D");
+  this->RenderWindow = vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New();
+  this->View->setRenderWindow(this->RenderWindow);
+  this->Renderer = vtkSmartPointer<vtkRenderer>::New();
+  // Slicer's 3D view background: a light blue-grey gradient.
+  this->Renderer->GradientBackgroundOn();
+  this->Renderer->SetBackground(0.48, 0.48, 0.64);
+  this->Renderer->SetBackground2(0.76, 0.76, 0.85);
+  this->RenderWindow->AddRenderer(this->Renderer);
+  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  this->RenderWindow->GetInteractor()->SetInteractorStyle(style);
+  this->SceneView = std::make_unique<qMedialABCSceneView>(this->Renderer);
+
+  this->Picker = vtkSmartPointer<vtkCellPicker>::New();
+  this->Picker->SetTolerance(0.0005);
+  this->View->installEventFilter(this);
+  this->setCentralWidget(this->View);
+
+  auto* dock = new QDockWidget("Modules", this);
+  dock->setObjectName("ModuleDock");
+  dock->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable);
+  this->ModuleTabs = new QTabWidget(dock);
+  this->ModuleTabs->setObjectName("ModuleTabs");
+  dock->setWidget(this->ModuleTabs);
+  this->addDockWidget(Qt::LeftDockWidgetArea, dock);
+
+  this->PickLabel = new QLabel(this);
+  this->statusBar()->addPermanentWidget(this->PickLabel);
+  this->statusBar()->showMessage("Ready: File > Open mesh, or start with --demo");
+  this->createActions();
+}
+
+qMedialABCMainWindow::~qMedialABCMainWindow()
+{
+  // Panels go before the scene view and the renderer they use.
+  this->ModuleTabs->clear();
+  delete this->ModuleTabs;
+  this->ModuleTabs = nullptr;
+  this->SceneView.reset();
+}
+
+void qMedialABCMainWindow::createActions()
+{
+  QMenu* file = this->menuBar()->addMenu("&File");
+  QAction* openMesh = file->addAction("Open &mesh...", this, &qMedialABCMainWindow::onOpenMesh, QKeySequence::Open);
+  file->addAction("Open &scene...", this, &qMedialABCMainWindow::onOpenScene);
+  file->addAction("Save scene &as...", this, &qMedialABCMainWindow::onSaveScene, QKeySequence::SaveAs);
+  file->addSeparator();
+  file->addAction("&Export report...", this, &qMedialABCMainWindow::onExportReport);
+  file->addSeparator();
+  file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
+  QMenu* view = this->menuBar()->addMenu("&View");
+  QAction* reset = view->addAction("&Reset view", this, [this] { this->resetView(); }, QKeySequence(Qt::Key_R));
+  reset->setObjectName("ResetViewAction");
+  reset->setShortcutContext(Qt::ApplicationShortcut);
+  QMenu* help = this->menuBar()->addMenu("&Help");
+  help->addAction("&About modules", this, &qMedialABCMainWindow::onAbout);
+
+  QToolBar* bar = this->addToolBar("Main");
+  bar->setObjectName("MainToolBar");
+  bar->addAction(openMesh);
+  bar->addAction(reset);
+}
+
+QString qMedialABCMainWindow::defaultModulesDirectory()
+{
+  const QByteArray env = qgetenv("MEDIALABC_MODULES_PATH");
+  if (!env.isEmpty())
+    return QString::fromLocal8Bit(env);
+  return QDir(QCoreApplication::applicationDirPath()).absoluteFilePath("../lib/MedialABCWorkbench/modules");
+}
+
+int qMedialABCMainWindow::loadModules(const QString& dir)
+{
+  const QDir modules(dir);
+  if (!modules.exists())
+  {
+    this->LoadErrors << QString("modules folder %1 does not exist").arg(dir);
+    std::cerr << "MedialABCWorkbench: " << this->LoadErrors.last().toStdString() << "\n";
+    return 0;
+  }
+  int loaded = 0;
+  for (const QFileInfo& f : modules.entryInfoList(QDir::Files, QDir::Name))
+  {
+    if (!QLibrary::isLibrary(f.fileName()))
+      continue;
+    QPluginLoader loader(f.absoluteFilePath());
+    QObject* instance = loader.instance();
+    auto* module = qobject_cast<qMedialABCModuleInterface*>(instance);
+    if (!module)
+    {
+      this->LoadErrors << QString("%1: %2").arg(f.fileName(), instance ? "not a MedialABC module" : loader.errorString());
+      std::cerr << "MedialABCWorkbench: " << this->LoadErrors.last().toStdString() << "\n";
+      continue;
+    }
+    auto* scroll = new QScrollArea(this->ModuleTabs);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidget(module->createPanel(this, scroll));
+    this->ModuleTabs->addTab(scroll, module->title());
+    this->Modules.push_back(module);
+    ++loaded;
+  }
+  if (auto* dock = this->findChild<QDockWidget*>("ModuleDock"))
+    this->resizeDocks({dock}, {std::max(560, this->width() * 2 / 5)}, Qt::Horizontal);
+  this->statusBar()->showMessage(QString("%1 module(s) loaded from %2").arg(loaded).arg(dir), 5000);
+  return loaded;
+}
+
+QStringList qMedialABCMainWindow::moduleTitles() const
+{
+  QStringList titles;
+  for (const qMedialABCModuleInterface* m : this->Modules)
+    titles << m->title();
+  return titles;
+}
+
+void qMedialABCMainWindow::notifySceneChanged()
+{
+  for (qMedialABCModuleInterface* m : this->Modules)
+    m->sceneChanged();
+}
+
+bool qMedialABCMainWindow::openMesh(const QString& path, QString* error)
+{
+  try
+  {
+    Frame frame = Frame::LPS;
+    const SurfaceMesh mesh = ReadSurfaceMeshLPS(path.toStdString(), Frame::LPS, &frame);
+    MRMLModel model = ModelFromSurface(mesh, QFileInfo(path).completeBaseName().toStdString());
+    model.display.color = {0.9, 0.8, 0.7};
+    this->Scene->AddModel(std::move(model));
+  }
+  catch (const std::exception& e)
+  {
+    if (error)
+      *error = QString::fromStdString(e.what());
+    return false;
+  }
+  this->sceneModified();
+  this->notifySceneChanged();
+  if (!this->CameraSet)
+    this->resetView();
+  this->statusBar()->showMessage(QString("Opened %1").arg(path), 5000);
+  return true;
+}
+
+bool qMedialABCMainWindow::openScene(const QString& dir, QString* error)
+{
+  try
+  {
+    this->Scene->Read(dir.toStdString());
+  }
+  catch (const std::exception& e)
+  {
+    if (error)
+      *error = QString::fromStdString(e.what());
+    return false;
+  }
+  this->sceneModified();
+  this->notifySceneChanged();
+  this->resetView();
+  this->statusBar()->showMessage(QString("Opened scene %1").arg(dir), 5000);
+  return true;
+}
+
+bool qMedialABCMainWindow::saveScene(const QString& dir, QString* error)
+{
+  for (qMedialABCModuleInterface* m : this->Modules)
+    m->sceneAboutToBeSaved();
+  try
+  {
+    WriteFolderAtomically(dir.toStdString(), [this](const std::string& tmp) { this->Scene->Write(tmp); });
+  }
+  catch (const std::exception& e)
+  {
+    if (error)
+      *error = QString::fromStdString(e.what());
+    return false;
+  }
+  this->statusBar()->showMessage(QString("Saved scene %1").arg(dir), 5000);
+  return true;
+}
+
+bool qMedialABCMainWindow::exportReport(const QString& basePath, QString* error)
+{
+  this->render();
+  const QImage view = this->View->grabFramebuffer();
+  if (!view.save(basePath + ".png"))
+  {
+    if (error)
+      *error = basePath + ".png: cannot write the image";
+    return false;
+  }
+  QString tables;
+  for (const qMedialABCModuleInterface* m : this->Modules)
+    tables += m->reportTables();
+  QFile tsv(basePath + ".tsv");
+  if (!tsv.open(QIODevice::WriteOnly | QIODevice::Text))
+  {
+    if (error)
+      *error = basePath + ".tsv: " + tsv.errorString();
+    return false;
+  }
+  tsv.write(tables.toUtf8());
+  tsv.close();
+
+  QPdfWriter pdf(basePath + ".pdf");
+  pdf.setPageSize(QPageSize(QPageSize::A4));
+  pdf.setResolution(150);
+  pdf.setTitle("MedialABC report");
+  QPainter painter(&pdf);
+  if (!painter.isActive())
+  {
+    if (error)
+      *error = basePath + ".pdf: cannot write the PDF";
+    return false;
+  }
+  const QRect page = painter.viewport();
+  QFont font = painter.font();
+  font.setPointSizeF(12);
+  painter.setFont(font);
+  painter.drawText(QRect(0, 0, page.width(), 60), Qt::AlignLeft | Qt::AlignVCenter,
+                   "MedialABC report, " + QDateTime::currentDateTime().toString(Qt::ISODate));
+  const QImage scaled = view.scaled(page.width(), page.height() / 2, Qt::KeepAspectRatio, Qt::SmoothTransformation);
+  painter.drawImage(QPoint(0, 70), scaled);
+  font.setPointSizeF(7);
+  font.setFamily("monospace");
+  painter.setFont(font);
+  int y = 90 + scaled.height();
+  const int lineHeight = painter.fontMetrics().lineSpacing();
+  for (const QString& line : tables.split('\n'))
+  {
+    if (y + lineHeight > page.height())
+    {
+      pdf.newPage();
+      y = 0;
+    }
+    painter.drawText(0, y + painter.fontMetrics().ascent(), QString(line).replace('\t', "  "));
+    y += lineHeight;
+  }
+  painter.end();
+  this->statusBar()->showMessage(QString("Report written: %1.png, .tsv, .pdf").arg(basePath), 5000);
+  return true;
+}
+
+bool qMedialABCMainWindow::openDemo(const QString& cacheDir, QString* error)
+{
+  const QDir dir(cacheDir);
+  if (!QFileInfo::exists(dir.filePath("truth.json")))
+  {
+    const QString phantom = QDir(QCoreApplication::applicationDirPath()).filePath("medialabc-phantom");
+    if (!QFileInfo(phantom).isExecutable())
+    {
+      *error = phantom + ": the sample generator is not there (build the medialabc-phantom target)";
+      return false;
+    }
+    QProcess p;
+    p.start(phantom, {"--seed", "1", "--out", cacheDir});
+    if (!p.waitForFinished(300000) || p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0)
+    {
+      *error = phantom + " failed: " + QString::fromLocal8Bit(p.readAllStandardError()).trimmed();
+      return false;
+    }
+  }
+  for (const char* mesh : {"lca.stl", "rca.stl", "lv.stl"})
+    if (!this->openMesh(dir.filePath(mesh), error))
+      return false;
+  if (this->Modules.empty())
+  {
+    *error = "no module is loaded (modules folder " + defaultModulesDirectory() + ")";
+    return false;
+  }
+  for (qMedialABCModuleInterface* m : this->Modules)
+    if (!m->openSampleCase(cacheDir, error))
+      return false;
+  return true;
+}
+
+bool qMedialABCMainWindow::waitForModules(int timeoutMs)
+{
+  QElapsedTimer timer;
+  timer.start();
+  auto busy = [this] {
+    for (const qMedialABCModuleInterface* m : this->Modules)
+      if (m->isBusy())
+        return true;
+    return false;
+  };
+  while (busy())
+  {
+    if (timer.elapsed() > timeoutMs)
+      return false;
+    QApplication::processEvents(QEventLoop::AllEvents, 50);
+    QThread::msleep(10);
+  }
+  QApplication::processEvents();
+  return true;
+}
+
+QImage qMedialABCMainWindow::grabWindow()
+{
+  this->render();
+  QImage window = this->grab().toImage().convertToFormat(QImage::Format_RGB32);
+  // QOpenGLWidget content comes from its framebuffer; paint it over the widget's place in the window.
+  const QImage view = this->View->grabFramebuffer();
+  QPainter painter(&window);
+  const QPoint at = this->View->mapTo(this, QPoint(0, 0));
+  painter.drawImage(QRect(at, this->View->size()), view);
+  painter.end();
+  return window;
+}
+
+vtkMRMLMedialABCScene* qMedialABCMainWindow::scene()
+{
+  return this->Scene;
+}
+
+void qMedialABCMainWindow::sceneModified()
+{
+  this->SceneView->update(this->Scene);
+  this->render();
+}
+
+vtkActor* qMedialABCMainWindow::actorForNode(const std::string& nodeID)
+{
+  return this->SceneView->actor(nodeID);
+}
+
+vtkRenderer* qMedialABCMainWindow::renderer()
+{
+  return this->Renderer;
+}
+
+void qMedialABCMainWindow::render()
+{
+  this->RenderWindow->Render();
+  this->View->update();
+}
+
+void qMedialABCMainWindow::resetView()
+{
+  // From the front (anterior: -y in LPS), superior up, as Slicer's 3D view starts.
+  vtkCamera* camera = this->Renderer->GetActiveCamera();
+  camera->SetFocalPoint(0, 0, 0);
+  camera->SetPosition(0, -1, 0);
+  camera->SetViewUp(0, 0, 1);
+  this->Renderer->ResetCamera();
+  this->Renderer->ResetCameraClippingRange();
+  this->CameraSet = this->Renderer->VisibleActorCount() > 0;
+  this->render();
+}
+
+void qMedialABCMainWindow::showStatusMessage(const QString& message)
+{
+  this->statusBar()->showMessage(message, 8000);
+}
+
+void qMedialABCMainWindow::setPickHandler(PickHandler handler)
+{
+  this->Pick = std::move(handler);
+}
+
+bool qMedialABCMainWindow::eventFilter(QObject* watched, QEvent* event)
+{
+  // Clicks are told from camera drags here, in Qt: once the trackball style has the mouse (it grabs
+  // the interactor's focus on a button press), VTK delivers the release to the style alone.
+  if (watched == this->View && (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::MouseButtonRelease))
+  {
+    auto* mouse = static_cast<QMouseEvent*>(event);
+    if (mouse->button() == Qt::LeftButton && mouse->modifiers() == Qt::NoModifier)
+    {
+      if (event->type() == QEvent::MouseButtonPress)
+        this->PressPosition = mouse->pos();
+      else if ((mouse->pos() - this->PressPosition).manhattanLength() <= 3)
+      {
+        const double ratio = this->View->devicePixelRatioF();
+        this->pickAt(int(mouse->pos().x() * ratio), int((this->View->height() - mouse->pos().y() - 1) * ratio));
+      }
+    }
+  }
+  return QMainWindow::eventFilter(watched, event);
+}
+
+void qMedialABCMainWindow::pickAt(int x, int y)
+{
+  if (!this->Picker->Pick(x, y, 0, this->Renderer) || this->Picker->GetCellId() < 0)
+  {
+    this->PickLabel->clear();
+    return;
+  }
+  double point[3];
+  this->Picker->GetPickPosition(point);
+  const std::string id = this->SceneView->nodeID(this->Picker->GetActor());
+  const MRMLModel* model = this->Scene->GetModel(id);
+  this->PickLabel->setText(QString("%1 (%2, %3, %4) mm LPS")
+                             .arg(model ? QString::fromStdString(model->name) : QString("?"))
+                             .arg(point[0], 0, 'f', 1)
+                             .arg(point[1], 0, 'f', 1)
+                             .arg(point[2], 0, 'f', 1));
+  if (this->Pick)
+    this->Pick(point, id);
+}
+
+void qMedialABCMainWindow::onOpenMesh()
+{
+  const QStringList files = QFileDialog::getOpenFileNames(this, "Open mesh", QString(),
+                                                          "Meshes (*.stl *.obj *.ply *.vtp *.vtk *.off);;All files (*)");
+  for (const QString& f : files)
+  {
+    QString error;
+    if (!this->openMesh(f, &error))
+      QMessageBox::warning(this, "Open mesh", error);
+  }
+}
+
+void qMedialABCMainWindow::onOpenScene()
+{
+  const QString dir = QFileDialog::getExistingDirectory(this, "Open scene folder (Scene.mrml + Data/)");
+  QString error;
+  if (!dir.isEmpty() && !this->openScene(dir, &error))
+    QMessageBox::warning(this, "Open scene", error);
+}
+
+void qMedialABCMainWindow::onSaveScene()
+{
+  const QString dir = QFileDialog::getSaveFileName(this, "Save scene folder", "MedialABC-scene", QString(), nullptr,
+                                                   QFileDialog::ShowDirsOnly);
+  QString error;
+  if (!dir.isEmpty() && !this->saveScene(dir, &error))
+    QMessageBox::warning(this, "Save scene", error);
+}
+
+void qMedialABCMainWindow::onExportReport()
+{
+  QString base = QFileDialog::getSaveFileName(this, "Export report (PNG, TSV, PDF)", "MedialABC-report", "Report (*.png *.tsv *.pdf)");
+  if (base.isEmpty())
+    return;
+  for (const char* ext : {".png", ".tsv", ".pdf"})
+    if (base.endsWith(ext))
+      base.chop(4);
+  QString error;
+  if (!this->exportReport(base, &error))
+    QMessageBox::warning(this, "Export report", error);
+}
+
+void qMedialABCMainWindow::onAbout()
+{
+  QString text = "Modules folder: " + defaultModulesDirectory() + "\nLoaded: " + this->moduleTitles().join(", ");
+  if (!this->LoadErrors.isEmpty())
+    text += "\nNot loaded:\n" + this->LoadErrors.join("\n");
+  QMessageBox::information(this, "MedialABC Workbench", text);
+}

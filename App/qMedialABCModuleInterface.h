@@ -1,0 +1,65 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The contract between the workbench (the host) and its loadable modules, as Slicer's
+// qSlicerLoadableModule is between Slicer and a module: the host finds shared libraries in its modules
+// folder, loads them with QPluginLoader and asks each for a panel. Header only: a module links nothing
+// of the host, it only sees these two abstract classes.
+#pragma once
+
+#include <QString>
+#include <QtPlugin>
+
+#include <functional>
+#include <string>
+
+class QWidget;
+class vtkActor;
+class vtkMRMLMedialABCScene;
+class vtkRenderer;
+
+/// What the host offers a module: the scene, the 3D view, picking and the status bar.
+class qMedialABCHost
+{
+public:
+  virtual ~qMedialABCHost() = default;
+
+  /// The one scene of the session; the host draws its models and markups.
+  virtual vtkMRMLMedialABCScene* scene() = 0;
+  /// Call after adding, removing or changing scene nodes: the host brings the 3D view up to date.
+  virtual void sceneModified() = 0;
+  /// The actor the host draws a model or markups node with, nullptr if there is none.
+  virtual vtkActor* actorForNode(const std::string& nodeID) = 0;
+  virtual vtkRenderer* renderer() = 0;
+  virtual void render() = 0;
+  virtual void resetView() = 0;
+  virtual void showStatusMessage(const QString& message) = 0;
+
+  /// A left click (press and release without dragging) on a surface of the 3D view: the point (LPS mm,
+  /// the scene's frame) and the model node hit. One handler at a time; an empty function removes it.
+  using PickHandler = std::function<void(const double point[3], const std::string& nodeID)>;
+  virtual void setPickHandler(PickHandler handler) = 0;
+};
+
+/// A loadable module: a panel in the host's module dock.
+class qMedialABCModuleInterface
+{
+public:
+  virtual ~qMedialABCModuleInterface() = default;
+
+  virtual QString title() const = 0;
+  /// Called once; the panel belongs to `parent`.
+  virtual QWidget* createPanel(qMedialABCHost* host, QWidget* parent) = 0;
+  /// The host replaced the scene or added nodes to it (File > Open mesh, Open scene).
+  virtual void sceneChanged() = 0;
+  /// Before File > Save scene: the module writes what its panel holds into the scene.
+  virtual void sceneAboutToBeSaved() = 0;
+  /// Takes the sample case of `dir` (loaded into the scene by the host) as inputs and starts the run.
+  /// False, with the reason in `error`, when the module cannot use it.
+  virtual bool openSampleCase(const QString& dir, QString* error) = 0;
+  /// Whether a computation is running (the host waits for it before a screenshot).
+  virtual bool isBusy() const = 0;
+  /// The module's tables for File > Export report, as tab-separated text with a title line per table.
+  virtual QString reportTables() const = 0;
+};
+
+#define qMedialABCModuleInterface_iid "org.medialabc.Workbench.ModuleInterface/1.0"
+Q_DECLARE_INTERFACE(qMedialABCModuleInterface, qMedialABCModuleInterface_iid)

@@ -1,0 +1,249 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The radiologist's session through the panel's own controls, in the workbench with the MedialABC
+// plugin loaded from the modules folder: open the sample meshes, tick the inputs, place the roots
+// (one by a click on the surface in the 3D view, one in the spin boxes), Apply and wait, compare the
+// segment tree with the core's answer, move the delta_min slider, add an obstruction and compare the
+// at-risk volume with the core's TerritoryIndex, save the scene and open it again.
+#include "HeartPipeline.h"
+#include "MedialABCIO.h"
+#include "qMedialABCMainWindow.h"
+#include "vtkMRMLMedialABCScene.h"
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkCoordinate.h>
+#include <vtkRenderer.h>
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QListWidget>
+#include <QProcess>
+#include <QPushButton>
+#include <QSlider>
+#include <QSurfaceFormat>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTreeWidget>
+#include <QtTest>
+
+using namespace medialabc;
+
+namespace {
+
+int CountItems(QTreeWidget* tree)
+{
+  int n = 0;
+  for (QTreeWidgetItemIterator it(tree); *it; ++it)
+    ++n;
+  return n;
+}
+
+Vec3 JsonPoint(const QJsonValue& v)
+{
+  const QJsonArray a = v.toArray();
+  return {a[0].toDouble(), a[1].toDouble(), a[2].toDouble()};
+}
+
+} // namespace
+
+class MedialABCWidgetTest : public QObject
+{
+  Q_OBJECT
+private slots:
+  void initTestCase();
+  void session();
+
+private:
+  template <class T>
+  T* child(const char* name)
+  {
+    T* w = this->Window->findChild<T*>(name);
+    if (!w)
+      qFatal("no widget %s", name);
+    return w;
+  }
+  QString Sample;
+  QJsonObject Truth;
+  std::unique_ptr<qMedialABCMainWindow> Window;
+};
+
+void MedialABCWidgetTest::initTestCase()
+{
+  this->Sample = QDir(MEDIALABC_TEST_OUTPUT_DIR).filePath("sample-phantom-seed1");
+  if (!QFileInfo::exists(this->Sample + "/truth.json"))
+  {
+    QProcess phantom;
+    phantom.start(MEDIALABC_PHANTOM, {"--seed", "1", "--out", this->Sample});
+    QVERIFY(phantom.waitForFinished(300000));
+    QCOMPARE(phantom.exitCode(), 0);
+  }
+  QFile truth(this->Sample + "/truth.json");
+  QVERIFY(truth.open(QIODevice::ReadOnly));
+  this->Truth = QJsonDocument::fromJson(truth.readAll()).object();
+
+  this->Window = std::make_unique<qMedialABCMainWindow>();
+  this->Window->resize(1500, 950);
+  QCOMPARE(this->Window->loadModules(MEDIALABC_MODULES_DIR), 1);
+  QCOMPARE(this->Window->moduleTitles(), QStringList{"MedialABC"});
+  this->Window->show();
+  QVERIFY(QTest::qWaitForWindowExposed(this->Window.get()));
+}
+
+void MedialABCWidgetTest::session()
+{
+  qMedialABCMainWindow& w = *this->Window;
+  for (const char* mesh : {"lca.stl", "rca.stl", "lv.stl"})
+  {
+    QString error;
+    QVERIFY2(w.openMesh(this->Sample + "/" + mesh, &error), qPrintable(error));
+  }
+  // Inputs: tick lca and rca, choose lv.
+  auto* arteries = child<QListWidget>("ArteryList");
+  QCOMPARE(arteries->count(), 3);
+  for (const char* name : {"lca", "rca"})
+  {
+    const auto found = arteries->findItems(name, Qt::MatchExactly);
+    QCOMPARE(found.size(), 1);
+    found[0]->setCheckState(Qt::Checked);
+  }
+  auto* lvCombo = child<QComboBox>("LVCombo");
+  lvCombo->setCurrentIndex(lvCombo->findText("lv"));
+  auto* rootArtery = child<QComboBox>("RootArteryCombo");
+  QCOMPARE(rootArtery->count(), 2);
+
+  std::vector<Vec3> roots;
+  for (const QJsonValue& a : this->Truth.value("arteries").toArray())
+    roots.push_back(JsonPoint(a.toObject().value("root_click")));
+  QCOMPARE(int(roots.size()), 2);
+
+  // LCA's root by a click on its surface in the 3D view, over a point of the left main's centreline a
+  // few mm from the ostium (root_click itself lies off the surface, past the ostium's end).
+  rootArtery->setCurrentIndex(rootArtery->findText("lca"));
+  QTest::mouseClick(child<QPushButton>("PlaceRootButton"), Qt::LeftButton);
+  w.resetView();
+  const QJsonObject leftMain = this->Truth.value("arteries").toArray()[0].toObject().value("branches").toArray()[0].toObject();
+  const Vec3 target = JsonPoint(leftMain.value("points").toArray()[10]);
+  const double radius = leftMain.value("radii").toArray()[10].toDouble();
+  vtkNew<vtkCoordinate> coordinate;
+  coordinate->SetCoordinateSystemToWorld();
+  coordinate->SetValue(target[0], target[1], target[2]);
+  const int* display = coordinate->GetComputedDisplayValue(w.renderer());
+  QVTKOpenGLNativeWidget* view = w.view();
+  const double ratio = view->devicePixelRatioF();
+  const QPoint click(int(display[0] / ratio), view->height() - 1 - int(display[1] / ratio));
+  QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, click);
+  const Vec3 picked{child<QDoubleSpinBox>("RootX")->value(), child<QDoubleSpinBox>("RootY")->value(),
+                    child<QDoubleSpinBox>("RootZ")->value()};
+  qInfo() << "picked LCA root" << picked[0] << picked[1] << picked[2] << "centreline point" << target[0] << target[1]
+          << target[2] << "radius" << radius;
+  QVERIFY2(Distance(picked, target) < radius + 1.0, "the click did not land on the LCA wall over the left main");
+  QVERIFY(!child<QPushButton>("PlaceRootButton")->isChecked()); // one click places one root
+  roots[0] = picked; // what the panel holds (spin boxes show 2 decimals, the node the picked point)
+  {
+    const std::string id = w.scene()->GetParameterNode()->GetNthNodeReferenceID("arteryRoots", 0);
+    QVERIFY(w.scene()->GetMarkups(id) && w.scene()->GetMarkups(id)->points.size() == 1);
+    roots[0] = w.scene()->GetMarkups(id)->points[0];
+  }
+  // RCA's root typed into the spin boxes.
+  rootArtery->setCurrentIndex(rootArtery->findText("rca"));
+  const char* spins[3] = {"RootX", "RootY", "RootZ"};
+  for (int k = 0; k < 3; ++k)
+    child<QDoubleSpinBox>(spins[k])->setValue(roots[1][k]);
+  roots[1] = {child<QDoubleSpinBox>("RootX")->value(), child<QDoubleSpinBox>("RootY")->value(),
+              child<QDoubleSpinBox>("RootZ")->value()};
+
+  QTest::mouseClick(child<QPushButton>("ApplyButton"), Qt::LeftButton);
+  QVERIFY(child<QPushButton>("CancelButton")->isEnabled()); // the run is off the GUI thread
+  QVERIFY(w.waitForModules(900000));
+
+  // The core's answer for the same inputs.
+  HeartPipeline heart;
+  const char* files[2] = {"lca.stl", "rca.stl"};
+  for (int a = 0; a < 2; ++a)
+  {
+    const std::string path = (this->Sample + "/" + files[a]).toStdString();
+    ArteryParameters p;
+    p.rootPoints = {roots[a]};
+    heart.AddArtery("artery" + std::to_string(a), path, ReadSurfaceMeshLPS(path, Frame::LPS)).SetParameters(p);
+  }
+  const std::string lvPath = (this->Sample + "/lv.stl").toStdString();
+  heart.SetLV(lvPath, ReadSurfaceMeshLPS(lvPath, Frame::LPS));
+  heart.Update();
+  auto* tree = child<QTreeWidget>("SegmentTree");
+  const int segments = int(heart.Forest().segmentEnd.size());
+  qInfo() << "segments after Apply" << CountItems(tree) << "core" << segments;
+  QCOMPARE(CountItems(tree), segments);
+
+  // delta_min by the slider: far to the right keeps only the main paths.
+  auto* slider = child<QSlider>("DeltaMinSlider");
+  slider->setValue(900);
+  QVERIFY(!child<QCheckBox>("DeltaMinAutoCheck")->isChecked());
+  QVERIFY(w.waitForModules(900000));
+  const double deltaMin = w.scene()->GetParameterNode()->GetDeltaMin();
+  for (int a = 0; a < 2; ++a)
+  {
+    ArteryParameters p = heart.Artery(a).Parameters();
+    p.deltaMin = deltaMin;
+    heart.Artery(a).SetParameters(p);
+  }
+  heart.Update();
+  const int fewer = int(heart.Forest().segmentEnd.size());
+  qInfo() << "delta_min" << deltaMin << "segments" << CountItems(tree) << "core" << fewer;
+  QVERIFY2(fewer != segments, "the slider position chosen does not change the segment count");
+  QCOMPARE(CountItems(tree), fewer);
+
+  // An obstruction on the LAD at 30 % of its length, typed in and added.
+  Vec3 lad{};
+  for (const QJsonValue& b : this->Truth.value("arteries").toArray()[0].toObject().value("branches").toArray())
+    if (b.toObject().value("name").toString() == "LAD")
+    {
+      const QJsonArray points = b.toObject().value("points").toArray();
+      lad = JsonPoint(points[int(0.3 * (points.size() - 1))]);
+    }
+  const char* obstruction[3] = {"ObstructionX", "ObstructionY", "ObstructionZ"};
+  for (int k = 0; k < 3; ++k)
+    child<QDoubleSpinBox>(obstruction[k])->setValue(lad[k]);
+  const Vec3 typed{child<QDoubleSpinBox>("ObstructionX")->value(), child<QDoubleSpinBox>("ObstructionY")->value(),
+                   child<QDoubleSpinBox>("ObstructionZ")->value()};
+  QTest::mouseClick(child<QPushButton>("AddObstructionButton"), Qt::LeftButton);
+  auto* table = child<QTableWidget>("ObstructionTable");
+  QCOMPARE(table->rowCount(), 2); // the point and the union
+  const AtRisk answer = heart.Index().Query(typed);
+  const double shown = table->item(0, 5)->data(Qt::UserRole).toDouble();
+  qInfo() << "at risk" << shown << "mm3, core" << answer.volumeMm3;
+  QVERIFY(answer.volumeMm3 > 0);
+  QVERIFY(std::abs(shown - answer.volumeMm3) <= 1e-9 * answer.volumeMm3);
+  QCOMPARE(table->item(0, 5)->text(), QString::number(answer.volumeMm3 / 1000.0, 'f', 2));
+  QCOMPARE(table->item(1, 6)->text(), QString::number(100.0 * answer.fraction, 'f', 1));
+
+  // Moving the point (editing its Y) follows at once.
+  table->item(0, 2)->setText(QString::number(typed[1] + 1.0, 'f', 2));
+  const Vec3 moved{table->item(0, 1)->text().toDouble(), table->item(0, 2)->text().toDouble(), table->item(0, 3)->text().toDouble()};
+  QCOMPARE(table->item(0, 5)->data(Qt::UserRole).toDouble(), heart.Index().Query(moved).volumeMm3);
+
+  // Save, clear by opening the saved scene again: the segment tree and the answer come back.
+  QTemporaryDir tmp;
+  const QString sceneDir = tmp.filePath("scene");
+  QString error;
+  QVERIFY2(w.saveScene(sceneDir, &error), qPrintable(error));
+  QVERIFY(QFileInfo::exists(sceneDir + "/Scene.mrml"));
+  QVERIFY2(w.openScene(sceneDir, &error), qPrintable(error));
+  QCOMPARE(CountItems(tree), fewer);
+  QCOMPARE(table->rowCount(), 2);
+  QCOMPARE(table->item(0, 5)->text(), QString::number(heart.Index().Query(moved).volumeMm3 / 1000.0, 'f', 2));
+
+  const QImage image = w.grabWindow();
+  QVERIFY(image.save(QDir(MEDIALABC_TEST_OUTPUT_DIR).filePath("workbench-obstruction.png")));
+}
+
+int main(int argc, char** argv)
+{
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QApplication app(argc, argv);
+  MedialABCWidgetTest test;
+  return QTest::qExec(&test, argc, argv);
+}
+#include "MedialABCWidgetTest.moc"

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Runs the Medial-ABC pipeline (medialabc::HeartPipeline) off the GUI thread for the module panel.
+// It holds the pipeline between runs, so its stage cache makes a threshold change re-run only the
+// stages after it; new input meshes start a new pipeline. One run at a time; the pipeline may be read
+// only while no run is going on (isBusy() false), and only from the GUI thread.
+#pragma once
+
+#include "HeartPipeline.h"
+#include "vtkMRMLMedialABCNodeAdapters.h"
+
+#include <QObject>
+#include <QString>
+
+#include <atomic>
+#include <memory>
+#include <vector>
+
+class QThread;
+
+class qSlicerMedialABCPipelineRunner : public QObject
+{
+  Q_OBJECT
+public:
+  explicit qSlicerMedialABCPipelineRunner(QObject* parent = nullptr);
+  ~qSlicerMedialABCPipelineRunner() override;
+
+  /// Starts a run on `inputs`; `splitPoints[a]` are artery a's manual split points (§5.1). False when a
+  /// run is going on.
+  bool start(const medialabc::RunInputs& inputs, const std::vector<std::vector<medialabc::Vec3>>& splitPoints);
+  /// Asks the run to stop at the next artery; its result is then discarded (finished(false, ..., true)).
+  void cancel();
+  bool isBusy() const { return this->Thread != nullptr; }
+  /// Whether the pipeline holds the results of a successful run.
+  bool hasResults() const { return this->Results && !this->isBusy(); }
+  const medialabc::HeartPipeline& pipeline() const { return *this->Heart; }
+  /// The artery whose wall is nearest to p, -1 without results.
+  int nearestArtery(const medialabc::Vec3& p) const;
+  /// Per artery, what each stage did in the last run (a first run updates the arteries one by one, so
+  /// the pipeline's own records of that run are those of the artery passes).
+  const std::vector<std::vector<medialabc::StageRecord>>& stageRecords() const { return this->Records; }
+
+signals:
+  /// `step` of `steps` done; `what` names the next one (an artery or the LV stages).
+  void progress(int step, int steps, const QString& what);
+  void finished(bool success, const QString& error, bool cancelled);
+
+private:
+  bool sameMeshes(const medialabc::RunInputs& inputs) const;
+  void onThreadFinished();
+
+  std::unique_ptr<medialabc::HeartPipeline> Heart;
+  std::vector<medialabc::SurfaceMesh> ArteryMeshes; // of the pipeline, to tell new inputs from a re-run
+  bool HasLV = false;
+  medialabc::SurfaceMesh LVMesh;
+  QThread* Thread = nullptr;
+  std::atomic<bool> CancelRequested{false};
+  std::vector<std::vector<medialabc::StageRecord>> Records;
+  bool Results = false;
+  QString Error;
+  bool Cancelled = false;
+};
