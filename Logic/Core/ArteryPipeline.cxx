@@ -104,6 +104,7 @@ void ArteryPipeline::Run(Stage stage)
       r.graph = BuildAdjacencyGraph(r.tets);
       recenterCache_.Clear();
       radiusAt_.clear();
+      graphWall_.clear();
       r.faceTet = BoundaryFaceTets(r.tets, r.surface);
       size = r.graph.LinkCount();
       break;
@@ -152,7 +153,7 @@ void ArteryPipeline::Run(Stage stage)
       size = (long long)r.straightened.Size();
       break;
     case Stage::Prune:
-      r.axis = parameters_.prune ? PruneSpurs(r.straightened, r.graph.position, *query_) : r.straightened;
+      r.axis = parameters_.prune ? PruneSpurs(r.straightened, r.graph.position, *query_, 3.0, &graphWall_) : r.straightened;
       size = (long long)r.axis.Size();
       break;
     case Stage::Recenter:

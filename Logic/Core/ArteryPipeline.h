@@ -112,6 +112,7 @@ private:
   std::unique_ptr<SurfaceQuery> query_;
   RecenterCache recenterCache_;        // ray casts per node, kept across threshold changes
   std::vector<Vec3> radiusAt_;         // where radius[n] was last measured
+  std::vector<double> graphWall_;      // wall distance at each graph node's circumcentre (NaN: not yet)
   StageRecord records_[kStageCount];
   int firstStale_ = 0;
 };

@@ -4,11 +4,22 @@
 #include "TreeUtils.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace medialabc {
 
-Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const SurfaceQuery& surface, double factor)
+Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const SurfaceQuery& surface, double factor,
+                std::vector<double>* wallCache)
 {
+  std::vector<double> local;
+  std::vector<double>& wall = wallCache ? *wallCache : local;
+  wall.resize(position.size(), std::numeric_limits<double>::quiet_NaN());
+  auto wallDistance = [&](int v) {
+    if (std::isnan(wall[v]))
+      wall[v] = surface.WallDistance(position[v]);
+    return wall[v];
+  };
   Tree out = tree;
   for (bool changed = true; changed;)
   {
@@ -30,11 +41,11 @@ Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const Surfa
       // The vessel's size here is the largest ball along the branch (a junction can sit off the
       // axis of a wide vessel such as the aortic root, where its own ball is small).
       const double extent = Distance(position[leaf], position[j]);
-      double size = surface.WallDistance(position[j]);
+      double size = wallDistance(j);
       int k = 0;
       for (int v = int(leaf); v != j && extent >= factor * size; v = out.parent[v], ++k)
         if (k % 4 == 0)
-          size = std::max(size, surface.WallDistance(position[v]));
+          size = std::max(size, wallDistance(v));
       if (extent < factor * size)
         spurs.push_back({extent, below});
     }

@@ -12,8 +12,10 @@ namespace medialabc {
 /// Removes, repeatedly until none is left, every terminal branch (junction or root -> leaf) whose
 /// leaf lies closer to the junction than `factor` x the largest wall distance along the branch
 /// (sampled every 4th node). A branch whose
-/// removal would leave its root with nothing is kept. O(|N|) per round, few rounds.
+/// removal would leave its root with nothing is kept. O(|N|) per round, few rounds. `wallCache`, when
+/// given, holds per node the wall distance at `position` (NaN: not measured yet); it stays valid while
+/// the positions do, so threshold changes reuse it.
 Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const SurfaceQuery& surface,
-                double factor = 3.0);
+                double factor = 3.0, std::vector<double>* wallCache = nullptr);
 
 } // namespace medialabc
