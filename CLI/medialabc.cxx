@@ -40,7 +40,9 @@ const char* kUsage =
   "      --scene writes a 3D Slicer scene folder (SCENEDIR/Scene.mrml + Data/: the input models, roots,\n"
   "      obstructions, parameters and every result). --from-scene re-opens one: its input models, roots,\n"
   "      parameters and obstructions, the options given replacing the scene's (--obstruction replaces the\n"
-  "      list), and recomputes everything from the stored input models (the CDTs too).\n"
+  "      list), and recomputes everything from the stored input models (the CDTs too). An --obstruction\n"
+  "      point is given like the first artery's --root (its file's frame, the input units); with\n"
+  "      --from-scene in the scene's LPS, or RAS with --ras. The scene then holds the myocardium at risk.\n"
   "  medialabc query --result DIR --obstruction X,Y,Z [--obstruction ...] [--out QDIR] [--ras]\n"
   "  medialabc check MESH [--repair] [--scale S|SX,SY,SZ]\n";
 
