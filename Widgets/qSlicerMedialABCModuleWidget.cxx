@@ -65,7 +65,6 @@ QDoubleSpinBox* CoordinateSpinBox(const QString& name, QWidget* parent)
   s->setRange(-5000, 5000);
   s->setDecimals(2);
   s->setSingleStep(0.5);
-  s->setSuffix(" mm");
   s->setKeyboardTracking(false);
   return s;
 }
@@ -191,7 +190,7 @@ void qSlicerMedialABCModuleWidget::buildInputs(QVBoxLayout* layout)
   this->PlaceRootButton->setCheckable(true);
   this->PlaceRootButton->setToolTip("Click the ostium of the artery on its surface in the 3D view");
   rootRow->addWidget(this->PlaceRootButton);
-  form->addRow("Root (LPS):", rootRow);
+  form->addRow("Root (LPS mm):", rootRow);
 
   auto* run = new QHBoxLayout;
   this->ApplyButton = new QPushButton("Apply", box);
@@ -354,11 +353,11 @@ void qSlicerMedialABCModuleWidget::buildObstructions(QVBoxLayout* layout)
   auto* box = Section("Obstructions: myocardium at risk", "ObstructionsSection", this);
   auto* v = new QVBoxLayout(box);
   auto* row = new QHBoxLayout;
+  row->addWidget(new QLabel("LPS mm:", box));
   this->PlaceObstructionButton = new QPushButton("Click to add", box);
   this->PlaceObstructionButton->setObjectName("PlaceObstructionButton");
   this->PlaceObstructionButton->setCheckable(true);
   this->PlaceObstructionButton->setToolTip("Click on an artery in the 3D view to obstruct it there");
-  row->addWidget(this->PlaceObstructionButton);
   const char* names[3] = {"ObstructionX", "ObstructionY", "ObstructionZ"};
   for (int k = 0; k < 3; ++k)
   {
@@ -368,6 +367,7 @@ void qSlicerMedialABCModuleWidget::buildObstructions(QVBoxLayout* layout)
   this->AddObstructionButton = new QPushButton("Add", box);
   this->AddObstructionButton->setObjectName("AddObstructionButton");
   row->addWidget(this->AddObstructionButton);
+  row->addWidget(this->PlaceObstructionButton);
   v->addLayout(row);
   this->ObstructionTable = new QTableWidget(0, 7, box);
   this->ObstructionTable->setObjectName("ObstructionTable");
@@ -782,7 +782,7 @@ void qSlicerMedialABCModuleWidget::updateStageTree()
                                                 QString::number(r.size)});
       item->setForeground(1, r.ran ? QBrush(Qt::black) : QBrush(Qt::gray));
     }
-    artery->setText(1, QString::number(total, 'f', 0));
+    artery->setText(1, total > 0 ? QString::number(total, 'f', 0) : "cached");
   }
   if (heart.HasLV())
   {
@@ -794,7 +794,7 @@ void qSlicerMedialABCModuleWidget::updateStageTree()
       total += r.ran ? r.milliseconds : 0;
       new QTreeWidgetItem(lv, {s, r.ran ? QString::number(r.milliseconds, 'f', 0) : "cached", QString::number(r.size)});
     }
-    lv->setText(1, QString::number(total, 'f', 0));
+    lv->setText(1, total > 0 ? QString::number(total, 'f', 0) : "cached");
   }
 }
 
@@ -856,6 +856,8 @@ void qSlicerMedialABCModuleWidget::onThresholdControlsChanged()
 
 void qSlicerMedialABCModuleWidget::updatePlots()
 {
+  if (this->Runner->isBusy())
+    return; // the plots keep the last answer while the next one is computed
   const int a = this->PlotArteryCombo->currentIndex();
   if (!this->Runner->hasResults() || a < 0 || a >= this->Runner->pipeline().ArteryCount())
   {

@@ -6,6 +6,7 @@
 // at-risk volume with the core's TerritoryIndex, save the scene and open it again.
 #include "HeartPipeline.h"
 #include "MedialABCIO.h"
+#include "ResultWriter.h"
 #include "qMedialABCMainWindow.h"
 #include "vtkMRMLMedialABCScene.h"
 
@@ -22,6 +23,7 @@
 #include <QListWidget>
 #include <QProcess>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QSlider>
 #include <QSurfaceFormat>
 #include <QTableWidget>
@@ -57,6 +59,18 @@ private slots:
   void session();
 
 private:
+  /// Scrolls the module panel to `w` and saves the window as NAME.png in the test output folder.
+  void snapshot(QWidget* w, const char* name)
+  {
+    for (QWidget* p = w; p; p = p->parentWidget())
+      if (auto* scroll = qobject_cast<QScrollArea*>(p))
+      {
+        scroll->ensureWidgetVisible(w, 10, 10);
+        break;
+      }
+    QTest::qWait(50);
+    QVERIFY(this->Window->grabWindow().save(QDir(MEDIALABC_TEST_OUTPUT_DIR).filePath(QString(name) + ".png")));
+  }
   template <class T>
   T* child(const char* name)
   {
@@ -131,9 +145,10 @@ void MedialABCWidgetTest::session()
   coordinate->SetCoordinateSystemToWorld();
   coordinate->SetValue(target[0], target[1], target[2]);
   const int* display = coordinate->GetComputedDisplayValue(w.renderer());
+  const int clickX = display[0], clickY = display[1];
   QVTKOpenGLNativeWidget* view = w.view();
   const double ratio = view->devicePixelRatioF();
-  const QPoint click(int(display[0] / ratio), view->height() - 1 - int(display[1] / ratio));
+  const QPoint click(int(clickX / ratio), view->height() - 1 - int(clickY / ratio));
   QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, click);
   const Vec3 picked{child<QDoubleSpinBox>("RootX")->value(), child<QDoubleSpinBox>("RootY")->value(),
                     child<QDoubleSpinBox>("RootZ")->value()};
@@ -176,6 +191,29 @@ void MedialABCWidgetTest::session()
   const int segments = int(heart.Forest().segmentEnd.size());
   qInfo() << "segments after Apply" << CountItems(tree) << "core" << segments;
   QCOMPARE(CountItems(tree), segments);
+  QCOMPARE(tree->topLevelItemCount(), 2); // a tree per artery: segments hang from their parents
+
+  // A segment marked as supplying no myocardium: its territory goes to the others (segment-lv only).
+  QTreeWidgetItem* first = tree->topLevelItem(0);
+  tree->setCurrentItem(first); // highlighted in the 3D view
+  first->setCheckState(0, Qt::Unchecked);
+  QVERIFY(w.waitForModules(900000));
+  QCOMPARE(w.scene()->GetParameterNode()->GetNoTerritorySegments(), std::vector<int>{0});
+  first = tree->topLevelItem(0);
+  QCOMPARE(first->checkState(0), Qt::Unchecked);
+  QCOMPARE(first->text(4), QString("0.00"));
+  HeartParameters noTerritory;
+  noTerritory.noTerritorySegments = {0};
+  heart.SetParameters(noTerritory);
+  heart.Update();
+  const std::vector<SegmentRow> rows = BuildSegmentRows(heart);
+  QCOMPARE(int(rows.size()), segments);
+  for (QTreeWidgetItemIterator it(tree); *it; ++it)
+  {
+    const int s = (*it)->data(0, Qt::UserRole).toInt();
+    QCOMPARE((*it)->text(4), QString::number(rows[s].territoryVolumeMm3 / 1000.0, 'f', 2));
+  }
+  snapshot(tree, "workbench-segments");
 
   // delta_min by the slider: far to the right keeps only the main paths.
   auto* slider = child<QSlider>("DeltaMinSlider");
@@ -195,14 +233,41 @@ void MedialABCWidgetTest::session()
   QVERIFY2(fewer != segments, "the slider position chosen does not change the segment count");
   QCOMPARE(CountItems(tree), fewer);
 
+  // A manual split point (§5.1) clicked on the LAD at 60 % of its length: one segment more.
+  auto branchPoint = [&](const char* name, double at) {
+    for (const QJsonValue& b : this->Truth.value("arteries").toArray()[0].toObject().value("branches").toArray())
+      if (b.toObject().value("name").toString() == name)
+      {
+        const QJsonArray points = b.toObject().value("points").toArray();
+        return JsonPoint(points[int(at * (points.size() - 1))]);
+      }
+    return Vec3{};
+  };
+  QTest::mouseClick(child<QPushButton>("SplitPointButton"), Qt::LeftButton);
+  w.resetView();
+  const Vec3 splitTarget = branchPoint("LAD", 0.6);
+  coordinate->SetValue(splitTarget[0], splitTarget[1], splitTarget[2]);
+  display = coordinate->GetComputedDisplayValue(w.renderer());
+  QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, QPoint(int(display[0] / ratio), view->height() - 1 - int(display[1] / ratio)));
+  QVERIFY(w.waitForModules(900000));
+  std::vector<Vec3> splits;
+  for (const MRMLMarkups& m : w.scene()->GetMarkupsNodes())
+    if (m.name == "MedialABC split points")
+      splits = m.points;
+  QCOMPARE(int(splits.size()), 1);
+  {
+    ArteryParameters p = heart.Artery(0).Parameters();
+    p.splitPoints = splits;
+    heart.Artery(0).SetParameters(p);
+  }
+  heart.Update();
+  const int split = int(heart.Forest().segmentEnd.size());
+  qInfo() << "split point" << splits[0][0] << splits[0][1] << splits[0][2] << "segments" << CountItems(tree) << "core" << split;
+  QCOMPARE(split, fewer + 1);
+  QCOMPARE(CountItems(tree), split);
+
   // An obstruction on the LAD at 30 % of its length, typed in and added.
-  Vec3 lad{};
-  for (const QJsonValue& b : this->Truth.value("arteries").toArray()[0].toObject().value("branches").toArray())
-    if (b.toObject().value("name").toString() == "LAD")
-    {
-      const QJsonArray points = b.toObject().value("points").toArray();
-      lad = JsonPoint(points[int(0.3 * (points.size() - 1))]);
-    }
+  const Vec3 lad = branchPoint("LAD", 0.3);
   const char* obstruction[3] = {"ObstructionX", "ObstructionY", "ObstructionZ"};
   for (int k = 0; k < 3; ++k)
     child<QDoubleSpinBox>(obstruction[k])->setValue(lad[k]);
@@ -231,12 +296,13 @@ void MedialABCWidgetTest::session()
   QVERIFY2(w.saveScene(sceneDir, &error), qPrintable(error));
   QVERIFY(QFileInfo::exists(sceneDir + "/Scene.mrml"));
   QVERIFY2(w.openScene(sceneDir, &error), qPrintable(error));
-  QCOMPARE(CountItems(tree), fewer);
+  QCOMPARE(CountItems(tree), split);
   QCOMPARE(table->rowCount(), 2);
   QCOMPARE(table->item(0, 5)->text(), QString::number(heart.Index().Query(moved).volumeMm3 / 1000.0, 'f', 2));
 
-  const QImage image = w.grabWindow();
-  QVERIFY(image.save(QDir(MEDIALABC_TEST_OUTPUT_DIR).filePath("workbench-obstruction.png")));
+  snapshot(table, "workbench-obstruction");
+  child<QCheckBox>("ClipLVCheck")->setChecked(true);
+  snapshot(child<QCheckBox>("ClipLVCheck"), "workbench-clipped");
 }
 
 int main(int argc, char** argv)
