@@ -20,6 +20,7 @@
 #include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLabel>
 #include <QListWidget>
 #include <QProcess>
 #include <QPushButton>
@@ -170,8 +171,16 @@ void MedialABCWidgetTest::session()
   roots[1] = {child<QDoubleSpinBox>("RootX")->value(), child<QDoubleSpinBox>("RootY")->value(),
               child<QDoubleSpinBox>("RootZ")->value()};
 
+  // Apply, then Cancel at once: the run stops after the first artery and shows nothing.
+  auto* tree = child<QTreeWidget>("SegmentTree");
   QTest::mouseClick(child<QPushButton>("ApplyButton"), Qt::LeftButton);
   QVERIFY(child<QPushButton>("CancelButton")->isEnabled()); // the run is off the GUI thread
+  QTest::mouseClick(child<QPushButton>("CancelButton"), Qt::LeftButton);
+  QVERIFY(w.waitForModules(900000));
+  QVERIFY(child<QLabel>("ProgressLabel")->text().startsWith("cancelled"));
+  QCOMPARE(CountItems(tree), 0);
+
+  QTest::mouseClick(child<QPushButton>("ApplyButton"), Qt::LeftButton);
   QVERIFY(w.waitForModules(900000));
 
   // The core's answer for the same inputs.
@@ -187,7 +196,6 @@ void MedialABCWidgetTest::session()
   const std::string lvPath = (this->Sample + "/lv.stl").toStdString();
   heart.SetLV(lvPath, ReadSurfaceMeshLPS(lvPath, Frame::LPS));
   heart.Update();
-  auto* tree = child<QTreeWidget>("SegmentTree");
   const int segments = int(heart.Forest().segmentEnd.size());
   qInfo() << "segments after Apply" << CountItems(tree) << "core" << segments;
   QCOMPARE(CountItems(tree), segments);
@@ -288,6 +296,22 @@ void MedialABCWidgetTest::session()
   table->item(0, 2)->setText(QString::number(typed[1] + 1.0, 'f', 2));
   const Vec3 moved{table->item(0, 1)->text().toDouble(), table->item(0, 2)->text().toDouble(), table->item(0, 3)->text().toDouble()};
   QCOMPARE(table->item(0, 5)->data(Qt::UserRole).toDouble(), heart.Index().Query(moved).volumeMm3);
+
+  // File > Export report: the view, the tables (segments, then the obstructions and their union), a PDF.
+  QTemporaryDir reportDir;
+  const QString report = reportDir.filePath("report");
+  QString reportError;
+  QVERIFY2(w.exportReport(report, &reportError), qPrintable(reportError));
+  QVERIFY(!QImage(report + ".png").isNull());
+  QVERIFY(QFileInfo(report + ".pdf").size() > 1000);
+  QFile tsv(report + ".tsv");
+  QVERIFY(tsv.open(QIODevice::ReadOnly | QIODevice::Text));
+  const QStringList lines = QString::fromUtf8(tsv.readAll()).split('\n');
+  QCOMPARE(lines[0], QString("# MedialABC segments"));
+  QVERIFY(lines[1].startsWith("SegmentId\t"));
+  QCOMPARE(lines[2 + split], QString());
+  QVERIFY(lines[3 + split].startsWith("# MedialABC at risk"));
+  QVERIFY(lines[6 + split].startsWith("union\t"));
 
   // Save, clear by opening the saved scene again: the segment tree and the answer come back.
   QTemporaryDir tmp;
