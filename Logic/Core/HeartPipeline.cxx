@@ -103,10 +103,7 @@ void HeartPipeline::WarnIfApart()
   const std::string prefix = "the LV lies ";
   auto& w = lv_.diagnostics.warnings;
   w.erase(std::remove_if(w.begin(), w.end(), [&](const std::string& s) { return s.rfind(prefix, 0) == 0; }), w.end());
-  std::vector<int> ids(lv_.surface.points.size());
-  for (std::size_t i = 0; i < ids.size(); ++i)
-    ids[i] = int(i);
-  const NodeLocator lvVertices(lv_.surface.points, ids);
+  const NodeLocator& lvVertices = *lvVertexLocator_;
   double gap = std::numeric_limits<double>::infinity();
   for (int g = 0; g < forest_.NodeCount(); ++g)
     gap = std::min(gap, Distance(forest_.position[g], lv_.surface.points[lvVertices.Nearest(forest_.position[g])]) -
@@ -133,6 +130,10 @@ void HeartPipeline::UpdateLVMesh()
     }
   });
   cdtRecord_.size = (long long)lv_.tets.tets.size();
+  std::vector<int> ids(lv_.surface.points.size());
+  for (std::size_t i = 0; i < ids.size(); ++i)
+    ids[i] = int(i);
+  lvVertexLocator_ = std::make_unique<NodeLocator>(lv_.surface.points, ids);
   lvMeshStale_ = false;
   lvSegmentsStale_ = true;
 }

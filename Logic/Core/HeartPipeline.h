@@ -4,6 +4,7 @@
 #pragma once
 
 #include "ArteryPipeline.h"
+#include "NodeLocator.h"
 #include "Territories.h"
 
 #include <memory>
@@ -73,6 +74,7 @@ private:
   std::vector<int> segmentOffsets_;
   AxisForest forest_;
   std::unique_ptr<TerritoryIndex> index_;
+  std::unique_ptr<NodeLocator> lvVertexLocator_; // LV surface vertices, for WarnIfApart
   StageRecord checkRecord_, cdtRecord_, segmentRecord_;
 };
 
