@@ -731,10 +731,10 @@ void qSlicerMedialABCModuleWidget::onRunFinished(bool success, const QString& er
   }
 }
 
-void qSlicerMedialABCModuleWidget::publishResults()
+QString qSlicerMedialABCModuleWidget::publishResults()
 {
   if (!this->Runner->hasResults())
-    return;
+    return {};
   vtkMRMLMedialABCScene* scene = this->Host->scene();
   const HeartPipeline& heart = this->Runner->pipeline();
   const std::string obstructionID = this->obstructionsNode(false);
@@ -762,6 +762,7 @@ void qSlicerMedialABCModuleWidget::publishResults()
     heart.HasLV() ? QString(", LV %1 mL").arg(heart.LV().volume / 1000.0, 0, 'f', 1) : QString()));
   this->applyViewSettings();
   this->updateGUIFromMRML();
+  return message;
 }
 
 void qSlicerMedialABCModuleWidget::updateStageTree()
@@ -1014,18 +1015,34 @@ void qSlicerMedialABCModuleWidget::updateHighlight()
 
 // --- obstructions -----------------------------------------------------------------------------------------
 
-void qSlicerMedialABCModuleWidget::addObstruction(const Vec3& p)
+void qSlicerMedialABCModuleWidget::setObstructions(const std::vector<Vec3>& points, const QString& what)
 {
   MRMLMarkups* m = this->Host->scene()->GetMarkups(this->obstructionsNode(true));
-  const std::vector<Vec3> points = PointsFromMarkups(*m);
-  std::vector<Vec3> next = points;
-  next.push_back(p);
-  MRMLMarkups replaced = MarkupsFromPoints(next, m->name, "obstruction");
-  m->points = replaced.points;
-  m->labels = replaced.labels;
-  m->coordinateSystem = replaced.coordinateSystem;
-  this->publishResults();
+  const std::vector<Vec3> previous = PointsFromMarkups(*m);
+  auto store = [m](const std::vector<Vec3>& p) {
+    MRMLMarkups replaced = MarkupsFromPoints(p, m->name, "obstruction");
+    m->points = replaced.points;
+    m->labels = replaced.labels;
+    m->coordinateSystem = replaced.coordinateSystem;
+  };
+  store(points);
+  const QString error = this->publishResults();
+  if (!error.isEmpty() && this->Runner->hasResults())
+  {
+    store(previous); // the earlier answer stays on screen
+    this->publishResults();
+    this->ObstructionMessage->setText(QString("not %1: %2").arg(what, error));
+    this->Host->showStatusMessage(QString("MedialABC: obstruction not %1: %2").arg(what, error));
+  }
   this->Host->sceneModified();
+}
+
+void qSlicerMedialABCModuleWidget::addObstruction(const Vec3& p)
+{
+  const std::string id = this->obstructionsNode(false);
+  std::vector<Vec3> points = id.empty() ? std::vector<Vec3>{} : PointsFromMarkups(*this->Host->scene()->GetMarkups(id));
+  points.push_back(p);
+  this->setObstructions(points, "added");
 }
 
 void qSlicerMedialABCModuleWidget::removeSelectedObstruction()
@@ -1037,12 +1054,7 @@ void qSlicerMedialABCModuleWidget::removeSelectedObstruction()
     return;
   std::vector<Vec3> points = PointsFromMarkups(*m);
   points.erase(points.begin() + row);
-  MRMLMarkups replaced = MarkupsFromPoints(points, m->name, "obstruction");
-  m->points = replaced.points;
-  m->labels = replaced.labels;
-  m->coordinateSystem = replaced.coordinateSystem;
-  this->publishResults();
-  this->Host->sceneModified();
+  this->setObstructions(points, "removed");
 }
 
 void qSlicerMedialABCModuleWidget::onObstructionEdited(int row, int column)
@@ -1062,12 +1074,7 @@ void qSlicerMedialABCModuleWidget::onObstructionEdited(int row, int column)
   }
   std::vector<Vec3> points = PointsFromMarkups(*m);
   points[row][column - 1] = v;
-  MRMLMarkups replaced = MarkupsFromPoints(points, m->name, "obstruction");
-  m->points = replaced.points;
-  m->labels = replaced.labels;
-  m->coordinateSystem = replaced.coordinateSystem;
-  this->publishResults();
-  this->Host->sceneModified();
+  this->setObstructions(points, "moved");
 }
 
 void qSlicerMedialABCModuleWidget::updateObstructionTable()

@@ -89,7 +89,10 @@ private:
   void startRun();
   void onRunFinished(bool success, const QString& error, bool cancelled);
   /// The pipeline's results (and the obstructions' answer) into the scene, then the view and the GUI.
-  void publishResults();
+  /// Returns why the obstructions could not be answered (then only the results are shown), or empty.
+  QString publishResults();
+  /// Replaces the obstruction points; a change the query refuses is undone, and said so.
+  void setObstructions(const std::vector<medialabc::Vec3>& points, const QString& what);
   void applyViewSettings();
   void updatePlots();
   void updateStageTree();

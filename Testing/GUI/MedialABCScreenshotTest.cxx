@@ -14,6 +14,7 @@ class MedialABCScreenshotTest : public QObject
   Q_OBJECT
 private slots:
   void demoScreenshot();
+  void demoWithoutModules();
 };
 
 void MedialABCScreenshotTest::demoScreenshot()
@@ -59,6 +60,21 @@ void MedialABCScreenshotTest::demoScreenshot()
   QVERIFY2(dark < (image.width() / 4) * (image.height() / 2) / 10, "the view is mostly black: the 3D content was not captured");
   for (int k = 0; k < 3; ++k)
     QVERIFY2(hueCount[k] > 100, qPrintable(QString("territory colour %1 of the palette is missing from the view").arg(k)));
+}
+
+void MedialABCScreenshotTest::demoWithoutModules()
+{
+  // --modules overrides where the modules are looked for; with none, --demo says so and fails.
+  QTemporaryDir empty;
+  QProcess app;
+  app.start(MEDIALABC_WORKBENCH, {"--modules", empty.path(), "--demo", "--demo-dir",
+                                  QDir(MEDIALABC_TEST_OUTPUT_DIR).filePath("sample-phantom-seed1"), "--screenshot",
+                                  empty.filePath("never.png")});
+  QVERIFY(app.waitForFinished(900000));
+  QCOMPARE(app.exitCode(), 1);
+  const QString err = QString::fromLocal8Bit(app.readAllStandardError());
+  QVERIFY2(err.contains("no module is loaded"), qPrintable(err));
+  QVERIFY(!QFileInfo::exists(empty.filePath("never.png")));
 }
 
 QTEST_GUILESS_MAIN(MedialABCScreenshotTest)

@@ -26,6 +26,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSlider>
+#include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -291,6 +292,51 @@ void MedialABCWidgetTest::session()
   QVERIFY(std::abs(shown - answer.volumeMm3) <= 1e-9 * answer.volumeMm3);
   QCOMPARE(table->item(0, 5)->text(), QString::number(answer.volumeMm3 / 1000.0, 'f', 2));
   QCOMPARE(table->item(1, 6)->text(), QString::number(100.0 * answer.fraction, 'f', 1));
+
+  // A click on the first diagonal, shaved off the axis at this delta_min: refused (more than 5 mm from
+  // every axis node), the answer shown stays.
+  QTest::mouseClick(child<QPushButton>("PlaceObstructionButton"), Qt::LeftButton);
+  w.resetView();
+  auto clickOn = [&](const Vec3& p) {
+    coordinate->SetValue(p[0], p[1], p[2]);
+    const int* d = coordinate->GetComputedDisplayValue(w.renderer());
+    QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, QPoint(int(d[0] / ratio), view->height() - 1 - int(d[1] / ratio)));
+  };
+  clickOn(branchPoint("D1", 0.5));
+  QCOMPARE(table->rowCount(), 2);
+  QCOMPARE(table->item(0, 5)->data(Qt::UserRole).toDouble(), shown);
+  QVERIFY(child<QLabel>("ObstructionMessage")->text().startsWith("not added"));
+
+  // A second obstruction by a click on the proximal RCA (10 %, in sight of the anterior view): its own
+  // row, and the union of the two. The button stays down: each click adds a point.
+  QVERIFY(child<QPushButton>("PlaceObstructionButton")->isChecked());
+  Vec3 rca{};
+  for (const QJsonValue& b : this->Truth.value("arteries").toArray()[1].toObject().value("branches").toArray())
+    if (b.toObject().value("name").toString() == "RCA")
+    {
+      const QJsonArray points = b.toObject().value("points").toArray();
+      rca = JsonPoint(points[int(0.1 * (points.size() - 1))]);
+    }
+  clickOn(rca);
+  const Vec3 rcaPoint = rca;
+  QCOMPARE(table->rowCount(), 3);
+  const Vec3 clicked{table->item(1, 1)->text().toDouble(), table->item(1, 2)->text().toDouble(), table->item(1, 3)->text().toDouble()};
+  qInfo() << "clicked" << clicked[0] << clicked[1] << clicked[2] << Distance(clicked, rcaPoint) << "mm from the RCA centreline point";
+  QVERIFY2(Distance(clicked, rcaPoint) < 4.0, "the click did not land on the RCA");
+  const std::string obstructionsID = w.scene()->GetParameterNode()->GetNodeReferenceID("obstructionPoints");
+  const Vec3 stored = w.scene()->GetMarkups(obstructionsID)->points[1];
+  const AtRisk second = heart.Index().Query(stored);
+  const AtRisk both = heart.Index().Union({answer, second});
+  qInfo() << "second obstruction" << table->item(1, 5)->data(Qt::UserRole).toDouble() << "core" << second.volumeMm3 << "union"
+          << table->item(2, 5)->data(Qt::UserRole).toDouble() << "core" << both.volumeMm3;
+  QVERIFY(std::abs(table->item(1, 5)->data(Qt::UserRole).toDouble() - second.volumeMm3) <= 1e-9 * second.volumeMm3);
+  QVERIFY(std::abs(table->item(2, 5)->data(Qt::UserRole).toDouble() - both.volumeMm3) <= 1e-9 * both.volumeMm3);
+  QVERIFY(both.volumeMm3 > answer.volumeMm3 && both.volumeMm3 > second.volumeMm3);
+  // ... and removed again.
+  table->selectRow(1);
+  QTest::mouseClick(child<QPushButton>("RemoveObstructionButton"), Qt::LeftButton);
+  QCOMPARE(table->rowCount(), 2);
+  QCOMPARE(table->item(1, 5)->data(Qt::UserRole).toDouble(), table->item(0, 5)->data(Qt::UserRole).toDouble());
 
   // Moving the point (editing its Y) follows at once.
   table->item(0, 2)->setText(QString::number(typed[1] + 1.0, 'f', 2));
