@@ -11,7 +11,10 @@
 #include "vtkMRMLMedialABCScene.h"
 
 #include <QVTKOpenGLNativeWidget.h>
+#include <vtkActor.h>
 #include <vtkCoordinate.h>
+#include <vtkMapper.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
 
 #include <QCheckBox>
@@ -371,7 +374,22 @@ void MedialABCWidgetTest::session()
   QCOMPARE(table->item(0, 5)->text(), QString::number(heart.Index().Query(moved).volumeMm3 / 1000.0, 'f', 2));
 
   snapshot(table, "workbench-obstruction");
+
+  // View: the LV layer's visibility and opacity go to the model drawn for it (here the myocardium at
+  // risk), and the clipping plane to its mapper.
+  vtkMRMLMedialABCParameterNode* node = w.scene()->GetParameterNode();
+  const std::string myocardium = node->GetNthNodeReferenceID("atRiskModel", 0);
+  QVERIFY(w.actorForNode(myocardium) && w.actorForNode(myocardium)->GetVisibility());
+  child<QSlider>("LVLayerOpacity")->setValue(40);
+  QCOMPARE(w.actorForNode(myocardium)->GetProperty()->GetOpacity(), 0.4);
+  child<QCheckBox>("LVLayerVisible")->setChecked(false);
+  QVERIFY(!w.actorForNode(myocardium)->GetVisibility());
+  child<QCheckBox>("LVLayerVisible")->setChecked(true);
+  child<QSlider>("LVLayerOpacity")->setValue(100);
+  QVERIFY(w.actorForNode(myocardium)->GetVisibility());
+  QCOMPARE(w.actorForNode(myocardium)->GetMapper()->GetNumberOfClippingPlanes(), 0);
   child<QCheckBox>("ClipLVCheck")->setChecked(true);
+  QCOMPARE(w.actorForNode(myocardium)->GetMapper()->GetNumberOfClippingPlanes(), 1);
   snapshot(child<QCheckBox>("ClipLVCheck"), "workbench-clipped");
 }
 
