@@ -365,7 +365,7 @@ void WriteSegmentTable(const HeartPipeline& heart, const std::string& path)
 void WriteSegmentSchema(const HeartPipeline& heart, const std::string& path)
 {
   std::ofstream schema(path);
-  schema << "columnName\ttype\tunit\tdescription\n"
+  schema << "columnName\ttype\tunitLabel\tdescription\n"
          << "SegmentId\tint\t\tsegment of the medial axis, unique over all arteries\n"
          << "ArteryId\tint\t\t0-based artery, in the order given\n"
          << "ParentSegmentId\tint\t\tproximal segment, -1 at a root\n"

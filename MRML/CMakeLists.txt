@@ -4,6 +4,7 @@
 add_library(vtkSlicerMedialABCModuleMRML STATIC
   vtkMRMLMedialABCParameterNode.cxx
   vtkMRMLMedialABCScene.cxx
+  vtkMRMLMedialABCSceneIO.cxx
   vtkMRMLMedialABCNodeAdapters.cxx
 )
 target_include_directories(vtkSlicerMedialABCModuleMRML PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -98,6 +98,8 @@ public:
 
   const std::string& Name() const { return name_; }
   const std::string& File() const { return file_; }
+  /// The mesh as given, before `check`.
+  const SurfaceMesh& Input() const { return raw_; }
   const ArteryResult& Result() const { return result_; }
   const StageRecord& Record(Stage stage) const { return records_[int(stage)]; }
   const SurfaceQuery& Surface() const { return *query_; }

@@ -50,6 +50,8 @@ public:
   std::vector<const ArteryPipeline*> Arteries() const;
   bool HasLV() const { return hasLV_; }
   const std::string& LVFile() const { return lvFile_; }
+  /// The LV mesh as given, before `check`.
+  const SurfaceMesh& LVInput() const { return lvRaw_; }
   const LVResult& LV() const { return lv_; }
   const HeartParameters& Parameters() const { return parameters_; }
   const std::vector<int>& SegmentOffsets() const { return segmentOffsets_; }

@@ -24,11 +24,12 @@ from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray, vtkPoints
 from .vtkSlicerMedialABCModuleLogic import vtkSlicerMedialABCLogic
 
 try:  # built where the MRML layer is
-    from .vtkSlicerMedialABCModuleMRML import vtkMRMLMedialABCParameterNode
+    from .vtkSlicerMedialABCModuleMRML import vtkMRMLMedialABCParameterNode, vtkMRMLMedialABCSceneIO
 except ImportError:  # pragma: no cover
-    vtkMRMLMedialABCParameterNode = None
+    vtkMRMLMedialABCParameterNode = vtkMRMLMedialABCSceneIO = None
 
-__all__ = ["MedialABCError", "Session", "vtkSlicerMedialABCLogic", "vtkMRMLMedialABCParameterNode", "STAGES",
+__all__ = ["MedialABCError", "Session", "vtkSlicerMedialABCLogic", "vtkMRMLMedialABCParameterNode",
+           "vtkMRMLMedialABCSceneIO", "STAGES",
            "LV_STAGES"]
 
 #: The artery stages of DESIGN.md, in pipeline order.
@@ -203,3 +204,27 @@ class Session:
     def write_results(self, folder):
         """The result folder of `medialabc run`, written atomically."""
         self._check(self.logic.WriteResults(str(folder)))
+
+    # 3D Slicer scene folders ----------------------------------------------------------------------
+    def save_scene(self, folder, obstructions=()):
+        """A 3D Slicer scene folder (Scene.mrml + Data/) of the inputs, parameters, results and, with
+        obstructions (LPS mm), the myocardium at risk: what `medialabc run --scene` writes."""
+        if vtkMRMLMedialABCSceneIO is None:
+            raise MedialABCError("this build has no MRML layer")
+        io = vtkMRMLMedialABCSceneIO()
+        if not io.Save(self.logic, _points(obstructions), str(folder)):
+            raise MedialABCError(io.GetLastErrorMessage())
+
+    @classmethod
+    def open_scene(cls, folder):
+        """A new session on a saved scene's inputs and parameters, run (the CDTs are recomputed from
+        the stored models); returns (session, obstruction points as an N x 3 numpy array)."""
+        if vtkMRMLMedialABCSceneIO is None:
+            raise MedialABCError("this build has no MRML layer")
+        session, io, points = cls(), vtkMRMLMedialABCSceneIO(), vtkPoints()
+        points.SetDataTypeToDouble()
+        if not io.Load(str(folder), session.logic, points):
+            raise MedialABCError(io.GetLastErrorMessage())
+        session.run()
+        data = points.GetData()
+        return session, (_numpy_support.vtk_to_numpy(data).reshape(-1, 3) if data else _numpy_support.numpy.zeros((0, 3)))

@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "vtkMRMLMedialABCSceneIO.h"
+
+#include "vtkMRMLMedialABCNodeAdapters.h"
+#include "vtkMRMLMedialABCScene.h"
+#include "vtkSlicerMedialABCLogic.h"
+
+#include <vtkNew.h>
+#include <vtkObjectFactory.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+
+#include <exception>
+
+vtkStandardNewMacro(vtkMRMLMedialABCSceneIO);
+
+void vtkMRMLMedialABCSceneIO::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "LastErrorMessage: " << this->LastErrorMessage << "\n";
+}
+
+namespace {
+
+using namespace medialabc;
+
+/// Runs `work`; false with the exception's message kept in `message` if it throws.
+template <typename F>
+bool Guarded(std::string& message, F&& work)
+{
+  message.clear();
+  try
+  {
+    work();
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    message = e.what();
+  }
+  catch (...)
+  {
+    message = "unknown error";
+  }
+  return false;
+}
+
+} // namespace
+
+bool vtkMRMLMedialABCSceneIO::Save(vtkSlicerMedialABCLogic* logic, vtkPoints* obstructions, const char* dir)
+{
+  return Guarded(this->LastErrorMessage, [&] {
+    if (!logic || !dir || !*dir)
+      throw Error("scene: no logic or no folder given");
+    if (!logic->HasResults())
+      throw Error(std::string(dir) + ": nothing to save yet: run the logic (Update) first");
+    const HeartPipeline& heart = logic->GetPipeline();
+    RunInputs inputs;
+    for (int a = 0; a < heart.ArteryCount(); ++a)
+    {
+      const ArteryPipeline& artery = heart.Artery(a);
+      inputs.arteries.push_back({artery.Name(), artery.File(), artery.Input(), artery.Parameters().rootPoints});
+    }
+    inputs.common = heart.Artery(0).Parameters();
+    inputs.common.rootPoints.clear();
+    inputs.heart = heart.Parameters();
+    if (heart.HasLV())
+    {
+      inputs.hasLV = true;
+      inputs.lvFile = heart.LVFile();
+      inputs.lv = heart.LVInput();
+    }
+    for (vtkIdType i = 0; obstructions && i < obstructions->GetNumberOfPoints(); ++i)
+    {
+      Vec3 p;
+      obstructions->GetPoint(i, p.data());
+      inputs.obstructions.push_back(p);
+    }
+    if (!inputs.obstructions.empty() && !inputs.hasLV)
+      throw Error(std::string(dir) + ": obstructions need an LV");
+    vtkNew<vtkMRMLMedialABCScene> scene;
+    SetSceneInputs(scene, inputs);
+    SetSceneResults(scene, heart, inputs.obstructions);
+    WriteFolderAtomically(dir, [&](const std::string& tmp) { scene->Write(tmp); });
+  });
+}
+
+bool vtkMRMLMedialABCSceneIO::Load(const char* dir, vtkSlicerMedialABCLogic* logic, vtkPoints* obstructions)
+{
+  return Guarded(this->LastErrorMessage, [&] {
+    if (!logic || !dir || !*dir)
+      throw Error("scene: no logic or no folder given");
+    if (logic->GetNumberOfArteries() > 0)
+      throw Error(std::string(dir) + ": the logic already holds arteries: load a scene into a new one");
+    vtkNew<vtkMRMLMedialABCScene> scene;
+    scene->Read(dir);
+    const RunInputs inputs = GetSceneInputs(scene);
+    auto check = [&](bool ok) {
+      if (!ok)
+        throw Error(logic->GetLastErrorMessage());
+    };
+    for (const RunInputs::Artery& a : inputs.arteries)
+    {
+      const int k = logic->AddArtery(ModelFromSurface(a.mesh, a.name).polyData, a.name.c_str());
+      check(k >= 0);
+      for (const Vec3& r : a.roots)
+        check(logic->AddRootPoint(k, r[0], r[1], r[2]));
+    }
+    if (inputs.hasLV)
+      check(logic->SetLVSurface(ModelFromSurface(inputs.lv, inputs.lvName).polyData, inputs.lvName.c_str()));
+    const ArteryParameters& p = inputs.common;
+    if (p.deltaMin)
+      logic->SetDeltaMin(*p.deltaMin);
+    else
+      logic->SetDeltaMinAuto();
+    if (p.thetaMaxDegrees)
+      logic->SetThetaMaxDegrees(*p.thetaMaxDegrees);
+    else
+      logic->SetThetaMaxPercentile(p.thetaMaxPercentile);
+    logic->SetAssignmentFromString(AssignmentAsString(p.assignment));
+    logic->SetPrune(p.prune);
+    logic->SetRecenter(p.recenter);
+    logic->SetRepair(p.repair);
+    logic->RemoveAllNoTerritorySegments();
+    for (int s : inputs.heart.noTerritorySegments)
+      logic->AddNoTerritorySegment(s);
+    if (obstructions)
+    {
+      obstructions->Reset();
+      for (const Vec3& o : inputs.obstructions)
+        obstructions->InsertNextPoint(o.data());
+    }
+  });
+}
