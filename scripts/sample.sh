@@ -10,6 +10,7 @@ bash scripts/setup.sh >/dev/null
 sample=build/sample
 out=build/sample-result
 query=build/sample-query
+scene=build/sample-scene
 build/bin/medialabc-phantom --seed 1 --out "$sample" >/dev/null
 truth() { /usr/bin/python3 - "$sample/truth.json" "$@" <<'PY'
 import json, sys
@@ -25,7 +26,8 @@ PY
 }
 build/bin/medialabc run --artery "$sample/lca.stl" --root "$(truth LCA)" \
                         --artery "$sample/rca.stl" --root "$(truth RCA)" \
-                        --lv "$sample/lv.stl" --out "$out"
+                        --lv "$sample/lv.stl" --out "$out" \
+                        --obstruction "$(truth LCA LAD 0.3)" --scene "$scene"
 build/bin/medialabc query --result "$out" --obstruction "$(truth LCA LAD 0.3)" --out "$query" > "$query.json"
 /usr/bin/python3 -c "import json; u = json.load(open('$query.json'))['union']; print('LAD obstructed at 30 %%: %.1f mL of myocardium at risk (%.1f %% of the LV)' % (u['at_risk_volume_mm3'] / 1000, 100 * u['at_risk_fraction']))"
 xvfb-run -a /usr/bin/python3 scripts/render_result.py "$out" "$out/centerline.png" --lv "$sample/lv.stl" --view y
@@ -33,3 +35,4 @@ xvfb-run -a /usr/bin/python3 scripts/render_territories.py "$out" "$query" "$que
 echo "sample case: $sample (meshes + truth.json)"
 echo "results:     $out (centerline.vtp, arteries.vtp, lv_territories.vtu/.vtp, segments.tsv, summary.json, centerline.png)"
 echo "query:       $query (at_risk.vtu, query.json, at_risk.png)"
+echo "3D Slicer:   $scene/Scene.mrml (the same case and answer as a Slicer 5 scene: File > Add Data)"
