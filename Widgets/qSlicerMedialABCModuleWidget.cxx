@@ -1010,7 +1010,10 @@ void qSlicerMedialABCModuleWidget::updateHighlight()
     return actor;
   };
   this->HighlightCenterline = extract(Node::CenterlineModelRole(), 7.0, 1.0);
-  this->HighlightArtery = extract(Node::ArteryTerritoriesModelRole(), 1.0, 0.55);
+  // The artery part as a yellow mesh over its own colour: a tint would read as another segment colour.
+  this->HighlightArtery = extract(Node::ArteryTerritoriesModelRole(), 1.0, 0.9);
+  if (this->HighlightArtery)
+    this->HighlightArtery->GetProperty()->SetRepresentationToWireframe();
 }
 
 // --- obstructions -----------------------------------------------------------------------------------------
