@@ -76,6 +76,12 @@ int main(int argc, char* argv[])
     return 1;
   }
   window.waitForModules(1000); // let the panel's result handlers and the view settle
+  if (!window.view()->isValid())
+  {
+    std::cerr << "MedialABCWorkbench: --screenshot: the 3D view has no OpenGL context (QT_QPA_PLATFORM=offscreen has "
+                 "none here; run under an X server, e.g. xvfb-run -a)\n";
+    return 1;
+  }
   const QImage image = window.grabWindow();
   if (!image.save(parser.value(screenshot)))
   {
