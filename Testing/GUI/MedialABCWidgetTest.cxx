@@ -244,6 +244,54 @@ void MedialABCWidgetTest::session()
   qInfo() << "delta_min" << deltaMin << "segments" << CountItems(tree) << "core" << fewer;
   QVERIFY2(fewer != segments, "the slider position chosen does not change the segment count");
   QCOMPARE(CountItems(tree), fewer);
+  // The stage cache: the slider re-ran from `shave`; the CDT, the graph and the LV mesh were kept.
+  auto* stages = child<QTreeWidget>("StageTree");
+  auto stageText = [&](int artery, const char* stage) {
+    QTreeWidgetItem* a = stages->topLevelItem(artery);
+    for (int k = 0; a && k < a->childCount(); ++k)
+      if (a->child(k)->text(0) == stage)
+        return a->child(k)->text(1);
+    return QString("missing");
+  };
+  for (int a = 0; a < 2; ++a)
+  {
+    for (const char* cached : {"check", "cdt", "graph", "forward", "backward", "outrageous"})
+      QCOMPARE(stageText(a, cached), QString("cached"));
+    QVERIFY(stageText(a, "shave") != "cached" && stageText(a, "shave") != "missing");
+  }
+  QCOMPARE(stageText(2, "cdt-lv"), QString("cached"));
+
+  // theta_max in degrees: the spin box drives the node, and the segments follow the core's answer.
+  child<QComboBox>("ThetaMaxModeCombo")->setCurrentIndex(1);
+  child<QDoubleSpinBox>("ThetaMaxSpinBox")->setValue(20.0);
+  QVERIFY(w.waitForModules(900000));
+  QCOMPARE(w.scene()->GetParameterNode()->GetThetaMaxMode(), int(vtkMRMLMedialABCParameterNode::ThetaMaxModeDegrees));
+  QCOMPARE(w.scene()->GetParameterNode()->GetThetaMaxDegrees(), 20.0);
+  for (int a = 0; a < 2; ++a)
+  {
+    ArteryParameters p = heart.Artery(a).Parameters();
+    p.thetaMaxDegrees = 20.0;
+    heart.Artery(a).SetParameters(p);
+  }
+  heart.Update();
+  const int straightened = int(heart.Forest().segmentEnd.size());
+  qInfo() << "theta_max 20 degrees: segments" << CountItems(tree) << "core" << straightened;
+  QCOMPARE(CountItems(tree), straightened);
+  QCOMPARE(stageText(0, "shave"), QString("cached"));
+  QVERIFY(stageText(0, "straighten") != "cached");
+  // Back to the 95th percentile for the rest of the session.
+  child<QComboBox>("ThetaMaxModeCombo")->setCurrentIndex(0);
+  child<QDoubleSpinBox>("ThetaMaxSpinBox")->setValue(95.0);
+  QVERIFY(w.waitForModules(900000));
+  for (int a = 0; a < 2; ++a)
+  {
+    ArteryParameters p = heart.Artery(a).Parameters();
+    p.thetaMaxDegrees.reset();
+    p.thetaMaxPercentile = 95.0;
+    heart.Artery(a).SetParameters(p);
+  }
+  heart.Update();
+  QCOMPARE(CountItems(tree), fewer);
 
   // A manual split point (§5.1) clicked on the LAD at 60 % of its length: one segment more.
   auto branchPoint = [&](const char* name, double at) {
