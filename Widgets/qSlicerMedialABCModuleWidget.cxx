@@ -382,6 +382,11 @@ void qSlicerMedialABCModuleWidget::buildObstructions(QVBoxLayout* layout)
   this->RemoveObstructionButton = new QPushButton("Remove selected", box);
   this->RemoveObstructionButton->setObjectName("RemoveObstructionButton");
   row2->addWidget(this->RemoveObstructionButton);
+  this->MoveObstructionButton = new QPushButton("Move selected", box);
+  this->MoveObstructionButton->setObjectName("MoveObstructionButton");
+  this->MoveObstructionButton->setCheckable(true);
+  this->MoveObstructionButton->setToolTip("Select a point in the table, then click its new place on an artery");
+  row2->addWidget(this->MoveObstructionButton);
   this->ObstructionMessage = new QLabel(box);
   this->ObstructionMessage->setObjectName("ObstructionMessage");
   this->ObstructionMessage->setWordWrap(true);
@@ -393,6 +398,7 @@ void qSlicerMedialABCModuleWidget::buildObstructions(QVBoxLayout* layout)
   connect(this->AddObstructionButton, &QPushButton::clicked, this, [this] {
     this->addObstruction({this->ObstructionSpin[0]->value(), this->ObstructionSpin[1]->value(), this->ObstructionSpin[2]->value()});
   });
+  connect(this->MoveObstructionButton, &QPushButton::toggled, this, [this](bool on) { this->setPickMode(on ? 4 : 0); });
   connect(this->RemoveObstructionButton, &QPushButton::clicked, this, &qSlicerMedialABCModuleWidget::removeSelectedObstruction);
   connect(this->ObstructionTable, &QTableWidget::cellChanged, this, &qSlicerMedialABCModuleWidget::onObstructionEdited);
 }
@@ -1127,6 +1133,7 @@ void qSlicerMedialABCModuleWidget::updateObstructionTable()
     }
   }
   this->RemoveObstructionButton->setEnabled(!points.empty());
+  this->MoveObstructionButton->setEnabled(!points.empty());
   this->Updating = false;
 }
 
@@ -1136,13 +1143,14 @@ void qSlicerMedialABCModuleWidget::setPickMode(int mode)
 {
   this->PickMode = mode;
   for (auto [button, m] : {std::pair{this->PlaceRootButton, 1}, std::pair{this->PlaceObstructionButton, 2},
-                           std::pair{this->SplitPointButton, 3}})
+                           std::pair{this->SplitPointButton, 3}, std::pair{this->MoveObstructionButton, 4}})
   {
     const QSignalBlocker block(button);
     button->setChecked(mode == m);
   }
   static const char* hints[] = {"", "click the ostium of the artery", "click on an artery to obstruct it",
-                                "click on an artery to split its axis there"};
+                                "click on an artery to split its axis there",
+                                "click the new place of the selected obstruction on an artery"};
   if (mode)
     this->Host->showStatusMessage(QString("MedialABC: %1 (left click; drag still rotates)").arg(hints[mode]));
 }
@@ -1172,7 +1180,7 @@ void qSlicerMedialABCModuleWidget::onPick(const double point[3], const std::stri
     this->updateGUIFromMRML();
     this->requestRun();
   }
-  else if (this->PickMode == 2)
+  else if (this->PickMode == 2 || this->PickMode == 4)
   {
     const bool onArtery = nodeID == node->GetNodeReferenceID(Node::ArteryTerritoriesModelRole()) ||
                           nodeID == node->GetNthNodeReferenceID(Node::AtRiskModelRole(), 1) ||
@@ -1182,7 +1190,23 @@ void qSlicerMedialABCModuleWidget::onPick(const double point[3], const std::stri
       this->Host->showStatusMessage("MedialABC: an obstruction goes on an artery (computed arteries only)");
       return;
     }
-    this->addObstruction(p);
+    if (this->PickMode == 2)
+    {
+      this->addObstruction(p);
+      return;
+    }
+    const std::string id = this->obstructionsNode(false);
+    const int row = this->ObstructionTable->currentRow();
+    MRMLMarkups* m = id.empty() ? nullptr : scene->GetMarkups(id);
+    if (!m || row < 0 || row >= int(m->points.size()))
+    {
+      this->Host->showStatusMessage("MedialABC: select the obstruction to move in the table first");
+      return;
+    }
+    std::vector<Vec3> points = PointsFromMarkups(*m);
+    points[row] = p;
+    this->setObstructions(points, "moved");
+    this->ObstructionTable->selectRow(row);
   }
   else if (this->PickMode == 3)
   {

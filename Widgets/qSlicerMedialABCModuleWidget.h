@@ -108,7 +108,7 @@ private:
   QTimer* RunTimer;
   bool RunPending = false;
   bool Updating = false;
-  int PickMode = 0; // 0 none, 1 root, 2 obstruction, 3 split point
+  int PickMode = 0; // 0 none, 1 root, 2 obstruction, 3 split point, 4 move the selected obstruction
   QMap<QString, QString> RootsOfModel; // artery model ID -> its roots markups node ID
   std::vector<double> DeltaRange{1e-3, 10.0};
 
@@ -142,6 +142,7 @@ private:
   QDoubleSpinBox* ObstructionSpin[3];
   QPushButton* AddObstructionButton;
   QPushButton* RemoveObstructionButton;
+  QPushButton* MoveObstructionButton;
   QTableWidget* ObstructionTable;
   QLabel* ObstructionMessage;
 

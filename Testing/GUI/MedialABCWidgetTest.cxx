@@ -383,6 +383,26 @@ void MedialABCWidgetTest::session()
   QVERIFY(std::abs(table->item(1, 5)->data(Qt::UserRole).toDouble() - second.volumeMm3) <= 1e-9 * second.volumeMm3);
   QVERIFY(std::abs(table->item(2, 5)->data(Qt::UserRole).toDouble() - both.volumeMm3) <= 1e-9 * both.volumeMm3);
   QVERIFY(both.volumeMm3 > answer.volumeMm3 && both.volumeMm3 > second.volumeMm3);
+  // ... moved by selecting its row and clicking its new place (the RCA at 20 %) ...
+  table->selectRow(1);
+  QTest::mouseClick(child<QPushButton>("MoveObstructionButton"), Qt::LeftButton);
+  QVERIFY(!child<QPushButton>("PlaceObstructionButton")->isChecked());
+  Vec3 rca20{};
+  for (const QJsonValue& b : this->Truth.value("arteries").toArray()[1].toObject().value("branches").toArray())
+    if (b.toObject().value("name").toString() == "RCA")
+    {
+      const QJsonArray points = b.toObject().value("points").toArray();
+      rca20 = JsonPoint(points[int(0.2 * (points.size() - 1))]);
+    }
+  clickOn(rca20);
+  QCOMPARE(table->rowCount(), 3);
+  const Vec3 movedTo = w.scene()->GetMarkups(obstructionsID)->points[1];
+  qInfo() << "moved to" << movedTo[0] << movedTo[1] << movedTo[2] << Distance(movedTo, rca20) << "mm from the RCA centreline point";
+  QVERIFY(Distance(movedTo, rca20) < 4.0);
+  QVERIFY(std::abs(table->item(1, 5)->data(Qt::UserRole).toDouble() - heart.Index().Query(movedTo).volumeMm3) <=
+          1e-9 * heart.Index().Query(movedTo).volumeMm3);
+  QTest::mouseClick(child<QPushButton>("MoveObstructionButton"), Qt::LeftButton); // done moving
+
   // ... and removed again.
   table->selectRow(1);
   QTest::mouseClick(child<QPushButton>("RemoveObstructionButton"), Qt::LeftButton);
