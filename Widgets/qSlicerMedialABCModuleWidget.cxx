@@ -501,7 +501,7 @@ std::string qSlicerMedialABCModuleWidget::obstructionsNode(bool create)
     return {};
   MRMLMarkups o = MarkupsFromPoints({}, kObstructionsName, "obstruction");
   o.display.color = {1.0, 0.0, 1.0};
-  o.glyphScale = 3.5;
+  o.glyphScale = 5.0; // mm: wider than a coronary lumen, so a point on the axis still shows
   const std::string newID = scene->AddMarkups(std::move(o));
   node->SetNodeReferenceID(Node::ObstructionPointsRole(), newID);
   return newID;

@@ -415,8 +415,7 @@ void MedialABCWidgetTest::session()
   QCOMPARE(table->item(0, 5)->data(Qt::UserRole).toDouble(), heart.Index().Query(moved).volumeMm3);
 
   // File > Export report: the view, the tables (segments, then the obstructions and their union), a PDF.
-  QTemporaryDir reportDir;
-  const QString report = reportDir.filePath("report");
+  const QString report = QDir(MEDIALABC_TEST_OUTPUT_DIR).filePath("workbench-report"); // kept as a test artefact
   QString reportError;
   QVERIFY2(w.exportReport(report, &reportError), qPrintable(reportError));
   QVERIFY(!QImage(report + ".png").isNull());
