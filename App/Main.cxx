@@ -10,7 +10,6 @@
 #include <QImage>
 #include <QStandardPaths>
 #include <QSurfaceFormat>
-#include <QTimer>
 
 #include <iostream>
 

@@ -36,11 +36,9 @@
 #include <QScrollArea>
 #include <QStatusBar>
 #include <QTabWidget>
-#include <QTextStream>
 #include <QThread>
 #include <QToolBar>
 
-#include <cmath>
 #include <iostream>
 
 using namespace medialabc;
