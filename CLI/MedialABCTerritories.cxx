@@ -4,6 +4,7 @@
 // LPS .vtp temporary files, points as repeated `--flag x,y,z` in RAS (coordinateSystem="ras"), and
 // --returnparameterfile for the scalar results. Progress is reported on stdout as <filter-progress>;
 // a failure is one line on stderr, a non-zero exit status and no output file at all.
+#include "Arguments.h"
 #include "HeartPipeline.h"
 #include "InputLimits.h"
 #include "MedialABCIO.h"
@@ -218,36 +219,17 @@ const char* const kUsage =
   "                            [--returnparameterfile FILE]\n"
   "Models are read and written in LPS (a file tagged SPACE=RAS is converted); points are RAS, as Slicer passes them.\n";
 
-struct UsageError : Error
-{
-  using Error::Error;
-};
-
+/// Slicer passes points as R,A,S; the core works in LPS.
 Vec3 ParseRasPointAsLps(const std::string& text, const std::string& option)
 {
-  Vec3 p{};
-  std::istringstream in(text);
-  char comma1 = 0, comma2 = 0;
-  if (!(in >> p[0] >> comma1 >> p[1] >> comma2 >> p[2]) || comma1 != ',' || comma2 != ',' || !(in >> std::ws).eof() ||
-      !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-    throw UsageError(option + " expects R,A,S in mm, got '" + text + "'");
-  return FlipRasLps(p);
-}
-
-double ParseNumber(const std::string& text, const std::string& option)
-{
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v))
-    throw UsageError(option + " expects a number, got '" + text + "'");
-  return v;
+  return FlipRasLps(ParsePoint(text, option, "R,A,S"));
 }
 
 struct Arguments
 {
   std::string artery[2], lv;
   std::vector<Vec3> roots[2]; // LPS
-  double deltaMin = 0.0;      // <= 0: automatic
+  double deltaMin = 0.0;      // 0: automatic
   double thetaMaxPercentile = 95.0;
   Assignment assignment = Assignment::Nearest;
   bool repair = false;
@@ -277,7 +259,10 @@ Arguments Parse(const std::vector<std::string>& args)
     else if (flag == "--lv")
       a.lv = value();
     else if (flag == "--deltaMin")
-      a.deltaMin = ParseNumber(value(), flag);
+    {
+      if ((a.deltaMin = ParseNumber(value(), flag)) < 0)
+        throw UsageError("--deltaMin must be 0 (automatic: the mean delta) or a length > 0 mm");
+    }
     else if (flag == "--thetaMaxPercentile")
     {
       a.thetaMaxPercentile = ParseNumber(value(), flag);

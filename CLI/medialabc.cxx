@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // `medialabc run | query | check`: the batch command line of DESIGN.md. Exit status 0 only on success;
 // every failure is one line on stderr.
+#include "Arguments.h"
 #include "HeartPipeline.h"
 #include "InputLimits.h"
 #include "MedialABCIO.h"
@@ -45,31 +46,6 @@ const char* kUsage =
   "      --from-scene in the scene's LPS, or RAS with --ras. The scene then holds the myocardium at risk.\n"
   "  medialabc query --result DIR --obstruction X,Y,Z [--obstruction ...] [--out QDIR] [--ras]\n"
   "  medialabc check MESH [--repair] [--scale S|SX,SY,SZ]\n";
-
-struct UsageError : Error
-{
-  using Error::Error;
-};
-
-Vec3 ParsePoint(const std::string& text, const std::string& option)
-{
-  Vec3 p{};
-  std::istringstream in(text);
-  char comma1 = 0, comma2 = 0;
-  if (!(in >> p[0] >> comma1 >> p[1] >> comma2 >> p[2]) || comma1 != ',' || comma2 != ',' || !in.eof() ||
-      !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-    throw UsageError(option + " expects X,Y,Z in mm, got '" + text + "'");
-  return p;
-}
-
-double ParseNumber(const std::string& text, const std::string& option)
-{
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(v))
-    throw UsageError(option + " expects a number, got '" + text + "'");
-  return v;
-}
 
 struct ArteryArgument
 {

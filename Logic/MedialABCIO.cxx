@@ -668,6 +668,13 @@ std::optional<Frame> FileHeaderTag(const std::string& path, const std::string& e
 
 } // namespace
 
+QuietVtkWarnings::QuietVtkWarnings() : saved_(vtkObject::GetGlobalWarningDisplay())
+{
+  vtkObject::GlobalWarningDisplayOff();
+}
+
+QuietVtkWarnings::~QuietVtkWarnings() { vtkObject::SetGlobalWarningDisplay(saved_); }
+
 const char* FrameName(Frame frame) { return frame == Frame::RAS ? "RAS" : "LPS"; }
 
 SurfaceMesh ReadSurfaceMeshLPS(const std::string& path, Frame untagged, Frame* frame)
@@ -754,7 +761,7 @@ SurfaceMesh ReadSurfaceMesh(const std::string& path, std::optional<Frame>* tag)
     throw Error(path + ": cannot be opened for reading");
 
   const std::string ext = Extension(path);
-  vtkObject::GlobalWarningDisplayOff(); // VTK's own messages would be a second, less clear line
+  const QuietVtkWarnings quiet;
   if (tag)
     *tag = FileHeaderTag(path, ext);
   if (ext == ".stl")

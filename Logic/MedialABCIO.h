@@ -33,6 +33,20 @@ SurfaceMesh ReadSurfaceMeshLPS(const std::string& path, Frame untagged, Frame* f
 /// "LPS" or "RAS".
 const char* FrameName(Frame frame);
 
+/// While alive, VTK's own warning output is off (a reader's messages would be more, less clear lines
+/// beside the one error line); the previous setting comes back after.
+class QuietVtkWarnings
+{
+public:
+  QuietVtkWarnings();
+  ~QuietVtkWarnings();
+  QuietVtkWarnings(const QuietVtkWarnings&) = delete;
+  QuietVtkWarnings& operator=(const QuietVtkWarnings&) = delete;
+
+private:
+  int saved_;
+};
+
 /// RAS <-> LPS: x and y change sign.
 inline Vec3 FlipRasLps(const Vec3& p) { return {-p[0], -p[1], p[2]}; }
 

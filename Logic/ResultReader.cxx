@@ -67,7 +67,7 @@ SavedResult ReadSavedResult(const std::string& dir)
   if (!fs::exists(lvFile))
     throw Error(lvFile + ": missing (the run had no --lv, so there is no territory to query)");
 
-  vtkObject::GlobalWarningDisplayOff(); // VTK's own messages would be more, less clear lines
+  const QuietVtkWarnings quiet;
   RequireXmlCountsFit(clFile);
   RequireXmlCountsFit(lvFile);
   vtkNew<vtkXMLPolyDataReader> clReader;

@@ -20,8 +20,6 @@ namespace {
 
 using Node = vtkMRMLMedialABCParameterNode;
 
-Vec3 Flip(const Vec3& p) { return {-p[0], -p[1], p[2]}; } // RAS <-> LPS
-
 /// Removes the nodes `role` references from the scene and the references themselves.
 void RemoveReferenced(vtkMRMLMedialABCScene* scene, const std::string& role)
 {
@@ -91,7 +89,7 @@ SurfaceMesh SurfaceFromModel(const MRMLModel& model)
   SurfaceMesh mesh = FromPolyData(model.polyData, "model '" + model.name + "'");
   if (model.coordinateSystem == "RAS")
     for (Vec3& p : mesh.points)
-      p = Flip(p);
+      p = FlipRasLps(p);
   return mesh;
 }
 
@@ -121,7 +119,7 @@ std::vector<Vec3> PointsFromMarkups(const MRMLMarkups& markups)
   std::vector<Vec3> points = markups.points;
   if (markups.coordinateSystem == "RAS")
     for (Vec3& p : points)
-      p = Flip(p);
+      p = FlipRasLps(p);
   return points;
 }
 

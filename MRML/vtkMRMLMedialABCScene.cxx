@@ -574,7 +574,7 @@ vtkSmartPointer<vtkPolyData> ReadPolyData(const std::string& path)
   std::error_code ec;
   if (!fs::is_regular_file(path, ec))
     throw Error(path + ": no such file (referenced by the scene)");
-  vtkObject::GlobalWarningDisplayOff(); // VTK's own messages would be more, less clear lines
+  const QuietVtkWarnings quiet;
   vtkNew<vtkXMLPolyDataReader> reader;
   if (!reader->CanReadFile(path.c_str()))
     throw Error(path + ": not a VTK XML PolyData file");
@@ -796,12 +796,24 @@ void vtkMRMLMedialABCScene::Write(const std::string& dir) const
 
 void vtkMRMLMedialABCScene::Read(const std::string& path)
 {
+  // Into a fresh scene first: a scene that fails to load leaves this one as it was.
+  vtkNew<vtkMRMLMedialABCScene> loaded;
+  loaded->ReadReplacing(path);
+  this->ParameterNode = loaded->ParameterNode;
+  this->Models = std::move(loaded->Models);
+  this->Markups = std::move(loaded->Markups);
+  this->Tables = std::move(loaded->Tables);
+  this->ColorTables = std::move(loaded->ColorTables);
+}
+
+void vtkMRMLMedialABCScene::ReadReplacing(const std::string& path)
+{
   std::error_code ec;
   const std::string file = fs::is_directory(path, ec) ? path + "/Scene.mrml" : path;
   if (!fs::is_regular_file(file, ec))
     throw Error(file + ": no such scene file");
   const std::string dir = fs::path(file).parent_path().string();
-  vtkObject::GlobalWarningDisplayOff();
+  const QuietVtkWarnings quiet;
   vtkSmartPointer<vtkXMLDataElement> root;
   root.TakeReference(vtkXMLUtilities::ReadElementFromFile(file.c_str()));
   if (!root || std::string(root->GetName()) != "MRML")

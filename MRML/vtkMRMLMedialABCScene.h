@@ -123,7 +123,8 @@ public:
   /// around it for an atomic save). Throws medialabc::Error naming the file on failure.
   void Write(const std::string& dir) const;
   /// Replaces the contents by the scene in `dir` (Scene.mrml, or `dir` itself when it is a .mrml
-  /// file). Reads what Write writes; throws medialabc::Error naming the file on any problem.
+  /// file). Reads what Write writes; throws medialabc::Error naming the file on any problem, and then
+  /// leaves the scene as it was.
   void Read(const std::string& dir);
   /// Removes every node and resets the parameter node.
   void Clear();
@@ -137,6 +138,8 @@ private:
   void operator=(const vtkMRMLMedialABCScene&) = delete;
 
   std::string NextID(const std::string& className) const;
+  /// Read's work: clears this scene, then fills it (left half-filled if it throws).
+  void ReadReplacing(const std::string& path);
 
   vtkSmartPointer<vtkMRMLMedialABCParameterNode> ParameterNode;
   std::vector<medialabc::MRMLModel> Models;

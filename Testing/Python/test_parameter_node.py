@@ -7,7 +7,11 @@ import medialabc
 from conftest import session_on
 
 N = medialabc.vtkMRMLMedialABCParameterNode
-pytestmark = pytest.mark.skipif(N is None, reason="built without the MRML layer")
+
+
+def test_the_mrml_layer_is_wrapped():
+    # The build always has the MRML layer: its wrapping failing to import is a failure, not a skip.
+    assert N is not None and medialabc.vtkMRMLMedialABCSceneIO is not None
 
 
 def test_node_round_trip_without_a_run():
