@@ -402,16 +402,14 @@ vtkSmartPointer<vtkPolyData> AtRiskPolyData(const HeartPipeline& heart, const At
   vtkSmartPointer<vtkPolyData> poly = LVSurfacePolyData(heart);
   const LVResult& lv = heart.LV();
   const TerritoryIndex& index = heart.Index();
+  const std::vector<char> below = index.AtRiskNodes(risk);
   vtkNew<vtkIntArray> flag;
   flag->SetName("AtRisk");
   flag->SetNumberOfValues(vtkIdType(lv.surface.triangles.size()));
   for (std::size_t f = 0; f < lv.surface.triangles.size(); ++f)
   {
     const int tet = lv.faceTet[f];
-    bool below = false;
-    for (int n : risk.nodes)
-      below = below || (tet >= 0 && index.Below(n, lv.tetNode[tet]));
-    flag->SetValue(vtkIdType(f), below ? 1 : 0);
+    flag->SetValue(vtkIdType(f), tet >= 0 && below[lv.tetNode[tet]] ? 1 : 0);
   }
   poly->GetCellData()->AddArray(flag);
   poly->GetCellData()->SetActiveScalars("AtRisk");

@@ -421,13 +421,9 @@ int Query(const std::vector<std::string>& args)
       vtkNew<vtkIntArray> risk;
       risk->SetName("AtRisk");
       risk->SetNumberOfValues(vtkIdType(saved.tetNode.size()));
+      const std::vector<char> below = index.AtRiskNodes(all);
       for (std::size_t t = 0; t < saved.tetNode.size(); ++t)
-      {
-        bool below = false;
-        for (int v : all.nodes)
-          below = below || index.Below(v, saved.tetNode[t]);
-        risk->SetValue(vtkIdType(t), below ? 1 : 0);
-      }
+        risk->SetValue(vtkIdType(t), below[saved.tetNode[t]]);
       vtkNew<vtkUnstructuredGrid> grid;
       grid->ShallowCopy(saved.lvTets);
       grid->GetCellData()->AddArray(risk);

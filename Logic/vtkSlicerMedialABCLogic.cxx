@@ -143,14 +143,10 @@ struct vtkSlicerMedialABCLogic::Internals
   {
     const LVResult& lv = heart.LV();
     const TerritoryIndex& index = heart.Index();
+    const std::vector<char> below = index.AtRiskNodes(all);
     std::vector<int> risk(lv.tetNode.size(), 0);
     for (std::size_t t = 0; t < risk.size(); ++t)
-      for (int v : all.nodes)
-        if (index.Below(v, lv.tetNode[t]))
-        {
-          risk[t] = 1;
-          break;
-        }
+      risk[t] = below[lv.tetNode[t]];
     return risk;
   }
 };

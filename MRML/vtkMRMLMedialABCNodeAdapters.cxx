@@ -377,12 +377,8 @@ void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, c
   for (const Vec3& p : obstructions)
     single.push_back(index.Query(p));
   const AtRisk all = index.Union(single);
-  auto below = [&](int g) {
-    for (int v : all.nodes)
-      if (index.Below(v, g))
-        return true;
-    return false;
-  };
+  const std::vector<char> nodeAtRisk = index.AtRiskNodes(all);
+  auto below = [&](int g) { return nodeAtRisk[g] != 0; };
   const LVResult& lv = heart.LV();
   std::vector<int> lvRisk(lv.surface.triangles.size(), 0);
   for (std::size_t f = 0; f < lvRisk.size(); ++f)

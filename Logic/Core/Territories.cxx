@@ -126,4 +126,17 @@ AtRisk TerritoryIndex::Union(const std::vector<AtRisk>& single) const
   return Answer(nodes);
 }
 
+std::vector<char> TerritoryIndex::AtRiskNodes(const AtRisk& risk) const
+{
+  std::vector<char> below(enter_.size(), 0);
+  for (std::size_t n = 0; n < below.size(); ++n)
+    for (int v : risk.nodes)
+      if (Below(v, int(n)))
+      {
+        below[n] = 1;
+        break;
+      }
+  return below;
+}
+
 } // namespace medialabc

@@ -51,6 +51,9 @@ public:
   AtRisk Union(const std::vector<AtRisk>& single) const;
   /// Whether node n lies in the subtree of node root (root included). O(1).
   bool Below(int root, int n) const { return enter_[root] <= enter_[n] && enter_[n] < leave_[root]; }
+  /// Per forest node: 1 when it is one of `risk`'s nodes or lies below one. O(nodes x obstructions), so that
+  /// marking cells at risk costs O(1) per cell.
+  std::vector<char> AtRiskNodes(const AtRisk& risk) const;
 
   const AxisForest& Forest() const { return forest_; }
   double SubtreeVolume(int node) const { return subtreeVolume_[node]; }
