@@ -26,6 +26,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <unistd.h>
 #include <fstream>
 #include <sstream>
 
@@ -220,7 +221,9 @@ std::string PhantomDir()
 
 std::string WorkDir(const std::string& name)
 {
-  const std::string dir = (std::filesystem::temp_directory_path() / ("medialabc-mrml-" + name)).string();
+  // Per process: CTest runs each test of this suite as its own process, several at a time.
+  const std::string dir =
+    (std::filesystem::temp_directory_path() / ("medialabc-mrml-" + name + "-" + std::to_string(getpid()))).string();
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -15,6 +15,7 @@
 #include <vtkXMLPolyDataWriter.h>
 
 #include <filesystem>
+#include <unistd.h>
 #include <fstream>
 
 namespace {
@@ -41,7 +42,7 @@ vtkNew<vtkPolyData> Tetrahedron()
 
 std::string TempPath(const std::string& name)
 {
-  const auto dir = std::filesystem::temp_directory_path() / "medialabc-meshfiles";
+  const auto dir = std::filesystem::temp_directory_path() / ("medialabc-meshfiles-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }
