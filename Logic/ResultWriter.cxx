@@ -14,6 +14,7 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStringArray.h>
+#include <vtkTable.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
@@ -362,20 +363,54 @@ void WriteSegmentTable(const HeartPipeline& heart, const std::string& path)
     throw Error(path + ": could not be written");
 }
 
+const std::vector<SegmentColumn>& SegmentColumns(bool withLV)
+{
+  static const std::vector<SegmentColumn> all = {
+    {"SegmentId", "int", "", "segment of the medial axis, unique over all arteries"},
+    {"ArteryId", "int", "", "0-based artery, in the order given"},
+    {"ParentSegmentId", "int", "", "proximal segment, -1 at a root"},
+    {"Length_mm", "double", "mm", "length of the segment's polyline"},
+    {"MeanRadius_mm", "double", "mm", "mean distance from the segment's nodes to the wall"},
+    {"ArteryVolume_mm3", "double", "mm3", "volume of the artery tets assigned to the segment"},
+    {"ArteryArea_mm2", "double", "mm2", "area of the artery wall assigned to the segment"},
+    {"TerritoryVolume_mm3", "double", "mm3", "volume of the LV tets assigned to the segment"},
+    {"TerritoryFraction", "double", "", "TerritoryVolume_mm3 over the LV volume"}};
+  static const std::vector<SegmentColumn> arteryOnly(all.begin(), all.end() - 2);
+  return withLV ? all : arteryOnly;
+}
+
+vtkSmartPointer<vtkTable> SegmentVtkTable(const std::vector<SegmentRow>& rows, bool withLV)
+{
+  auto table = vtkSmartPointer<vtkTable>::New();
+  for (const SegmentColumn& c : SegmentColumns(withLV))
+  {
+    vtkSmartPointer<vtkDataArray> column;
+    if (std::string(c.type) == "int")
+      column = vtkSmartPointer<vtkIntArray>::New();
+    else
+      column = vtkSmartPointer<vtkDoubleArray>::New();
+    column->SetName(c.name);
+    column->SetNumberOfTuples(vtkIdType(rows.size()));
+    table->AddColumn(column);
+  }
+  for (vtkIdType r = 0; r < vtkIdType(rows.size()); ++r)
+  {
+    const SegmentRow& row = rows[r];
+    const double values[] = {double(row.segmentId), double(row.arteryId), double(row.parentSegmentId), row.lengthMm,
+                             row.meanRadiusMm, row.arteryVolumeMm3, row.arteryAreaMm2, row.territoryVolumeMm3,
+                             row.territoryFraction};
+    for (vtkIdType c = 0; c < table->GetNumberOfColumns(); ++c)
+      vtkDataArray::SafeDownCast(table->GetColumn(c))->SetTuple1(r, values[c]);
+  }
+  return table;
+}
+
 void WriteSegmentSchema(const HeartPipeline& heart, const std::string& path)
 {
   std::ofstream schema(path);
-  schema << "columnName\ttype\tunitLabel\tdescription\n"
-         << "SegmentId\tint\t\tsegment of the medial axis, unique over all arteries\n"
-         << "ArteryId\tint\t\t0-based artery, in the order given\n"
-         << "ParentSegmentId\tint\t\tproximal segment, -1 at a root\n"
-         << "Length_mm\tdouble\tmm\tlength of the segment's polyline\n"
-         << "MeanRadius_mm\tdouble\tmm\tmean distance from the segment's nodes to the wall\n"
-         << "ArteryVolume_mm3\tdouble\tmm3\tvolume of the artery tets assigned to the segment\n"
-         << "ArteryArea_mm2\tdouble\tmm2\tarea of the artery wall assigned to the segment\n";
-  if (heart.HasLV())
-    schema << "TerritoryVolume_mm3\tdouble\tmm3\tvolume of the LV tets assigned to the segment\n"
-           << "TerritoryFraction\tdouble\t\tTerritoryVolume_mm3 over the LV volume\n";
+  schema << "columnName\ttype\tunitLabel\tdescription\n";
+  for (const SegmentColumn& c : SegmentColumns(heart.HasLV()))
+    schema << c.name << '\t' << c.type << '\t' << c.unit << '\t' << c.description << '\n';
   schema.close();
   if (!schema)
     throw Error(path + ": could not be written");

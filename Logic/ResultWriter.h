@@ -14,6 +14,7 @@
 #include <vector>
 
 class vtkPolyData;
+class vtkTable;
 class vtkUnstructuredGrid;
 
 namespace medialabc {
@@ -57,6 +58,21 @@ void WritePolyData(vtkPolyData* polyData, const std::string& path, const std::st
 
 /// Writes an XML UnstructuredGrid file with the SPACE field-data tag; throws Error on failure.
 void WriteUnstructuredGrid(vtkUnstructuredGrid* grid, const std::string& path, const std::string& space = "LPS");
+
+/// A column of segments.tsv: name, type (int | double), unit, description, as its schema states them.
+struct SegmentColumn
+{
+  const char* name;
+  const char* type;
+  const char* unit;
+  const char* description;
+};
+
+/// The columns of segments.tsv, in order; the last two (territory) only with an LV.
+const std::vector<SegmentColumn>& SegmentColumns(bool withLV);
+
+/// The rows as a vtkTable with the columns of SegmentColumns (vtkIntArray / vtkDoubleArray).
+vtkSmartPointer<vtkTable> SegmentVtkTable(const std::vector<SegmentRow>& rows, bool withLV);
 
 /// segments.tsv: a row of BuildSegmentRows per segment (territory columns with an LV only).
 void WriteSegmentTable(const HeartPipeline& heart, const std::string& path);

@@ -506,38 +506,7 @@ vtkTable* vtkSlicerMedialABCLogic::GetSegmentTable()
       return nullptr;
     if (in.segmentTable)
       return in.segmentTable;
-    const bool lv = in.heart.HasLV();
-    auto segmentId = NamedArray<vtkIntArray>("SegmentId");
-    auto arteryId = NamedArray<vtkIntArray>("ArteryId");
-    auto parentId = NamedArray<vtkIntArray>("ParentSegmentId");
-    auto length = NamedArray<vtkDoubleArray>("Length_mm");
-    auto radius = NamedArray<vtkDoubleArray>("MeanRadius_mm");
-    auto volume = NamedArray<vtkDoubleArray>("ArteryVolume_mm3");
-    auto area = NamedArray<vtkDoubleArray>("ArteryArea_mm2");
-    auto territory = NamedArray<vtkDoubleArray>("TerritoryVolume_mm3");
-    auto fraction = NamedArray<vtkDoubleArray>("TerritoryFraction");
-    for (const SegmentRow& r : BuildSegmentRows(in.heart))
-    {
-      segmentId->InsertNextValue(r.segmentId);
-      arteryId->InsertNextValue(r.arteryId);
-      parentId->InsertNextValue(r.parentSegmentId);
-      length->InsertNextValue(r.lengthMm);
-      radius->InsertNextValue(r.meanRadiusMm);
-      volume->InsertNextValue(r.arteryVolumeMm3);
-      area->InsertNextValue(r.arteryAreaMm2);
-      territory->InsertNextValue(r.territoryVolumeMm3);
-      fraction->InsertNextValue(r.territoryFraction);
-    }
-    in.segmentTable = vtkSmartPointer<vtkTable>::New();
-    for (vtkAbstractArray* a : {(vtkAbstractArray*)segmentId, (vtkAbstractArray*)arteryId, (vtkAbstractArray*)parentId,
-                                (vtkAbstractArray*)length, (vtkAbstractArray*)radius, (vtkAbstractArray*)volume,
-                                (vtkAbstractArray*)area})
-      in.segmentTable->AddColumn(a);
-    if (lv)
-    {
-      in.segmentTable->AddColumn(territory);
-      in.segmentTable->AddColumn(fraction);
-    }
+    in.segmentTable = SegmentVtkTable(BuildSegmentRows(in.heart), in.heart.HasLV());
     return in.segmentTable;
   });
 }

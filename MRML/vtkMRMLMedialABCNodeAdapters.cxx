@@ -288,41 +288,11 @@ MRMLColorTable SegmentColorTable(int segments)
 
 MRMLTable SegmentTable(const std::vector<SegmentRow>& rows, bool withLV)
 {
-  const vtkIdType n = vtkIdType(rows.size());
-  auto segment = IntColumn("SegmentId", n), artery = IntColumn("ArteryId", n), parent = IntColumn("ParentSegmentId", n);
-  auto length = DoubleColumn("Length_mm", n), radius = DoubleColumn("MeanRadius_mm", n);
-  auto volume = DoubleColumn("ArteryVolume_mm3", n), area = DoubleColumn("ArteryArea_mm2", n);
-  auto territory = DoubleColumn("TerritoryVolume_mm3", n), fraction = DoubleColumn("TerritoryFraction", n);
-  for (vtkIdType r = 0; r < n; ++r)
-  {
-    const SegmentRow& row = rows[r];
-    segment->SetValue(r, row.segmentId), artery->SetValue(r, row.arteryId), parent->SetValue(r, row.parentSegmentId);
-    length->SetValue(r, row.lengthMm), radius->SetValue(r, row.meanRadiusMm);
-    volume->SetValue(r, row.arteryVolumeMm3), area->SetValue(r, row.arteryAreaMm2);
-    territory->SetValue(r, row.territoryVolumeMm3), fraction->SetValue(r, row.territoryFraction);
-  }
   MRMLTable t;
   t.name = "MedialABC segments";
-  t.table = vtkSmartPointer<vtkTable>::New();
-  for (vtkAbstractArray* a : {static_cast<vtkAbstractArray*>(segment), static_cast<vtkAbstractArray*>(artery),
-                              static_cast<vtkAbstractArray*>(parent), static_cast<vtkAbstractArray*>(length),
-                              static_cast<vtkAbstractArray*>(radius), static_cast<vtkAbstractArray*>(volume),
-                              static_cast<vtkAbstractArray*>(area)})
-    t.table->AddColumn(a);
-  if (withLV)
-  {
-    t.table->AddColumn(territory);
-    t.table->AddColumn(fraction);
-  }
-  t.columns = {{"SegmentId", "", "segment of the medial axis, unique over all arteries"},
-               {"ArteryId", "", "0-based artery, in the order given"},
-               {"ParentSegmentId", "", "proximal segment, -1 at a root"},
-               {"Length_mm", "mm", "length of the segment's polyline"},
-               {"MeanRadius_mm", "mm", "mean distance from the segment's nodes to the wall"},
-               {"ArteryVolume_mm3", "mm3", "volume of the artery tets assigned to the segment"},
-               {"ArteryArea_mm2", "mm2", "area of the artery wall assigned to the segment"},
-               {"TerritoryVolume_mm3", "mm3", "volume of the LV tets assigned to the segment"},
-               {"TerritoryFraction", "", "TerritoryVolume_mm3 over the LV volume"}};
+  t.table = SegmentVtkTable(rows, withLV);
+  for (const SegmentColumn& c : SegmentColumns(withLV))
+    t.columns.push_back({c.name, c.unit, c.description});
   return t;
 }
 
