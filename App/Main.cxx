@@ -75,6 +75,11 @@ int main(int argc, char* argv[])
     return 1;
   }
   window.waitForModules(1000); // let the panel's result handlers and the view settle
+  if (const QString failed = window.moduleErrors(); !failed.isEmpty())
+  {
+    std::cerr << "MedialABCWorkbench: --demo: the run failed: " << failed.toStdString() << "\n";
+    return 1;
+  }
   if (!window.view()->isValid())
   {
     std::cerr << "MedialABCWorkbench: --screenshot: the 3D view has no OpenGL context (QT_QPA_PLATFORM=offscreen has "

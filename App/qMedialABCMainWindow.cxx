@@ -208,6 +208,8 @@ bool qMedialABCMainWindow::openScene(const QString& dir, QString* error)
       *error = QString::fromStdString(e.what());
     return false;
   }
+  for (qMedialABCModuleInterface* m : this->Modules)
+    m->sceneReplaced();
   this->sceneModified();
   this->notifySceneChanged();
   this->resetView();
@@ -326,6 +328,15 @@ bool qMedialABCMainWindow::openDemo(const QString& cacheDir, QString* error)
     if (!m->openSampleCase(cacheDir, error))
       return false;
   return true;
+}
+
+QString qMedialABCMainWindow::moduleErrors() const
+{
+  QStringList errors;
+  for (const qMedialABCModuleInterface* m : this->Modules)
+    if (!m->lastError().isEmpty())
+      errors << m->title() + ": " + m->lastError();
+  return errors.join("; ");
 }
 
 bool qMedialABCMainWindow::waitForModules(int timeoutMs)

@@ -50,6 +50,8 @@ public:
   bool openDemo(const QString& cacheDir, QString* error);
   /// Waits (processing events) until no module is busy; false after `timeoutMs`.
   bool waitForModules(int timeoutMs);
+  /// The modules' lastError()s, "title: error" joined by "; ", empty when none failed.
+  QString moduleErrors() const;
   /// The whole window with the 3D view's content, as it is on screen.
   QImage grabWindow();
 

@@ -50,6 +50,9 @@ public:
   virtual QWidget* createPanel(qMedialABCHost* host, QWidget* parent) = 0;
   /// The host replaced the scene or added nodes to it (File > Open mesh, Open scene).
   virtual void sceneChanged() = 0;
+  /// The host replaced the scene (Open scene), before sceneChanged(): the module drops what it holds of
+  /// the previous one (a run going on, its results).
+  virtual void sceneReplaced() = 0;
   /// Before File > Save scene: the module writes what its panel holds into the scene.
   virtual void sceneAboutToBeSaved() = 0;
   /// Takes the sample case of `dir` (loaded into the scene by the host) as inputs and starts the run.
@@ -57,9 +60,11 @@ public:
   virtual bool openSampleCase(const QString& dir, QString* error) = 0;
   /// Whether a computation is running (the host waits for it before a screenshot).
   virtual bool isBusy() const = 0;
+  /// Why the module's last computation failed, empty when it did not (the host's --demo --screenshot).
+  virtual QString lastError() const = 0;
   /// The module's tables for File > Export report, as tab-separated text with a title line per table.
   virtual QString reportTables() const = 0;
 };
 
-#define qMedialABCModuleInterface_iid "org.medialabc.Workbench.ModuleInterface/1.0"
+#define qMedialABCModuleInterface_iid "org.medialabc.Workbench.ModuleInterface/1.1"
 Q_DECLARE_INTERFACE(qMedialABCModuleInterface, qMedialABCModuleInterface_iid)

@@ -15,6 +15,12 @@ void qSlicerMedialABCModule::sceneChanged()
     this->Panel->updateGUIFromMRML();
 }
 
+void qSlicerMedialABCModule::sceneReplaced()
+{
+  if (this->Panel)
+    this->Panel->sceneReplaced();
+}
+
 void qSlicerMedialABCModule::sceneAboutToBeSaved()
 {
   if (this->Panel)
@@ -34,6 +40,11 @@ bool qSlicerMedialABCModule::openSampleCase(const QString& dir, QString* error)
 bool qSlicerMedialABCModule::isBusy() const
 {
   return this->Panel && this->Panel->isBusy();
+}
+
+QString qSlicerMedialABCModule::lastError() const
+{
+  return this->Panel ? this->Panel->lastRunError() : QString();
 }
 
 QString qSlicerMedialABCModule::reportTables() const

@@ -18,9 +18,11 @@ public:
   QString title() const override { return "MedialABC"; }
   QWidget* createPanel(qMedialABCHost* host, QWidget* parent) override;
   void sceneChanged() override;
+  void sceneReplaced() override;
   void sceneAboutToBeSaved() override;
   bool openSampleCase(const QString& dir, QString* error) override;
   bool isBusy() const override;
+  QString lastError() const override;
   QString reportTables() const override;
 
 private:

@@ -673,10 +673,22 @@ void qSlicerMedialABCModuleWidget::cancel()
   this->ProgressLabel->setText("cancelling: the run stops after the artery being computed");
 }
 
+void qSlicerMedialABCModuleWidget::sceneReplaced()
+{
+  this->RunPending = false;
+  this->RunTimer->stop();
+  this->Runner->reset();
+  this->LastRunError.clear();
+  this->ObstructionMessage->clear();
+  this->updateStageTree();
+}
+
 void qSlicerMedialABCModuleWidget::requestRun()
 {
-  if (!this->Runner->hasResults() && !this->Runner->isBusy())
-    return; // before the first Apply, controls only set parameters
+  // Before the first Apply (or while a run of a replaced scene is discarded), controls only set
+  // parameters; after a cancelled re-run, a change runs again.
+  if (!this->Runner->hasComputed() && !(this->Runner->isBusy() && !this->Runner->isDiscarding()))
+    return;
   this->RunTimer->start();
 }
 
@@ -695,12 +707,13 @@ void qSlicerMedialABCModuleWidget::startRun()
   catch (const std::exception& e)
   {
     this->ProgressLabel->setText(QString("cannot run: %1").arg(e.what()));
+    this->LastRunError = QString("cannot run: %1").arg(e.what());
     this->Host->showStatusMessage(QString("MedialABC: %1").arg(e.what()));
     return;
   }
   std::vector<std::vector<Vec3>> split(inputs.arteries.size());
   const std::string splitID = this->splitPointsNode(false);
-  if (!splitID.empty() && this->Runner->hasResults())
+  if (!splitID.empty() && this->Runner->hasComputed())
     for (const Vec3& p : PointsFromMarkups(*this->Host->scene()->GetMarkups(splitID)))
     {
       const int a = this->Runner->nearestArtery(p);
@@ -717,6 +730,7 @@ void qSlicerMedialABCModuleWidget::onRunFinished(bool success, const QString& er
 {
   this->ApplyButton->setEnabled(true);
   this->CancelButton->setEnabled(false);
+  this->LastRunError = success ? QString() : cancelled ? QString("the run was cancelled") : error;
   if (cancelled)
     this->ProgressLabel->setText("cancelled; the results shown are the previous ones");
   else if (!success)
@@ -760,7 +774,15 @@ QString qSlicerMedialABCModuleWidget::publishResults()
   catch (const std::exception& e)
   {
     message = e.what();
-    SetSceneResults(scene, heart, {});
+    try
+    {
+      SetSceneResults(scene, heart, {});
+    }
+    catch (const std::exception& e2)
+    {
+      this->ProgressLabel->setText(QString("cannot show the results: %1").arg(e2.what()));
+      this->Host->showStatusMessage(QString("MedialABC: cannot show the results: %1").arg(e2.what()));
+    }
   }
   this->ObstructionMessage->setText(message);
   int segments = int(heart.Forest().segmentEnd.size());
@@ -1046,8 +1068,20 @@ void qSlicerMedialABCModuleWidget::setObstructions(const std::vector<Vec3>& poin
   this->Host->sceneModified();
 }
 
+bool qSlicerMedialABCModuleWidget::canPlaceObstructions()
+{
+  if (this->Runner->hasResults())
+    return true;
+  const QString why = this->Runner->isBusy() ? "wait for the run to finish" : "run first (Apply)";
+  this->ObstructionMessage->setText("obstructions are checked against the results: " + why);
+  this->Host->showStatusMessage("MedialABC: obstruction not placed: " + why);
+  return false;
+}
+
 void qSlicerMedialABCModuleWidget::addObstruction(const Vec3& p)
 {
+  if (!this->canPlaceObstructions())
+    return;
   const std::string id = this->obstructionsNode(false);
   std::vector<Vec3> points = id.empty() ? std::vector<Vec3>{} : PointsFromMarkups(*this->Host->scene()->GetMarkups(id));
   points.push_back(p);
@@ -1076,7 +1110,7 @@ void qSlicerMedialABCModuleWidget::onObstructionEdited(int row, int column)
     return;
   bool ok = false;
   const double v = this->ObstructionTable->item(row, column)->text().toDouble(&ok);
-  if (!ok)
+  if (!ok || !this->canPlaceObstructions())
   {
     this->updateObstructionTable();
     return;
@@ -1203,6 +1237,8 @@ void qSlicerMedialABCModuleWidget::onPick(const double point[3], const std::stri
       this->Host->showStatusMessage("MedialABC: select the obstruction to move in the table first");
       return;
     }
+    if (!this->canPlaceObstructions())
+      return;
     std::vector<Vec3> points = PointsFromMarkups(*m);
     points[row] = p;
     this->setObstructions(points, "moved");

@@ -52,6 +52,11 @@ public:
   bool openSampleCase(const QString& dir, QString* error);
   bool isBusy() const;
   QString reportTables() const;
+  /// The scene was replaced: a run going on is discarded and the pipeline dropped, so nothing of the
+  /// previous case is published into the new scene (its own result nodes stay as loaded).
+  void sceneReplaced();
+  /// Why the last run failed or was cancelled; empty after a successful one.
+  QString lastRunError() const { return this->LastRunError; }
 
 public slots:
   void apply();
@@ -76,6 +81,8 @@ private:
   void setPickMode(int mode);
   void onPick(const double point[3], const std::string& nodeID);
   void onRootSpinBoxChanged();
+  /// Whether obstructions can be added or moved (results to check them against); else says so.
+  bool canPlaceObstructions();
   void addObstruction(const medialabc::Vec3& p);
   void removeSelectedObstruction();
   void onObstructionEdited(int row, int column);
@@ -107,6 +114,7 @@ private:
   qSlicerMedialABCPipelineRunner* Runner;
   QTimer* RunTimer;
   bool RunPending = false;
+  QString LastRunError;
   bool Updating = false;
   int PickMode = 0; // 0 none, 1 root, 2 obstruction, 3 split point, 4 move the selected obstruction
   QMap<QString, QString> RootsOfModel; // artery model ID -> its roots markups node ID

@@ -103,7 +103,7 @@ bool qSlicerMedialABCPipelineRunner::start(const RunInputs& inputs, const std::v
       if (!firstRun)
         for (int a = 0; a < heart->ArteryCount(); ++a)
           record(a);
-      this->Cancelled = this->CancelRequested;
+      this->Cancelled = this->CancelRequested.load();
       this->Results = !this->Cancelled;
     }
     catch (const std::exception& e)
@@ -121,11 +121,34 @@ void qSlicerMedialABCPipelineRunner::cancel()
   this->CancelRequested = true;
 }
 
+void qSlicerMedialABCPipelineRunner::reset()
+{
+  this->Results = false;
+  if (this->Thread)
+  {
+    this->CancelRequested = true;
+    this->Discard = true; // the pipeline goes when the thread is done with it
+    return;
+  }
+  this->Heart.reset();
+  this->ArteryMeshes.clear();
+  this->HasLV = false;
+  this->LVMesh = SurfaceMesh{};
+  this->Records.clear();
+}
+
 void qSlicerMedialABCPipelineRunner::onThreadFinished()
 {
   this->Thread->wait();
   delete this->Thread;
   this->Thread = nullptr;
+  if (this->Discard)
+  {
+    this->Discard = false;
+    this->Error.clear();
+    this->Cancelled = true;
+    this->reset();
+  }
   if (!this->Error.isEmpty())
     this->Heart.reset(); // the stage cache of a pipeline that threw is not to be trusted
   emit this->progress(1, 1, QString());
@@ -134,7 +157,7 @@ void qSlicerMedialABCPipelineRunner::onThreadFinished()
 
 int qSlicerMedialABCPipelineRunner::nearestArtery(const Vec3& p) const
 {
-  if (!this->hasResults())
+  if (!this->hasComputed())
     return -1;
   int best = -1;
   double bestDistance = std::numeric_limits<double>::infinity();

@@ -32,8 +32,16 @@ public:
   bool isBusy() const { return this->Thread != nullptr; }
   /// Whether the pipeline holds the results of a successful run.
   bool hasResults() const { return this->Results && !this->isBusy(); }
+  /// Whether the pipeline has computed the axes once (a cancelled re-run included), so that a parameter
+  /// change re-runs only the stale stages.
+  bool hasComputed() const { return !this->isBusy() && this->Heart && this->Heart->Forest().NodeCount() > 0; }
+  /// Drops the pipeline and its results (the scene was replaced); a run going on is cancelled and its
+  /// result discarded when it ends (finished(false, "", true)).
+  void reset();
+  /// Whether the run going on is one reset() discards.
+  bool isDiscarding() const { return this->Discard; }
   const medialabc::HeartPipeline& pipeline() const { return *this->Heart; }
-  /// The artery whose wall is nearest to p, -1 without results.
+  /// The artery whose wall is nearest to p, -1 before the pipeline has computed the axes.
   int nearestArtery(const medialabc::Vec3& p) const;
   /// Per artery, what each stage did in the last run (a first run updates the arteries one by one, so
   /// the pipeline's own records of that run are those of the artery passes).
@@ -55,7 +63,9 @@ private:
   QThread* Thread = nullptr;
   std::atomic<bool> CancelRequested{false};
   std::vector<std::vector<medialabc::StageRecord>> Records;
-  bool Results = false;
+  // Written by the run's thread; Error is read only after that thread has finished.
+  std::atomic<bool> Results{false};
   QString Error;
-  bool Cancelled = false;
+  std::atomic<bool> Cancelled{false};
+  bool Discard = false; // GUI thread only
 };

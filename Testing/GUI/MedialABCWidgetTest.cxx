@@ -3,7 +3,8 @@
 // plugin loaded from the modules folder: open the sample meshes, tick the inputs, place the roots
 // (one by a click on the surface in the 3D view, one in the spin boxes), Apply and wait, compare the
 // segment tree with the core's answer, move the delta_min slider, add an obstruction and compare the
-// at-risk volume with the core's TerritoryIndex, save the scene and open it again.
+// at-risk volume with the core's TerritoryIndex, save the scene and open it again; open another saved
+// scene and check that nothing of the case before is published into it.
 #include "HeartPipeline.h"
 #include "MedialABCIO.h"
 #include "ResultWriter.h"
@@ -16,6 +17,7 @@
 #include <vtkMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkTable.h>
 
 #include <QCheckBox>
 #include <QComboBox>
@@ -458,6 +460,37 @@ void MedialABCWidgetTest::session()
   child<QCheckBox>("ClipLVCheck")->setChecked(true);
   QCOMPARE(w.actorForNode(myocardium)->GetMapper()->GetNumberOfClippingPlanes(), 1);
   snapshot(child<QCheckBox>("ClipLVCheck"), "workbench-clipped");
+
+  // Opening a different scene drops the pipeline of the case before: neither an obstruction nor a
+  // slider change writes its results into the opened scene, whose own results stay as loaded.
+  auto segmentRows = [&] {
+    const MRMLTable* t = w.scene()->GetTable(w.scene()->GetParameterNode()->GetNodeReferenceID("segmentTable"));
+    return t && t->table ? int(t->table->GetNumberOfRows()) : -1;
+  };
+  QTest::mouseClick(child<QPushButton>("ApplyButton"), Qt::LeftButton);
+  QVERIFY(w.waitForModules(900000));
+  slider->setValue(600);
+  QVERIFY(w.waitForModules(900000));
+  const int other = CountItems(tree);
+  const QString otherDir = tmp.filePath("other");
+  QVERIFY2(w.saveScene(otherDir, &error), qPrintable(error));
+  slider->setValue(900);
+  QVERIFY(w.waitForModules(900000));
+  qInfo() << "saved scene" << other << "segments, the pipeline then" << CountItems(tree);
+  QVERIFY2(CountItems(tree) != other, "the slider positions chosen do not change the segment count");
+  QVERIFY2(w.openScene(otherDir, &error), qPrintable(error));
+  QCOMPARE(CountItems(tree), other);
+  QCOMPARE(segmentRows(), other);
+  const int obstructionRows = table->rowCount();
+  QTest::mouseClick(child<QPushButton>("AddObstructionButton"), Qt::LeftButton);
+  QCOMPARE(table->rowCount(), obstructionRows); // refused: no results to check it against
+  QVERIFY(child<QLabel>("ObstructionMessage")->text().contains("run first"));
+  QCOMPARE(CountItems(tree), other);
+  QCOMPARE(segmentRows(), other);
+  slider->setValue(700);
+  QVERIFY(w.waitForModules(900000));
+  QCOMPARE(CountItems(tree), other);
+  QCOMPARE(segmentRows(), other);
 }
 
 int main(int argc, char** argv)
