@@ -9,7 +9,8 @@ usage: test_slicer_cli.py {xml|prepare|phantom|bad_input} BIN_DIR WORK_DIR
              files tagged SPACE=LPS, as Slicer writes a CLI's temporary model files.
   phantom    runs the module with Slicer's arguments (--flag value, RAS points) and compares it with
              `medialabc run` and `medialabc query` on the same files.
-  bad_input  missing model, root far from the artery, ...: non-zero exit, one stderr line, no output.
+  bad_input  missing model, mesh defects (empty, open, NaN, two components, self-intersecting, non-manifold),
+             root far from the artery, ...: non-zero exit, one stderr line, no output.
 """
 import json
 import math
@@ -377,6 +378,60 @@ def test_phantom(bin_dir, work):
     check(not outside, "faces at risk in segments %s, not downstream of the obstruction %s" % (sorted(outside), sorted(downstream)))
 
 
+def defective_models(work, lca_path):
+    """LPS .vtp files with the defects real meshes have, made from the phantom's LCA."""
+    import numpy as np
+    import vtk
+    from vtk.util import numpy_support as ns
+    lca = read_vtp(lca_path)
+    paths = {k: os.path.join(work, "defect-%s.vtp" % k) for k in ["empty", "open", "nan", "two", "selfx", "nonmanifold"]}
+    open(paths["empty"], "w").close()
+
+    def polydata(points, triangles):
+        poly = vtk.vtkPolyData()
+        pts = vtk.vtkPoints()
+        for p in points:
+            pts.InsertNextPoint(*p)
+        cells = vtk.vtkCellArray()
+        for t in triangles:
+            cells.InsertNextCell(3, t)
+        poly.SetPoints(pts)
+        poly.SetPolys(cells)
+        return poly
+
+    write_vtp(polydata([(0, 0, 0), (1, 0, 0), (0, 1, 0)], [(0, 1, 2)]), paths["open"], "LPS")
+    nan = vtk.vtkPolyData()
+    nan.DeepCopy(lca)
+    nan.GetPoints().SetPoint(7, float("nan"), 0.0, 0.0)
+    write_vtp(nan, paths["nan"], "LPS")
+    shifted = vtk.vtkTransformPolyDataFilter()
+    move = vtk.vtkTransform()
+    move.Translate(200, 0, 0)
+    shifted.SetTransform(move)
+    shifted.SetInputData(lca)
+    append = vtk.vtkAppendPolyData()
+    append.AddInputData(lca)
+    append.AddInputConnection(shifted.GetOutputPort())
+    append.Update()
+    write_vtp(append.GetOutput(), paths["two"], "LPS")
+    normals = vtk.vtkPolyDataNormals()  # one vertex pushed through the opposite wall
+    normals.SetInputData(lca)
+    normals.ComputePointNormalsOn()
+    normals.SplittingOff()
+    normals.Update()
+    selfx = vtk.vtkPolyData()
+    selfx.DeepCopy(normals.GetOutput())
+    n = ns.vtk_to_numpy(selfx.GetPointData().GetNormals())
+    p = ns.vtk_to_numpy(selfx.GetPoints().GetData())
+    p[100] -= 6.0 * n[100]
+    selfx.GetPoints().Modified()
+    write_vtp(selfx, paths["selfx"], "LPS")
+    write_vtp(polydata([(0, 0, 0), (1, 0, 0), (0, 1, 0), (0, 0, 1), (0, -1, 0), (0, 0, -1)],
+                       [(0, 2, 1), (0, 1, 3), (0, 3, 2), (1, 2, 3), (0, 1, 4), (0, 5, 1), (0, 4, 5), (1, 5, 4)]),
+              paths["nonmanifold"], "LPS")
+    return paths
+
+
 def test_bad_input(bin_dir, work):
     lca_root, _, _ = truth_points(work)
     out = os.path.join(work, "bad")
@@ -389,7 +444,16 @@ def test_bad_input(bin_dir, work):
                 "--segmentTable", os.path.join(out, "segments.tsv"), "--returnparameterfile", os.path.join(out, "return.txt")]
 
     lca, lv = os.path.join(work, "lca.vtp"), os.path.join(work, "lv.vtp")
+    defects = defective_models(work, lca)
     cases = [
+        # the mesh defects of issue 8, as Slicer would pass them (LPS .vtp)
+        ("empty model", "empty file", ["--artery1", defects["empty"], "--root1", ras(lca_root)] + outputs()),
+        ("open surface", "not watertight", ["--artery1", defects["open"], "--root1", "0,0,0"] + outputs()),
+        ("NaN coordinates", "non-finite", ["--artery1", defects["nan"], "--root1", ras(lca_root)] + outputs()),
+        ("two components", "not one piece", ["--artery1", defects["two"], "--root1", ras(lca_root)] + outputs()),
+        ("self-intersecting", "self-intersecting:", ["--artery1", defects["selfx"], "--root1", ras(lca_root)] + outputs()),
+        ("non-manifold", "not 2-manifold", ["--artery1", defects["nonmanifold"], "--root1", "0,0,0"] + outputs()),
+        ("negative deltaMin", "--deltaMin must be", ["--artery1", lca, "--root1", ras(lca_root), "--deltaMin", "-1"] + outputs()),
         ("missing model", "no such file", ["--artery1", os.path.join(work, "nope.vtp"), "--root1", ras(lca_root)] + outputs()),
         ("missing LV", "no such file", ["--artery1", lca, "--root1", ras(lca_root), "--lv", os.path.join(work, "nope.vtp"),
                                         "--lvTerritories", os.path.join(out, "lv.vtp")] + outputs()),
