@@ -670,7 +670,7 @@ void qSlicerMedialABCModuleWidget::cancel()
   this->RunPending = false;
   this->RunTimer->stop();
   this->Runner->cancel();
-  this->ProgressLabel->setText("cancelling: the run stops after the artery being computed");
+  this->ProgressLabel->setText("cancelling: the run stops before its next stage");
 }
 
 void qSlicerMedialABCModuleWidget::sceneReplaced()

@@ -4,6 +4,8 @@
 #include <QMetaObject>
 #include <QThread>
 
+#include <atomic>
+
 #include <limits>
 
 using namespace medialabc;
@@ -70,46 +72,37 @@ bool qSlicerMedialABCPipelineRunner::start(const RunInputs& inputs, const std::v
   this->Cancelled = false;
   this->CancelRequested = false;
   HeartPipeline* heart = this->Heart.get();
-  // A first run goes artery by artery, which gives progress steps and places to stop at; a re-run
-  // (thresholds, roots, split points) is one HeartPipeline::Update, which knows which axes changed.
-  const bool firstRun = heart->Forest().NodeCount() == 0;
-  const int steps = firstRun ? heart->ArteryCount() + 1 : 1;
+  // One HeartPipeline::Update (the LV's check and cdt-lv on a second thread beside the arteries); its
+  // progress callback reports each stage before it runs and stops the run there when Cancel was asked.
+  const int steps = heart->ArteryCount() * kStageCount + (heart->HasLV() ? 3 : 0);
   this->Records.assign(heart->ArteryCount(), std::vector<StageRecord>(kStageCount));
-  this->Thread = QThread::create([this, heart, firstRun, steps] {
-    auto record = [this, heart](int a) {
-      for (int s = 0; s < kStageCount; ++s)
-        this->Records[a][s] = heart->Artery(a).Record(Stage(s));
+  this->Thread = QThread::create([this, heart, steps] {
+    std::atomic<int> started{0};
+    auto progress = [this, heart, steps, &started](int a, const char* stage) {
+      if (this->CancelRequested)
+        return false;
+      const int step = started++;
+      const QString what = (a < 0 ? QString("the LV") : QString::fromStdString(heart->Artery(a).File())) + ": " + stage;
+      QMetaObject::invokeMethod(this, [this, step, steps, what] { emit this->progress(step, steps, what); });
+      return true;
     };
     try
     {
-      if (firstRun)
-        for (int a = 0; a < heart->ArteryCount(); ++a)
-        {
-          QMetaObject::invokeMethod(this, [this, a, steps, name = QString::fromStdString(heart->Artery(a).File())] {
-            emit this->progress(a, steps, name);
-          });
-          heart->Artery(a).Update();
-          record(a);
-          if (this->CancelRequested)
-          {
-            this->Cancelled = true;
-            return;
-          }
-        }
-      QMetaObject::invokeMethod(this, [this, steps, lv = heart->HasLV()] {
-        emit this->progress(steps - 1, steps, lv ? "the LV (cdt-lv, segment-lv)" : "the axes");
-      });
-      heart->Update();
-      if (!firstRun)
-        for (int a = 0; a < heart->ArteryCount(); ++a)
-          record(a);
-      this->Cancelled = this->CancelRequested.load();
+      heart->Update(progress);
+      this->Cancelled = this->CancelRequested.load(); // asked for after the last stage had started
       this->Results = !this->Cancelled;
+    }
+    catch (const medialabc::Cancelled&)
+    {
+      this->Cancelled = true;
     }
     catch (const std::exception& e)
     {
       this->Error = QString::fromStdString(e.what());
     }
+    for (int a = 0; a < heart->ArteryCount(); ++a)
+      for (int s = 0; s < kStageCount; ++s)
+        this->Records[a][s] = heart->Artery(a).Record(Stage(s));
   });
   connect(this->Thread, &QThread::finished, this, &qSlicerMedialABCPipelineRunner::onThreadFinished);
   this->Thread->start();

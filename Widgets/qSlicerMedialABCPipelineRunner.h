@@ -27,7 +27,7 @@ public:
   /// Starts a run on `inputs`; `splitPoints[a]` are artery a's manual split points (§5.1). False when a
   /// run is going on.
   bool start(const medialabc::RunInputs& inputs, const std::vector<std::vector<medialabc::Vec3>>& splitPoints);
-  /// Asks the run to stop at the next artery; its result is then discarded (finished(false, ..., true)).
+  /// Asks the run to stop before its next stage; its result is then discarded (finished(false, ..., true)).
   void cancel();
   bool isBusy() const { return this->Thread != nullptr; }
   /// Whether the pipeline holds the results of a successful run.
@@ -43,12 +43,11 @@ public:
   const medialabc::HeartPipeline& pipeline() const { return *this->Heart; }
   /// The artery whose wall is nearest to p, -1 before the pipeline has computed the axes.
   int nearestArtery(const medialabc::Vec3& p) const;
-  /// Per artery, what each stage did in the last run (a first run updates the arteries one by one, so
-  /// the pipeline's own records of that run are those of the artery passes).
+  /// Per artery, what each stage did in the last run.
   const std::vector<std::vector<medialabc::StageRecord>>& stageRecords() const { return this->Records; }
 
 signals:
-  /// `step` of `steps` done; `what` names the next one (an artery or the LV stages).
+  /// `step` of `steps` stages started; `what` names the one starting now ("FILE: stage", "the LV: cdt-lv").
   void progress(int step, int steps, const QString& what);
   void finished(bool success, const QString& error, bool cancelled);
 

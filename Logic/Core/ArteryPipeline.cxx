@@ -68,7 +68,7 @@ void ArteryPipeline::SetParameters(const ArteryParameters& p)
   firstStale_ = std::min(firstStale_, int(from));
 }
 
-void ArteryPipeline::Update()
+void ArteryPipeline::Update(const ProgressCallback& progress, int index)
 {
   for (auto& r : records_)
     r.ran = false;
@@ -76,6 +76,8 @@ void ArteryPipeline::Update()
     throw Error(file_ + ": no root point given for this artery");
   for (int s = firstStale_; s < kStageCount; ++s)
   {
+    if (progress && !progress(index, StageName(Stage(s))))
+      throw Cancelled(file_ + ": cancelled before stage " + StageName(Stage(s)));
     const auto start = std::chrono::steady_clock::now();
     Run(Stage(s));
     records_[s].ran = true;

@@ -15,6 +15,7 @@
 #include "SurfaceQuery.h"
 #include "Types.h"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,6 +40,10 @@ enum class Stage
 };
 constexpr int kStageCount = int(Stage::Count);
 const char* StageName(Stage stage);
+
+/// Called before each stage runs, with the artery's index (-1: the LV) and the stage's name; false
+/// stops the update there (it throws Cancelled). May be called from a second thread (the LV's stages).
+using ProgressCallback = std::function<bool(int artery, const char* stage)>;
 
 struct ArteryParameters
 {
@@ -93,8 +98,9 @@ public:
   void SetParameters(const ArteryParameters& parameters);
   const ArteryParameters& Parameters() const { return parameters_; }
 
-  /// Runs the stale stages; throws Error (naming the file) on bad input.
-  void Update();
+  /// Runs the stale stages; throws Error (naming the file) on bad input. `progress` (may be empty) hears
+  /// of each stage before it runs, as artery `index`; a stage it stops stays stale for the next Update.
+  void Update(const ProgressCallback& progress = {}, int index = 0);
 
   const std::string& Name() const { return name_; }
   const std::string& File() const { return file_; }

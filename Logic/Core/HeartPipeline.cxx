@@ -64,7 +64,7 @@ HeartPipeline::~HeartPipeline() = default;
 ArteryPipeline& HeartPipeline::AddArtery(std::string name, std::string file, SurfaceMesh raw)
 {
   arteries_.push_back(std::make_unique<ArteryPipeline>(std::move(name), std::move(file), std::move(raw)));
-  lvSegmentsStale_ = true;
+  forestStale_ = lvSegmentsStale_ = true;
   return *arteries_.back();
 }
 
@@ -113,10 +113,16 @@ void HeartPipeline::WarnIfApart()
     w.push_back(prefix + std::to_string(int(gap)) + " mm from the nearest artery: are the meshes in the same frame?");
 }
 
-void HeartPipeline::UpdateLVMesh()
+void HeartPipeline::UpdateLVMesh(const ProgressCallback& progress)
 {
+  auto proceed = [&](const char* stage) {
+    if (progress && !progress(-1, stage))
+      throw Cancelled(lvFile_ + ": cancelled before stage " + stage);
+  };
+  proceed("check");
   Timed(checkRecord_, 0, [&] { lv_.surface = CheckedSurface(lvRaw_, lvFile_, parameters_.repairLV, lv_.diagnostics); });
   checkRecord_.size = lv_.diagnostics.faces;
+  proceed("cdt-lv");
   Timed(cdtRecord_, 0, [&] {
     lv_.tets = ConstrainedDelaunay(lv_.surface, lvFile_);
     lv_.faceTet = BoundaryFaceTets(lv_.tets, lv_.surface);
@@ -138,7 +144,7 @@ void HeartPipeline::UpdateLVMesh()
   lvSegmentsStale_ = true;
 }
 
-void HeartPipeline::Update()
+void HeartPipeline::Update(const ProgressCallback& progress)
 {
   checkRecord_.ran = cdtRecord_.ran = segmentRecord_.ran = false;
   // The LV mesh stages need nothing from the arteries: they run on a second thread meanwhile.
@@ -148,21 +154,32 @@ void HeartPipeline::Update()
     lvThread = std::thread([&] {
       try
       {
-        UpdateLVMesh();
+        UpdateLVMesh(progress);
       }
       catch (...)
       {
         lvError = std::current_exception();
       }
     });
-  bool axesChanged = false;
   try
   {
-    for (auto& a : arteries_)
+    for (std::size_t k = 0; k < arteries_.size(); ++k)
     {
-      a->Update();
-      for (int s = 0; s < kStageCount; ++s)
-        axesChanged = axesChanged || a->Record(Stage(s)).ran;
+      // Any stage that ran changes the axis, also in an update cancelled part way.
+      auto noteRan = [&] {
+        for (int s = 0; s < kStageCount; ++s)
+          forestStale_ = forestStale_ || arteries_[k]->Record(Stage(s)).ran;
+      };
+      try
+      {
+        arteries_[k]->Update(progress, int(k));
+      }
+      catch (...)
+      {
+        noteRan();
+        throw;
+      }
+      noteRan();
     }
   }
   catch (...)
@@ -176,9 +193,10 @@ void HeartPipeline::Update()
   if (lvError)
     std::rethrow_exception(lvError);
 
-  if (axesChanged || forest_.NodeCount() == 0)
+  if (forestStale_ || forest_.NodeCount() == 0)
   {
     forest_ = BuildAxisForest(Arteries(), segmentOffsets_);
+    forestStale_ = false;
     lvSegmentsStale_ = true;
   }
   for (int s : parameters_.noTerritorySegments)
@@ -190,6 +208,8 @@ void HeartPipeline::Update()
 
   if (lvSegmentsStale_)
   {
+    if (progress && !progress(-1, "segment-lv"))
+      throw Cancelled(lvFile_ + ": cancelled before stage segment-lv");
     Timed(segmentRecord_, (long long)lv_.tets.tets.size(), [&] {
       std::vector<int> supplying;
       for (int g = 0; g < forest_.NodeCount(); ++g)

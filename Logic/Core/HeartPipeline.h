@@ -41,8 +41,10 @@ public:
   void SetLV(std::string file, SurfaceMesh raw);
   void SetParameters(const HeartParameters& parameters);
 
-  /// Updates the arteries, then the LV stages that are stale. Throws Error on bad input.
-  void Update();
+  /// Updates the arteries, then the LV stages that are stale. Throws Error on bad input, Cancelled when
+  /// `progress` (see ProgressCallback; the LV's check and cdt-lv are reported from a second thread)
+  /// stops it; what ran is kept and the next Update goes on from there.
+  void Update(const ProgressCallback& progress = {});
 
   int ArteryCount() const { return int(arteries_.size()); }
   ArteryPipeline& Artery(int i) { return *arteries_[i]; }
@@ -65,12 +67,13 @@ private:
   /// Adds a warning to the LV diagnostics when no artery comes near the LV surface.
   void WarnIfApart();
   /// Stages `check` and `cdt-lv` of the LV.
-  void UpdateLVMesh();
+  void UpdateLVMesh(const ProgressCallback& progress);
 
   std::vector<std::unique_ptr<ArteryPipeline>> arteries_;
   std::string lvFile_;
   SurfaceMesh lvRaw_;
   bool hasLV_ = false, lvMeshStale_ = true, lvSegmentsStale_ = true;
+  bool forestStale_ = true; // an axis changed since the forest was built
   HeartParameters parameters_;
   LVResult lv_;
   std::vector<int> segmentOffsets_;

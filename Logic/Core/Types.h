@@ -71,4 +71,11 @@ public:
   using std::runtime_error::runtime_error;
 };
 
+/// An update stopped on request (the progress callback said no); what ran is kept, the rest stays stale.
+class Cancelled : public Error
+{
+public:
+  using Error::Error;
+};
+
 } // namespace medialabc

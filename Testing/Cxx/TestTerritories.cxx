@@ -82,7 +82,7 @@ protected:
     trueSample = locator->Nearest(centre);
   }
 
-  std::unique_ptr<HeartPipeline> Build(Assignment assignment) const
+  std::unique_ptr<HeartPipeline> Build(Assignment assignment, bool update = true) const
   {
     auto h = std::make_unique<HeartPipeline>();
     for (const phantom::ArteryTruth& a : truth.arteries)
@@ -96,7 +96,8 @@ protected:
     HeartParameters hp;
     hp.lvAssignment = assignment;
     h->SetParameters(hp);
-    h->Update();
+    if (update)
+      h->Update();
     return h;
   }
 
@@ -244,6 +245,26 @@ TEST_P(Territories, SavedResultAnswersLikeTheRun)
     EXPECT_EQ(read.downstreamSegments, live.downstreamSegments) << name;
   }
   std::filesystem::remove_all(out);
+}
+
+TEST_P(Territories, CancelledUpdatesResumeToTheSameResult)
+{
+  const auto h = Build(Assignment::Nearest, false);
+  auto stopAt = [](int artery, const std::string& stage) {
+    return [artery, stage](int a, const char* s) { return !(a == artery && s == stage); };
+  };
+  EXPECT_THROW(h->Update(stopAt(1, "recenter")), Cancelled); // the second artery, part way
+  EXPECT_THROW(h->Update(stopAt(-1, "segment-lv")), Cancelled);
+  std::vector<std::string> heard;
+  h->Update([&](int a, const char* s) {
+    heard.push_back(std::to_string(a) + ":" + s);
+    return true;
+  });
+  EXPECT_EQ(heard, std::vector<std::string>{"-1:segment-lv"}); // only what was left
+  EXPECT_EQ(h->Forest().segmentEnd.size(), heart->Forest().segmentEnd.size());
+  EXPECT_EQ(h->LV().tetNode, heart->LV().tetNode);
+  for (int a = 0; a < h->ArteryCount(); ++a)
+    EXPECT_EQ(h->Artery(a).Result().axisPosition, heart->Artery(a).Result().axisPosition);
 }
 
 TEST_P(Territories, PaperHeuristicAgainstExactAssignment)
