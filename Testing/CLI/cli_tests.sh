@@ -90,6 +90,16 @@ expect_error components   "not one piece: 2 connected components" -- check "$wor
 expect_error selfx        "self-intersecting:"  -- check "$work/selfx.stl"
 expect_error nonmanifold  "not 2-manifold"      -- check "$work/nonmanifold.off"
 expect_error holes        "not watertight"      -- run --artery "$phantom/../seed1-holes/lca.stl" --root "$root" --out "$work/out"
+# the same bad meshes through run: refused the same way, no result folder
+for c in "missing|no such file|$work/nope.stl" "empty|empty file|$work/empty.stl" "directory|is a directory|$work/dir.stl" \
+         "notamesh|not a mesh|$work/text.stl" "truncated|truncated binary STL|$work/truncated.stl" \
+         "nan|non-finite|$work/nan.ply" "open-off|not watertight|$work/tri.off" \
+         "components|not one piece|$work/two.stl" "selfx|self-intersecting:|$work/selfx.stl" \
+         "nonmanifold|not 2-manifold|$work/nonmanifold.off"; do
+  IFS='|' read -r name pattern file <<<"$c"
+  expect_error "run-$name" "$pattern" -- run --artery "$file" --root "$root" --out "$work/out"
+  expect_error "run-lv-$name" "$pattern" -- run --artery "$lca" --root "$root" --lv "$file" --out "$work/out"
+done
 if "$bin" check "$work/two.stl" --repair >/dev/null 2>"$work/stderr" && grep -q "kept the largest of 2 components" "$work/stderr"; then ok; else bad "--repair keeps the largest component: $(cat "$work/stderr")"; fi
 if "$bin" check "$work/inverted.stl" >/dev/null 2>"$work/stderr" && grep -q "orientation reversed" "$work/stderr"; then ok; else bad "inverted normals are turned and said: $(cat "$work/stderr")"; fi
 if "$bin" check "$work/metres.stl" >/dev/null 2>"$work/stderr" && grep -q "may be in metres" "$work/stderr"; then ok; else bad "metres are noticed: $(cat "$work/stderr")"; fi
