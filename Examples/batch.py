@@ -11,7 +11,8 @@ truth.json (written by medialabc-phantom: arteries[i].file and .root_click, lv.f
     {"arteries": [{"file": "lca.stl", "roots": [[x, y, z]]}, {"file": "rca.stl", "roots": [[x, y, z]]}],
      "lv": "lv.stl", "obstructions": [[x, y, z]]}
 
-(points LPS mm; "obstructions" optional). A case that fails gets one row with its error message, and the
+(points LPS mm; "obstructions" optional, and they need "lv"; their union's at-risk volume is the case's,
+repeated on each of its artery rows). A case that fails gets one row with its error message, and the
 exit status is then 1; the other cases still run. --results DIR also writes each case's result folder
 (the one `medialabc run` writes) to DIR/CASE.
 """
@@ -55,7 +56,9 @@ def run_case(folder, delta_min, results):
     if delta_min is not None:
         session.logic.SetDeltaMin(delta_min)
     session.run()
-    risk = session.query_at_risk(obstructions) if obstructions and lv else (None, None)
+    if obstructions and not lv:
+        raise medialabc.MedialABCError(os.path.join(folder, "roots.json") + ": obstructions need an \"lv\"")
+    risk = session.query_at_risk(obstructions) if obstructions else (None, None)
     if results:
         session.write_results(os.path.join(results, name))
     table = session.segments()
