@@ -444,15 +444,25 @@ TEST_F(MRMLScene, HoldsInputsAndOutputs)
   ASSERT_NE(myocardium, nullptr);
   vtkDataArray* flag = myocardium->polyData->GetCellData()->GetArray("AtRisk");
   ASSERT_NE(flag, nullptr);
+  const LVResult& lv = heart_->LV();
+  ASSERT_EQ(flag->GetNumberOfTuples(), vtkIdType(lv.surface.triangles.size()));
   double area = 0, total = 0;
+  int wrong = 0;
   for (vtkIdType f = 0; f < flag->GetNumberOfTuples(); ++f)
   {
-    const auto& t = heart_->LV().surface.triangles[f];
-    const auto& P = heart_->LV().surface.points;
+    const auto& t = lv.surface.triangles[f];
+    const auto& P = lv.surface.points;
     const double a = 0.5 * Norm(Cross(P[t[1]] - P[t[0]], P[t[2]] - P[t[0]]));
     total += a;
     area += flag->GetTuple1(f) * a;
+    // downstream: the face's tet belongs to a node below the obstruction's node (the index's own test)
+    const int tet = lv.faceTet[f];
+    bool below = false;
+    for (int v : q.nodes)
+      below = below || (tet >= 0 && heart_->Index().Below(v, lv.tetNode[tet]));
+    wrong += (flag->GetTuple1(f) != 0) != below;
   }
+  EXPECT_EQ(wrong, 0);
   EXPECT_GT(area, 0.0);
   EXPECT_LT(area, total);
 }
