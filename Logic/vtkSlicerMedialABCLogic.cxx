@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "vtkSlicerMedialABCLogic.h"
 
+#include "Guarded.h"
+
 #include "HeartPipeline.h"
 #include "InputLimits.h"
 #include "MedialABCIO.h"
@@ -23,46 +25,6 @@
 using namespace medialabc;
 
 namespace {
-
-/// Runs `work`; a thrown exception becomes false and its one line in `message`.
-template <typename F>
-bool Guarded(std::string& message, F&& work)
-{
-  try
-  {
-    work();
-    message.clear();
-    return true;
-  }
-  catch (const std::exception& e)
-  {
-    message = e.what();
-  }
-  catch (...)
-  {
-    message = "internal error (unknown exception)";
-  }
-  return false;
-}
-
-/// Runs `work` and returns its value; a thrown exception becomes `fallback` and its line in `message`.
-template <typename T, typename F>
-T Protected(std::string& message, T fallback, F&& work)
-{
-  try
-  {
-    return work();
-  }
-  catch (const std::exception& e)
-  {
-    message = e.what();
-  }
-  catch (...)
-  {
-    message = "internal error (unknown exception)";
-  }
-  return fallback;
-}
 
 const char* const kLVStages[] = {"check", "cdt-lv", "segment-lv"};
 

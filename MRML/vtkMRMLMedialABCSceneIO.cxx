@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "vtkMRMLMedialABCSceneIO.h"
 
+#include "Guarded.h"
 #include "vtkMRMLMedialABCNodeAdapters.h"
 #include "vtkMRMLMedialABCScene.h"
 #include "vtkSlicerMedialABCLogic.h"
@@ -10,7 +11,6 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
-#include <exception>
 
 vtkStandardNewMacro(vtkMRMLMedialABCSceneIO);
 
@@ -20,32 +20,7 @@ void vtkMRMLMedialABCSceneIO::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastErrorMessage: " << this->LastErrorMessage << "\n";
 }
 
-namespace {
-
 using namespace medialabc;
-
-/// Runs `work`; false with the exception's message kept in `message` if it throws.
-template <typename F>
-bool Guarded(std::string& message, F&& work)
-{
-  message.clear();
-  try
-  {
-    work();
-    return true;
-  }
-  catch (const std::exception& e)
-  {
-    message = e.what();
-  }
-  catch (...)
-  {
-    message = "unknown error";
-  }
-  return false;
-}
-
-} // namespace
 
 bool vtkMRMLMedialABCSceneIO::Save(vtkSlicerMedialABCLogic* logic, vtkPoints* obstructions, const char* dir)
 {
