@@ -17,6 +17,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <new>
 #include <iterator>
 #include <map>
 #include <sstream>
@@ -745,6 +746,22 @@ void RequireXmlCountsFit(const std::string& path)
     throw Error(path + ": VTK XML header claims more points, cells or values than the file can hold");
 }
 
+void ReadXmlFile(vtkXMLReader* reader, const std::string& path, const std::string& what)
+{
+  RequireXmlCountsFit(path);
+  reader->SetFileName(path.c_str());
+  try
+  {
+    reader->Update();
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw Error(path + ": not a readable " + what + " (its data claims more memory than there is: corrupt?)");
+  }
+  if (reader->GetErrorCode() != 0)
+    throw Error(path + ": not a readable " + what);
+}
+
 SurfaceMesh ReadSurfaceMesh(const std::string& path, std::optional<Frame>* tag)
 {
   namespace fs = std::filesystem;
@@ -779,11 +796,7 @@ SurfaceMesh ReadSurfaceMesh(const std::string& path, std::optional<Frame>* tag)
   vtkNew<vtkXMLPolyDataReader> xml;
   if (!xml->CanReadFile(path.c_str()))
     throw Error(path + ": not a VTK XML PolyData file");
-  RequireXmlCountsFit(path);
-  xml->SetFileName(path.c_str());
-  xml->Update();
-  if (xml->GetErrorCode() != 0)
-    throw Error(path + ": not a readable VTP mesh");
+  ReadXmlFile(xml, path, "VTP mesh");
   if (auto* space = vtkStringArray::SafeDownCast(xml->GetOutput()->GetFieldData()->GetAbstractArray("SPACE"));
       tag && space && space->GetNumberOfValues() > 0)
     *tag = HeaderTag("SPACE=" + space->GetValue(0));

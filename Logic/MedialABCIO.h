@@ -9,6 +9,7 @@
 #include <string>
 
 class vtkPolyData;
+class vtkXMLReader;
 
 namespace medialabc {
 
@@ -53,6 +54,11 @@ inline Vec3 FlipRasLps(const Vec3& p) { return {-p[0], -p[1], p[2]}; }
 /// Throws Error naming `path` if a VTK XML file's header claims more points, cells or values than the
 /// file can hold (VTK's XML readers allocate them before reading any data).
 void RequireXmlCountsFit(const std::string& path);
+
+/// Runs the VTK XML `reader` on `path` after RequireXmlCountsFit. Throws Error naming `path` ("not a
+/// readable `what`") when VTK reports an error, and also when VTK runs out of memory on a length that
+/// the file's binary data claims (VTK allocates cell arrays by their last offset before it can check it).
+void ReadXmlFile(vtkXMLReader* reader, const std::string& path, const std::string& what);
 
 /// Triangles and points of a vtkPolyData (polygons are triangulated; lines and vertices ignored).
 SurfaceMesh FromPolyData(vtkPolyData* polyData, const std::string& name);

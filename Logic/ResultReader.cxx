@@ -7,12 +7,13 @@
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
 #include <vtkDataSet.h>
-#include <vtkIdList.h>
+#include <vtkCellArray.h>
 #include <vtkNew.h>
 #include <vtkObject.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkCellType.h>
+#include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 #include <vtkXMLPolyDataReader.h>
 #include <vtkXMLUnstructuredGridReader.h>
@@ -45,13 +46,46 @@ int IntAt(vtkDataArray* a, vtkIdType i, const std::string& file)
   return int(v);
 }
 
-/// Fills `ids` with the points of `cell`; throws Error naming `file` if one of them does not exist.
-void RequireCellPoints(vtkDataSet* data, vtkIdType cell, vtkIdList* ids, const std::string& file)
+/// A cell array's cells, flat: cell c is id[offset[c]] .. id[offset[c + 1] - 1].
+struct Cells
 {
-  data->GetCellPoints(cell, ids);
-  for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
-    if (ids->GetId(k) < 0 || ids->GetId(k) >= data->GetNumberOfPoints())
-      throw Error(file + ": cell " + std::to_string(cell) + " names a point that does not exist");
+  std::vector<vtkIdType> offset{0}, id;
+  vtkIdType Count() const { return vtkIdType(offset.size()) - 1; }
+  vtkIdType Size(vtkIdType c) const { return offset[c + 1] - offset[c]; }
+};
+
+/// The cells of `cells`, after checking what VTK's XML readers leave unchecked and vtkDataSet's cell
+/// accessors then trust (an empty cell crashes vtkPolyData::GetCellPoints): offsets that rise from 0
+/// to the connectivity's length, and point ids of existing points. Throws Error naming `file`.
+Cells CheckedCells(vtkCellArray* cells, vtkIdType points, const std::string& file)
+{
+  Cells result;
+  vtkDataArray* offsets = cells ? cells->GetOffsetsArray() : nullptr;
+  vtkDataArray* ids = cells ? cells->GetConnectivityArray() : nullptr;
+  if (!offsets || !ids || offsets->GetNumberOfTuples() == 0)
+    return result;
+  const vtkIdType n = offsets->GetNumberOfTuples() - 1, length = ids->GetNumberOfTuples();
+  if (offsets->GetNumberOfComponents() != 1 || ids->GetNumberOfComponents() != 1 || offsets->GetTuple1(0) != 0)
+    throw Error(file + ": malformed cell arrays");
+  result.offset.resize(n + 1);
+  for (vtkIdType c = 0; c <= n; ++c)
+  {
+    const double o = offsets->GetTuple1(c);
+    if (!(o >= double(c > 0 ? result.offset[c - 1] : 0) && o <= double(length)))
+      throw Error(file + ": cell " + std::to_string(c) + " has offsets outside its connectivity");
+    result.offset[c] = vtkIdType(o);
+  }
+  if (result.offset[n] != length)
+    throw Error(file + ": the cell offsets do not cover the connectivity");
+  result.id.resize(length);
+  for (vtkIdType k = 0; k < length; ++k)
+  {
+    const double v = ids->GetTuple1(k);
+    if (!(v >= 0 && v < double(points)))
+      throw Error(file + ": a cell names a point that does not exist");
+    result.id[k] = vtkIdType(v);
+  }
+  return result;
 }
 
 } // namespace
@@ -68,13 +102,10 @@ SavedResult ReadSavedResult(const std::string& dir)
     throw Error(lvFile + ": missing (the run had no --lv, so there is no territory to query)");
 
   const QuietVtkWarnings quiet;
-  RequireXmlCountsFit(clFile);
-  RequireXmlCountsFit(lvFile);
   vtkNew<vtkXMLPolyDataReader> clReader;
-  clReader->SetFileName(clFile.c_str());
-  clReader->Update();
+  ReadXmlFile(clReader, clFile, "centerline");
   vtkPolyData* cl = clReader->GetOutput();
-  if (clReader->GetErrorCode() != 0 || cl->GetNumberOfPoints() == 0)
+  if (cl->GetNumberOfPoints() == 0)
     throw Error(clFile + ": not a readable centerline");
   const vtkIdType points = cl->GetNumberOfPoints(), cells = cl->GetNumberOfCells();
   vtkDataArray* radius = RequireArray(cl->GetPointData()->GetArray("Radius"), points, clFile, "Radius");
@@ -96,58 +127,63 @@ SavedResult ReadSavedResult(const std::string& dir)
     f.radius[i] = radius->GetTuple1(i);
     f.localNode[i] = IntAt(nodeId, i, clFile);
   }
-  f.segmentEnd.assign(cl->GetNumberOfCells(), -1);
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < cl->GetNumberOfCells(); ++c)
+  if (cl->GetNumberOfVerts() + cl->GetNumberOfPolys() + cl->GetNumberOfStrips() > 0)
+    throw Error(clFile + ": holds cells other than lines (not a medialabc centerline)");
+  const Cells lines = CheckedCells(cl->GetLines(), n, clFile);
+  if (lines.Count() != cells)
+    throw Error(clFile + ": malformed cell arrays");
+  f.segmentEnd.assign(lines.Count(), -1);
+  for (vtkIdType c = 0; c < lines.Count(); ++c)
   {
-    RequireCellPoints(cl, c, ids, clFile);
     const int s = IntAt(segmentId, c, clFile);
-    if (s < 0 || s >= cl->GetNumberOfCells() || ids->GetNumberOfIds() < 2)
+    if (s < 0 || s >= lines.Count() || lines.Size(c) < 2)
       throw Error(clFile + ": malformed segment " + std::to_string(c));
-    for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+    for (vtkIdType k = lines.offset[c]; k < lines.offset[c + 1]; ++k)
     {
-      const vtkIdType p = ids->GetId(k);
+      const vtkIdType p = lines.id[k];
       f.artery[p] = IntAt(arteryId, c, clFile);
-      if (k > 0)
+      if (k > lines.offset[c])
       {
-        f.parent[p] = int(ids->GetId(k - 1));
+        f.parent[p] = int(lines.id[k - 1]);
         f.segment[p] = s;
       }
       else if (f.segment[p] < 0)
         f.segment[p] = s; // a root belongs to its first segment; a junction keeps the one it ends
     }
-    f.segmentEnd[s] = int(ids->GetId(ids->GetNumberOfIds() - 1));
+    f.segmentEnd[s] = int(lines.id[lines.offset[c + 1] - 1]);
   }
 
   vtkNew<vtkXMLUnstructuredGridReader> lvReader;
-  lvReader->SetFileName(lvFile.c_str());
-  lvReader->Update();
+  ReadXmlFile(lvReader, lvFile, "tetrahedral mesh");
   SavedResult saved;
   saved.lvTets = lvReader->GetOutput();
   vtkUnstructuredGrid* lv = saved.lvTets;
-  if (lvReader->GetErrorCode() != 0 || lv->GetNumberOfCells() == 0)
+  if (lv->GetNumberOfCells() == 0)
     throw Error(lvFile + ": not a readable tetrahedral mesh");
   const vtkIdType tets = lv->GetNumberOfCells();
   vtkDataArray* tetNode = RequireArray(lv->GetCellData()->GetArray("NodeId"), tets, lvFile, "NodeId");
   vtkDataArray* tetArtery = RequireArray(lv->GetCellData()->GetArray("ArteryId"), tets, lvFile, "ArteryId");
 
+  const Cells lvCells = CheckedCells(lv->GetCells(), lv->GetNumberOfPoints(), lvFile);
+  vtkUnsignedCharArray* types = lv->GetCellTypesArray();
+  if (lvCells.Count() != tets || !types || types->GetNumberOfTuples() != tets)
+    throw Error(lvFile + ": malformed cell arrays");
   std::map<std::pair<int, int>, int> global;
   for (vtkIdType i = 0; i < n; ++i)
     global[{f.artery[i], f.localNode[i]}] = int(i);
   std::vector<double> nodeVolume(n, 0.0);
   double total = 0.0;
-  saved.tetNode.resize(lv->GetNumberOfCells());
-  for (vtkIdType t = 0; t < lv->GetNumberOfCells(); ++t)
+  saved.tetNode.resize(tets);
+  for (vtkIdType t = 0; t < tets; ++t)
   {
     const auto it = global.find({IntAt(tetArtery, t, lvFile), IntAt(tetNode, t, lvFile)});
-    if (it == global.end() || lv->GetCellType(t) != VTK_TETRA)
+    if (it == global.end() || types->GetValue(t) != VTK_TETRA)
       throw Error(lvFile + ": cell " + std::to_string(t) + " names no node of the centerline");
-    RequireCellPoints(lv, t, ids, lvFile);
-    if (ids->GetNumberOfIds() != 4)
+    if (lvCells.Size(t) != 4)
       throw Error(lvFile + ": cell " + std::to_string(t) + " is a tetrahedron without 4 points");
     Vec3 p[4];
     for (int k = 0; k < 4; ++k)
-      lv->GetPoint(ids->GetId(k), p[k].data());
+      lv->GetPoint(lvCells.id[lvCells.offset[t] + k], p[k].data());
     const double volume = TetVolume(p[0], p[1], p[2], p[3]);
     nodeVolume[it->second] += volume;
     total += volume;

@@ -578,11 +578,7 @@ vtkSmartPointer<vtkPolyData> ReadPolyData(const std::string& path)
   vtkNew<vtkXMLPolyDataReader> reader;
   if (!reader->CanReadFile(path.c_str()))
     throw Error(path + ": not a VTK XML PolyData file");
-  RequireXmlCountsFit(path);
-  reader->SetFileName(path.c_str());
-  reader->Update();
-  if (reader->GetErrorCode() != 0)
-    throw Error(path + ": not a readable VTP model");
+  ReadXmlFile(reader, path, "VTP model");
   auto poly = vtkSmartPointer<vtkPolyData>::New();
   poly->ShallowCopy(reader->GetOutput());
   return poly;

@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: AGPL-3.0-or-later
 # Builds the libFuzzer targets with clang in build-fuzz/ and fuzzes each for its share of SECONDS
-# (default 60 in total). Exits non-zero if any target finds a crash, hang, leak or huge allocation;
-# the inputs that did are left in build-fuzz/artifacts/.
+# (default 60 in total). Exits non-zero if any target finds a crash, a hang or more than 2 GB of memory
+# really used; the inputs that did are left in build-fuzz/artifacts/.
 set -euo pipefail
 SECONDS_TOTAL=${1:-60}
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -48,9 +48,14 @@ make_corpora() {
 # Fuzzes target $1 for $2 seconds; prints its executions; returns libFuzzer's status.
 # Leak checking is off (libFuzzer's and ASan's at exit): VTK's XML readers leak a few bytes on some
 # error paths (VTK's, not ours).
+# Memory as in a release build: an allocation the machine cannot give returns null (VTK then throws
+# std::bad_alloc, which the readers turn into their error line) instead of being a finding by size
+# alone; what counts is memory really used (-rss_limit_mb).
+# The seed is fixed (FUZZ_SEED, default 1) so that CI runs are reproducible; FUZZ_SEED=0 picks one.
 fuzz() {
   local log="$BUILD/logs/$1.log" status=0
-  ASAN_OPTIONS="detect_leaks=0${ASAN_OPTIONS:+:$ASAN_OPTIONS}" "$BUILD/bin/$1" "$BUILD/corpus/$1" -max_total_time="$2" -timeout=10 -rss_limit_mb=2048 -max_len=65536 -detect_leaks=0 \
+  ASAN_OPTIONS="detect_leaks=0:allocator_may_return_null=1${ASAN_OPTIONS:+:$ASAN_OPTIONS}" "$BUILD/bin/$1" "$BUILD/corpus/$1" \
+    -max_total_time="$2" -seed="${FUZZ_SEED:-1}" -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1048576 -max_len=65536 -detect_leaks=0 \
     -artifact_prefix="$BUILD/artifacts/$1-" -print_final_stats=1 >"$log" 2>&1 || status=$?
   echo "$1: $(grep -o 'number_of_executed_units: [0-9]*' "$log" | grep -o '[0-9]*$' || echo '?') executions," \
        "status $status (log: $log)"
