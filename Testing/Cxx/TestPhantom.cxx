@@ -9,6 +9,8 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
 
@@ -189,4 +191,40 @@ TEST(PhantomDefects, SurfaceNoiseKeepsTheAxisAccurate)
   EXPECT_LE(s.p95OverRadius, 0.15);
   EXPECT_EQ(s.branchesFound, s.branchesTotal);
   ExpectTreeInside(*p);
+}
+
+// Found by FuzzTruthReader: a seed or id that is a number but not an integer of the field's type
+// (1e24, 1.5) is refused, not converted (which is undefined behaviour).
+TEST(PhantomTruthFile, NonIntegerOrOutOfRangeNumbersAreRefused)
+{
+  const std::string valid = R"({"generator": "medialabc-phantom", "units": "mm", "seed": SEED,
+    "arteries": [{"name": "LCA", "file": "lca.stl", "ostium": [0, 0, 0], "root_click": [0, 0, -1],
+      "branches": [{"id": ID, "name": "main", "parent": -1, "parent_point_index": -1,
+                    "points": [[0, 0, 0], [0, 0, 5]], "radii": [2, 1.8]}]}],
+    "lv": {"file": "lv.stl", "outer_semi_axes": [30, 30, 50], "inner_semi_axes": [20, 20, 40],
+           "base_z": 0, "wall_mm": 10}})";
+  const std::string path = ::testing::TempDir() + "/medialabc-truth-test.json";
+  auto load = [&](const std::string& seed, const std::string& id) {
+    std::string text = valid;
+    text.replace(text.find("SEED"), 4, seed);
+    text.replace(text.find("ID"), 2, id);
+    std::ofstream(path) << text;
+    return phantom::LoadTruth(path);
+  };
+  EXPECT_EQ(load("7", "0").seed, 7u);
+  for (const auto& [seed, id] : std::vector<std::pair<std::string, std::string>>{
+         {"1111111111111111111111111", "0"}, {"1e24", "0"}, {"-1", "0"}, {"4294967296", "0"}, {"2.5", "0"},
+         {"7", "1.5"}, {"7", "1e24"}, {"7", "9223372036854775807"}, {"7", "\"0\""}})
+  {
+    try
+    {
+      load(seed, id);
+      ADD_FAILURE() << "seed " << seed << ", id " << id << " accepted";
+    }
+    catch (const std::runtime_error& e)
+    {
+      EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+    }
+  }
+  std::filesystem::remove(path);
 }

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <limits>
 #include <stdexcept>
@@ -20,10 +21,26 @@ Point ReadPoint(const Json& j) {
   return {j.at(0).get<double>(), j.at(1).get<double>(), j.at(2).get<double>()};
 }
 
+// Parses an integer that T can hold; throws otherwise (converting 1e24 to an int is undefined).
+template <typename T>
+T ReadInteger(const Json& j) {
+  if (!j.is_number_integer()) throw std::runtime_error("expected an integer");
+  if (j.is_number_unsigned()) {
+    const auto v = j.get<std::uint64_t>();
+    if (v > static_cast<std::uint64_t>(std::numeric_limits<T>::max())) throw std::runtime_error("integer out of range");
+    return static_cast<T>(v);
+  }
+  const auto v = j.get<std::int64_t>();
+  if (v < static_cast<std::int64_t>(std::numeric_limits<T>::min()) ||
+      (v > 0 && static_cast<std::uint64_t>(v) > static_cast<std::uint64_t>(std::numeric_limits<T>::max())))
+    throw std::runtime_error("integer out of range");
+  return static_cast<T>(v);
+}
+
 // Parses one branch object of the schema.
 Branch ReadBranch(const Json& j) {
-  Branch b{j.at("id").get<int>(), j.at("name").get<std::string>(), j.at("parent").get<int>(),
-           j.at("parent_point_index").get<int>(), {}, {}};
+  Branch b{ReadInteger<int>(j.at("id")), j.at("name").get<std::string>(), ReadInteger<int>(j.at("parent")),
+           ReadInteger<int>(j.at("parent_point_index")), {}, {}};
   for (const Json& p : j.at("points")) b.points.push_back(ReadPoint(p));
   b.radii = j.at("radii").get<std::vector<double>>();
   return b;
@@ -148,7 +165,7 @@ Truth LoadTruth(const std::string& path) {
     const Json j = Json::parse(in);
     if (j.at("generator").get<std::string>() != "medialabc-phantom" || j.at("units").get<std::string>() != "mm")
       throw std::runtime_error("not a medialabc-phantom truth file in mm");
-    Truth t{j.at("seed").get<unsigned>(), {}, {}};
+    Truth t{ReadInteger<unsigned>(j.at("seed")), {}, {}};
     for (const Json& a : j.at("arteries")) t.arteries.push_back(ReadArtery(a));
     const Json& lv = j.at("lv");
     const auto outer = lv.at("outer_semi_axes").get<std::array<double, 3>>();
