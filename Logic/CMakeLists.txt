@@ -11,6 +11,7 @@ add_library(MedialABCCore STATIC
   Core/HairShaving.cxx
   Core/HeartPipeline.cxx
   Core/LVSegmentation.cxx
+  Core/NearestUpdate.cxx
   Core/NodeLocator.cxx
   Core/Propagation.cxx
   Core/Territories.cxx

@@ -107,6 +107,7 @@ void ArteryPipeline::Run(Stage stage)
       recenterCache_.Clear();
       radiusAt_.clear();
       graphWall_.clear();
+      tetNearest_.Clear();
       r.faceTet = BoundaryFaceTets(r.tets, r.surface);
       size = r.graph.LinkCount();
       break;
@@ -185,7 +186,7 @@ void ArteryPipeline::Run(Stage stage)
     {
       const std::vector<int> axisNodes = Members(r.axis);
       if (parameters_.assignment == Assignment::Nearest)
-        r.tetNode = AssignTetsToNearestNode(r.tets, axisNodes, r.axisPosition);
+        r.tetNode = AssignTetsToNearestNode(r.tets, axisNodes, r.axisPosition, &tetNearest_);
       else
       {
         std::vector<std::pair<int, int>> seeds; // node id == the id of its own tet

@@ -10,6 +10,7 @@
 #include "HairShaving.h"
 #include "LogNormalFit.h"
 #include "MeshCheck.h"
+#include "NearestUpdate.h"
 #include "Recentering.h"
 #include "Straightening.h"
 #include "SurfaceQuery.h"
@@ -42,7 +43,8 @@ constexpr int kStageCount = int(Stage::Count);
 const char* StageName(Stage stage);
 
 /// Called before each stage runs, with the artery's index (-1: the LV) and the stage's name; false
-/// stops the update there (it throws Cancelled). May be called from a second thread (the LV's stages).
+/// stops the update there (it throws Cancelled). May be called from several threads at once (the LV's
+/// mesh stages beside the arteries; each artery its own when the LV mesh is already built).
 using ProgressCallback = std::function<bool(int artery, const char* stage)>;
 
 struct ArteryParameters
@@ -120,6 +122,7 @@ private:
   std::unique_ptr<SurfaceQuery> query_;
   RecenterCache recenterCache_;        // ray casts per node, kept across threshold changes
   std::vector<Vec3> radiusAt_;         // where radius[n] was last measured
+  NearestAssignment tetNearest_;       // the last nearest-node assignment of the tets, to update
   std::vector<double> graphWall_;      // wall distance at each graph node's circumcentre (NaN: not yet)
   StageRecord records_[kStageCount];
   int firstStale_ = 0;

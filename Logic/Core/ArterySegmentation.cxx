@@ -15,12 +15,12 @@ std::vector<int> NearestNodes(const std::vector<Vec3>& queries, const std::vecto
 }
 
 std::vector<int> AssignTetsToNearestNode(const TetMesh& mesh, const std::vector<int>& axisNodes,
-                                         const std::vector<Vec3>& position)
+                                         const std::vector<Vec3>& position, NearestAssignment* update)
 {
   std::vector<Vec3> centres(mesh.tets.size());
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
     centres[t] = TetCentroid(mesh, int(t));
-  return NearestNodes(centres, axisNodes, position);
+  return update ? update->Assign(centres, position, axisNodes) : NodeLocator(position, axisNodes).Nearest(centres);
 }
 
 std::vector<int> BoundaryFaceTets(const TetMesh& mesh, const SurfaceMesh& surface)

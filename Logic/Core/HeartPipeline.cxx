@@ -105,7 +105,7 @@ void HeartPipeline::WarnIfApart()
   w.erase(std::remove_if(w.begin(), w.end(), [&](const std::string& s) { return s.rfind(prefix, 0) == 0; }), w.end());
   const NodeLocator& lvVertices = *lvVertexLocator_;
   double gap = std::numeric_limits<double>::infinity();
-  for (int g = 0; g < forest_.NodeCount(); ++g)
+  for (int g = 0; g < forest_.NodeCount() && gap > 20.0; ++g) // a node near the LV ends the search
     gap = std::min(gap, Distance(forest_.position[g], lv_.surface.points[lvVertices.Nearest(forest_.position[g])]) -
                           forest_.radius[g]);
   // Coronary arteries run on the epicardium; a gap of centimetres means different frames or units.
@@ -140,6 +140,7 @@ void HeartPipeline::UpdateLVMesh(const ProgressCallback& progress)
   for (std::size_t i = 0; i < ids.size(); ++i)
     ids[i] = int(i);
   lvVertexLocator_ = std::make_unique<NodeLocator>(lv_.surface.points, ids);
+  lvNearest_.Clear();
   lvMeshStale_ = false;
   lvSegmentsStale_ = true;
 }
@@ -161,30 +162,42 @@ void HeartPipeline::Update(const ProgressCallback& progress)
         lvError = std::current_exception();
       }
     });
-  try
-  {
-    for (std::size_t k = 0; k < arteries_.size(); ++k)
+  // Artery k's update; its error, if any, goes to errors[k]. Any stage that ran changes the axis,
+  // also in an update cancelled or failed part way.
+  std::vector<std::exception_ptr> errors(arteries_.size());
+  std::vector<char> ran(arteries_.size(), 0);
+  auto updateArtery = [&](std::size_t k) {
+    try
     {
-      // Any stage that ran changes the axis, also in an update cancelled part way.
-      auto noteRan = [&] {
-        for (int s = 0; s < kStageCount; ++s)
-          forestStale_ = forestStale_ || arteries_[k]->Record(Stage(s)).ran;
-      };
-      try
-      {
-        arteries_[k]->Update(progress, int(k));
-      }
-      catch (...)
-      {
-        noteRan();
-        throw;
-      }
-      noteRan();
+      arteries_[k]->Update(progress, int(k));
     }
-  }
-  catch (...)
+    catch (...)
+    {
+      errors[k] = std::current_exception();
+    }
+    for (int s = 0; s < kStageCount; ++s)
+      ran[k] = ran[k] || arteries_[k]->Record(Stage(s)).ran;
+  };
+  if (lvThread.joinable()) // the LV's CDT has the second core: the arteries take turns on this one
   {
-    arteryError = std::current_exception();
+    for (std::size_t k = 0; k < arteries_.size() && !(k > 0 && errors[k - 1]); ++k)
+      updateArtery(k);
+  }
+  else // a threshold change: the arteries are independent, one thread each
+  {
+    std::vector<std::thread> others;
+    for (std::size_t k = 1; k < arteries_.size(); ++k)
+      others.emplace_back(updateArtery, k);
+    if (!arteries_.empty())
+      updateArtery(0);
+    for (auto& t : others)
+      t.join();
+  }
+  for (std::size_t k = 0; k < arteries_.size(); ++k)
+  {
+    forestStale_ = forestStale_ || ran[k];
+    if (errors[k] && !arteryError)
+      arteryError = errors[k];
   }
   if (lvThread.joinable())
     lvThread.join();
@@ -218,8 +231,7 @@ void HeartPipeline::Update(const ProgressCallback& progress)
           supplying.push_back(g);
       if (supplying.empty())
         throw Error("every segment is marked as supplying no myocardium");
-      const NodeLocator locator(forest_.position, supplying);
-      lv_.tetNode = locator.Nearest(lv_.tetCentre);
+      lv_.tetNode = lvNearest_.Assign(lv_.tetCentre, forest_.position, supplying);
       if (parameters_.lvAssignment == Assignment::Paper)
       {
         std::vector<Vec3> nodes;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "ArteryPipeline.h"
+#include "NearestUpdate.h"
 #include "NodeLocator.h"
 #include "Territories.h"
 
@@ -41,8 +42,9 @@ public:
   void SetLV(std::string file, SurfaceMesh raw);
   void SetParameters(const HeartParameters& parameters);
 
-  /// Updates the arteries, then the LV stages that are stale. Throws Error on bad input, Cancelled when
-  /// `progress` (see ProgressCallback; the LV's check and cdt-lv are reported from a second thread)
+  /// Updates the arteries, then the LV stages that are stale. The LV's check and cdt-lv run on a second
+  /// thread beside the arteries; without them (a threshold change) each artery has a thread. Throws
+  /// Error on bad input (the first artery's first), Cancelled when `progress` (see ProgressCallback)
   /// stops it; what ran is kept and the next Update goes on from there.
   void Update(const ProgressCallback& progress = {});
 
@@ -80,6 +82,7 @@ private:
   AxisForest forest_;
   std::unique_ptr<TerritoryIndex> index_;
   std::unique_ptr<NodeLocator> lvVertexLocator_; // LV surface vertices, for WarnIfApart
+  NearestAssignment lvNearest_; // of the LV tets, kept for the next segment-lv
   StageRecord checkRecord_, cdtRecord_, segmentRecord_;
 };
 

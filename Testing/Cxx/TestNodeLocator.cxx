@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The k-d tree of NodeLocator against brute force: nearest and k nearest with ties (grid points)
+// going to the smaller id, on random and degenerate point sets; NearestAssignment's updates against
+// fresh searches.
+#include "NearestUpdate.h"
+#include "NodeLocator.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+using namespace medialabc;
+
+namespace {
+
+double Distance2(const Vec3& a, const Vec3& b)
+{
+  const Vec3 d = a - b;
+  return Dot(d, d);
+}
+
+/// The indexed ids sorted by (distance², id) from q: what every answer must agree with.
+std::vector<int> BruteForce(const std::vector<Vec3>& position, const std::vector<int>& ids, const Vec3& q)
+{
+  std::vector<int> sorted = ids;
+  std::sort(sorted.begin(), sorted.end(), [&](int a, int b) {
+    const double da = Distance2(q, position[a]), db = Distance2(q, position[b]);
+    return da < db || (da == db && a < b);
+  });
+  return sorted;
+}
+
+/// Points on a 6x6x6 integer grid (many exact ties) and uniform random ones, half of them indexed.
+struct Cloud
+{
+  std::vector<Vec3> position;
+  std::vector<int> ids;
+  std::vector<Vec3> queries;
+};
+
+Cloud MakeCloud(bool grid, unsigned seed)
+{
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 5.0);
+  std::uniform_int_distribution<int> g(0, 5);
+  Cloud c;
+  for (int i = 0; i < 2000; ++i)
+    c.position.push_back(grid ? Vec3{double(g(rng)), double(g(rng)), double(g(rng))} : Vec3{u(rng), u(rng), u(rng)});
+  for (int i = 0; i < 2000; i += 2)
+    c.ids.push_back(i);
+  for (int i = 0; i < 500; ++i)
+    c.queries.push_back(grid ? Vec3{0.5 * g(rng), 0.5 * g(rng), 0.5 * g(rng)} : Vec3{u(rng), u(rng), u(rng)});
+  return c;
+}
+
+} // namespace
+
+TEST(NodeLocator, NearestEqualsBruteForceWithTiesToTheSmallerId)
+{
+  for (bool grid : {false, true})
+  {
+    const Cloud c = MakeCloud(grid, 7);
+    const NodeLocator locator(c.position, c.ids);
+    for (const Vec3& q : c.queries)
+      ASSERT_EQ(locator.Nearest(q), BruteForce(c.position, c.ids, q).front()) << "grid " << grid;
+  }
+}
+
+TEST(NodeLocator, NearerThanKeepsTheGivenSiteUnlessAnIndexedOneComesFirst)
+{
+  for (bool grid : {false, true})
+  {
+    const Cloud c = MakeCloud(grid, 11);
+    const NodeLocator locator(c.position, c.ids); // the even ids
+    for (std::size_t i = 0; i < c.queries.size(); ++i)
+    {
+      const Vec3& q = c.queries[i];
+      const int odd = int(2 * (i % 1000) + 1); // a site the locator does not index
+      std::vector<int> sites = c.ids;
+      sites.push_back(odd);
+      ASSERT_EQ(locator.NearerThan(q, odd, Distance2(q, c.position[odd])), BruteForce(c.position, sites, q).front());
+    }
+  }
+}
+
+TEST(NearestAssignment, AfterSitesMoveAppearAndVanishEqualsAFreshSearch)
+{
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 50.0), jitter(-0.5, 0.5);
+  std::vector<Vec3> points(5000), position(3000);
+  for (Vec3& p : points)
+    p = {u(rng), u(rng), u(rng)};
+  for (Vec3& p : position)
+    p = {u(rng), u(rng), u(rng)};
+  std::vector<int> ids;
+  for (int g = 0; g < 2000; ++g)
+    ids.push_back(g);
+  NearestAssignment assignment;
+  ASSERT_EQ(assignment.Assign(points, position, ids), NodeLocator(position, ids).Nearest(points));
+  for (int round = 0; round < 5; ++round)
+  {
+    // A new numbering: sites drop out, others come in, some move; the rest stay where they were.
+    std::vector<Vec3> next;
+    std::vector<int> nextIds;
+    for (int g : ids)
+      if (rng() % 10 != 0)
+      {
+        Vec3 p = position[g];
+        if (rng() % 10 == 0)
+          p = p + Vec3{jitter(rng), jitter(rng), jitter(rng)};
+        nextIds.push_back(int(next.size()));
+        next.push_back(p);
+      }
+    for (int k = 0; k < 150; ++k)
+    {
+      nextIds.push_back(int(next.size()));
+      next.push_back({u(rng), u(rng), u(rng)});
+    }
+    std::shuffle(nextIds.begin(), nextIds.end(), rng);
+    position = next;
+    ids = nextIds;
+    ASSERT_EQ(assignment.Assign(points, position, ids), NodeLocator(position, ids).Nearest(points)) << "round " << round;
+  }
+  // Other points: a full search again, with or without Clear().
+  points.resize(100);
+  EXPECT_EQ(assignment.Assign(points, position, ids), NodeLocator(position, ids).Nearest(points));
+  assignment.Clear();
+  EXPECT_EQ(assignment.Assign(points, position, ids), NodeLocator(position, ids).Nearest(points));
+  EXPECT_EQ(assignment.Assign(points, position, {}), std::vector<int>(100, -1));
+}
+
+TEST(NodeLocator, NearestKInOrder)
+{
+  for (bool grid : {false, true})
+  {
+    const Cloud c = MakeCloud(grid, 5);
+    const NodeLocator locator(c.position, c.ids);
+    for (int k : {1, 7, 64})
+      for (std::size_t i = 0; i < 50; ++i)
+      {
+        const std::vector<int> sorted = BruteForce(c.position, c.ids, c.queries[i]);
+        ASSERT_EQ(locator.NearestK(c.queries[i], k), std::vector<int>(sorted.begin(), sorted.begin() + k));
+      }
+  }
+}
+
+TEST(NodeLocator, EmptyFewAndCoincidentPoints)
+{
+  const std::vector<Vec3> position(40, Vec3{1, 2, 3}); // all at one place: ties everywhere
+  EXPECT_EQ(NodeLocator(position, {}).Nearest(Vec3{0, 0, 0}), -1);
+  EXPECT_TRUE(NodeLocator(position, {}).NearestK(Vec3{0, 0, 0}, 3).empty());
+  EXPECT_EQ(NodeLocator(position, {5}).Nearest(Vec3{9, 9, 9}), 5);
+  std::vector<int> ids;
+  for (int i = 39; i >= 0; --i)
+    ids.push_back(i);
+  const NodeLocator locator(position, ids);
+  EXPECT_EQ(locator.Nearest(Vec3{0, 0, 0}), 0);
+  EXPECT_EQ(locator.NearestK(Vec3{0, 0, 0}, 3), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(locator.NearestK(Vec3{0, 0, 0}, 100).size(), 40u);
+}
