@@ -67,6 +67,10 @@ SurfaceMesh ReadOff(const std::string& path)
   if (!(text >> magic) || (magic != "OFF" && magic != "COFF" && magic != "NOFF") || !(text >> v >> f >> e) || v < 0 ||
       f < 0 || v > 100000000 || f > 100000000)
     throw Error(path + ": not a mesh (no OFF header with vertex and face counts)");
+  // A vertex takes at least 6 characters ("0 0 0\n"), a face 8 ("3 0 1 2\n").
+  if (6.0 * double(v) + 8.0 * double(f) > double(text.str().size()))
+    throw Error(path + ": OFF header claims " + std::to_string(v) + " vertices and " + std::to_string(f) +
+                " faces, more than the file can hold");
   SurfaceMesh out;
   out.points.resize(std::size_t(v));
   std::string rest;
@@ -421,6 +425,52 @@ SurfaceMesh ReadBinaryStl(const std::string& path, const std::string& bytes)
 
 /// STL, ASCII when it starts with "solid" and has "facet" soon after (some binary headers also
 /// start with "solid"), binary otherwise. Corners are not merged: `check` merges and counts them.
+/// Throws Error naming `path` if the VTK XML `text` (the whole file, `bytes` long) claims more points,
+/// cells or values than the file can hold (VTK's XML readers allocate them before reading any data).
+void RequireXmlCountsFit(const std::string& text, std::uintmax_t bytes, const std::string& path)
+{
+  // zlib, LZ4 and LZMA expand at most ~1032 times; plain data needs at least a byte per value.
+  const double capacity = double(bytes) * (text.find("compressor=\"") != std::string::npos ? 1032.0 : 1.0);
+  double largest = 0, components = 1;
+  for (std::size_t at = text.find("NumberOf"); at != std::string::npos; at = text.find("NumberOf", at + 1))
+  {
+    const std::size_t quote = text.find("=\"", at);
+    if (quote == std::string::npos || quote > at + 40)
+      continue;
+    const double v = std::strtod(text.c_str() + quote + 2, nullptr);
+    if (text.compare(at, 18, "NumberOfComponents") == 0)
+      components = std::max(components, v);
+    else
+      largest = std::max(largest, v);
+  }
+  if (!(largest * components <= capacity))
+    throw Error(path + ": VTK XML header claims more points, cells or values than the file can hold");
+}
+
+/// Throws Error naming `path` if a <PointData> or <CellData> block of the VTK XML `text` holds two
+/// arrays of one name: ambiguous, and VTK's XML readers crash on such cell data.
+void RequireXmlUniqueArrayNames(const std::string& text, const std::string& path)
+{
+  const std::string xml = text.substr(0, text.find("<AppendedData")); // raw appended bytes are no XML
+  for (const std::string tag : {"PointData", "CellData"})
+    for (std::size_t at = xml.find("<" + tag); at != std::string::npos; at = xml.find("<" + tag, at + 1))
+    {
+      const std::size_t end = std::min(xml.find("</" + tag + ">", at), xml.size());
+      std::vector<std::string> names;
+      for (std::size_t d = xml.find("<DataArray", at); d < end; d = xml.find("<DataArray", d + 1))
+      {
+        const std::size_t close = xml.find('>', d), name = xml.find(" Name=\"", d);
+        if (name >= close)
+          continue;
+        const std::size_t from = name + 7, to = xml.find('"', from);
+        names.push_back(xml.substr(from, to - from));
+      }
+      std::sort(names.begin(), names.end());
+      if (const auto twice = std::adjacent_find(names.begin(), names.end()); twice != names.end())
+        throw Error(path + ": VTK XML <" + tag + "> holds two arrays named '" + *twice + "'");
+    }
+}
+
 SurfaceMesh ReadStl(const std::string& path, std::uintmax_t size)
 {
   const std::string bytes = ReadPrefix(path, size);
@@ -723,32 +773,13 @@ SurfaceMesh FromPolyData(vtkPolyData* polyData, const std::string& name)
   return out;
 }
 
-void RequireXmlCountsFit(const std::string& path)
+void ReadXmlFile(vtkXMLReader* reader, const std::string& path, const std::string& what)
 {
   std::error_code ec;
   const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
   const std::string text = ec ? std::string() : ReadPrefix(path, bytes);
-  // zlib, LZ4 and LZMA expand at most ~1032 times; plain data needs at least a byte per value.
-  const double capacity = double(bytes) * (text.find("compressor=\"") != std::string::npos ? 1032.0 : 1.0);
-  double largest = 0, components = 1;
-  for (std::size_t at = text.find("NumberOf"); at != std::string::npos; at = text.find("NumberOf", at + 1))
-  {
-    const std::size_t quote = text.find("=\"", at);
-    if (quote == std::string::npos || quote > at + 40)
-      continue;
-    const double v = std::strtod(text.c_str() + quote + 2, nullptr);
-    if (text.compare(at, 18, "NumberOfComponents") == 0)
-      components = std::max(components, v);
-    else
-      largest = std::max(largest, v);
-  }
-  if (!(largest * components <= capacity))
-    throw Error(path + ": VTK XML header claims more points, cells or values than the file can hold");
-}
-
-void ReadXmlFile(vtkXMLReader* reader, const std::string& path, const std::string& what)
-{
-  RequireXmlCountsFit(path);
+  RequireXmlCountsFit(text, bytes, path);
+  RequireXmlUniqueArrayNames(text, path);
   reader->SetFileName(path.c_str());
   try
   {

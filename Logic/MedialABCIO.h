@@ -51,11 +51,9 @@ private:
 /// RAS <-> LPS: x and y change sign.
 inline Vec3 FlipRasLps(const Vec3& p) { return {-p[0], -p[1], p[2]}; }
 
-/// Throws Error naming `path` if a VTK XML file's header claims more points, cells or values than the
-/// file can hold (VTK's XML readers allocate them before reading any data).
-void RequireXmlCountsFit(const std::string& path);
-
-/// Runs the VTK XML `reader` on `path` after RequireXmlCountsFit. Throws Error naming `path` ("not a
+/// Runs the VTK XML `reader` on `path` after checks of what VTK's XML readers trust: counts in the
+/// header that the file can hold (VTK allocates them before reading any data) and one array per name
+/// in point and cell data (VTK crashes on two in cell data). Throws Error naming `path` ("not a
 /// readable `what`") when VTK reports an error, and also when VTK runs out of memory on a length that
 /// the file's binary data claims (VTK allocates cell arrays by their last offset before it can check it).
 void ReadXmlFile(vtkXMLReader* reader, const std::string& path, const std::string& what);

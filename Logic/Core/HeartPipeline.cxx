@@ -183,7 +183,7 @@ void HeartPipeline::Update(const ProgressCallback& progress)
     for (std::size_t k = 0; k < arteries_.size() && !(k > 0 && errors[k - 1]); ++k)
       updateArtery(k);
   }
-  else // a threshold change: the arteries are independent, one thread each
+  else // no LV mesh to build (a threshold change, or no LV): the arteries are independent, a thread each
   {
     std::vector<std::thread> others;
     for (std::size_t k = 1; k < arteries_.size(); ++k)
