@@ -467,7 +467,12 @@ void RequireXmlUniqueArrayNames(const std::string& text, const std::string& path
       }
       std::sort(names.begin(), names.end());
       if (const auto twice = std::adjacent_find(names.begin(), names.end()); twice != names.end())
-        throw Error(path + ": VTK XML <" + tag + "> holds two arrays named '" + *twice + "'");
+      {
+        std::string shown = twice->substr(0, 40); // on the one error line: printable, short
+        for (char& c : shown)
+          c = std::isprint(static_cast<unsigned char>(c)) ? c : '?';
+        throw Error(path + ": VTK XML <" + tag + "> holds two arrays named '" + shown + "'");
+      }
     }
 }
 
