@@ -67,26 +67,20 @@ std::vector<Vec3> Recenter(const Tree& tree, const std::vector<Vec3>& position, 
     const Vec3 t = Normalized(position[c.key[n][1]] - position[c.key[n][0]]);
     Vec3 u, v;
     Frame(t, u, v);
+    Vec3 sum{0, 0, 0};
     c.centre[n] = p;
     c.clearance[n] = 0.0;
-    const double wall = surface.WallDistance(p);
-    std::vector<Vec3> directions(options.rays);
     for (int r = 0; r < options.rays; ++r)
     {
       const double a = 2.0 * M_PI * r / options.rays;
-      directions[r] = std::cos(a) * u + std::sin(a) * v;
-    }
-    // Sections of a tube reach a few times the inscribed radius; farther hits take the slow path.
-    const std::vector<std::optional<double>> hits = surface.RayHits(p, directions, 1.5 * wall + 0.2);
-    Vec3 sum{0, 0, 0};
-    for (int r = 0; r < options.rays; ++r)
-    {
-      if (!hits[r])
+      const Vec3 d = std::cos(a) * u + std::sin(a) * v;
+      const auto h = surface.RayHit(p, d);
+      if (!h)
         return; // the section is not closed around the node: keep it where it is
-      sum = sum + (*hits[r]) * directions[r];
+      sum = sum + (*h) * d;
     }
     const Vec3 centre = p + (1.0 / options.rays) * sum;
-    const double move = Distance(centre, p);
+    const double wall = surface.WallDistance(p), move = Distance(centre, p);
     if (move < wall)
     {
       c.centre[n] = centre;

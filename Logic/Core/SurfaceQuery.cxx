@@ -8,8 +8,6 @@
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
 
-#include <limits>
-
 namespace medialabc {
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -27,23 +25,8 @@ struct SurfaceQuery::Impl
 };
 
 namespace {
-
 Point ToPoint(const Vec3& p) { return Point(p[0], p[1], p[2]); }
-
-/// Distance along the unit direction d from p to triangle (a, b, c), edges included; +inf if the ray
-/// misses it or runs parallel to it (Moller-Trumbore).
-double RayTriangle(const Vec3& p, const Vec3& d, const Vec3& a, const Vec3& b, const Vec3& c)
-{
-  const Vec3 e1 = b - a, e2 = c - a, h = Cross(d, e2);
-  const double det = Dot(e1, h);
-  if (std::abs(det) < 1e-14 * Norm(e1) * Norm(e2))
-    return std::numeric_limits<double>::infinity();
-  const Vec3 s = p - a, q = Cross(s, e1);
-  const double u = Dot(s, h) / det, v = Dot(d, q) / det, t = Dot(e2, q) / det;
-  return u >= 0 && v >= 0 && u + v <= 1 && t >= 0 ? t : std::numeric_limits<double>::infinity();
 }
-
-} // namespace
 
 SurfaceQuery::SurfaceQuery(const SurfaceMesh& surface) : impl_(std::make_unique<Impl>())
 {
@@ -90,38 +73,6 @@ std::optional<double> SurfaceQuery::RayHit(const Vec3& p, const Vec3& d) const
   if (const Point* q = boost::get<Point>(&hit->first))
     return std::sqrt(CGAL::to_double(CGAL::squared_distance(ToPoint(p), *q)));
   return 0.0; // the ray runs along a face: the wall is right here
-}
-
-std::vector<std::optional<double>> SurfaceQuery::RayHits(const Vec3& p, const std::vector<Vec3>& directions,
-                                                        double reach) const
-{
-  std::vector<Mesh::Face_index> near;
-  impl_->tree->all_intersected_primitives(
-    CGAL::Bbox_3(p[0] - reach, p[1] - reach, p[2] - reach, p[0] + reach, p[1] + reach, p[2] + reach),
-    std::back_inserter(near));
-  std::vector<std::array<Vec3, 3>> corners;
-  corners.reserve(near.size());
-  for (const Mesh::Face_index f : near)
-  {
-    std::array<Vec3, 3> c;
-    int k = 0;
-    for (const Mesh::Vertex_index v : vertices_around_face(impl_->mesh.halfedge(f), impl_->mesh))
-    {
-      const Point& q = impl_->mesh.point(v);
-      c[k++] = {q.x(), q.y(), q.z()};
-    }
-    corners.push_back(c);
-  }
-  std::vector<std::optional<double>> hits(directions.size());
-  for (std::size_t k = 0; k < directions.size(); ++k)
-  {
-    double t = std::numeric_limits<double>::infinity();
-    for (const auto& c : corners)
-      t = std::min(t, RayTriangle(p, directions[k], c[0], c[1], c[2]));
-    // A hit within reach lies in the box, so no face outside it comes first.
-    hits[k] = t <= reach ? std::optional<double>(t) : RayHit(p, directions[k]);
-  }
-  return hits;
 }
 
 bool SurfaceQuery::Crosses(const Vec3& a, const Vec3& b) const

@@ -23,10 +23,6 @@ public:
   Vec3 ClosestPoint(const Vec3& p) const;
   /// Distance along the unit direction `d` from `p` to the first surface hit, if any.
   std::optional<double> RayHit(const Vec3& p, const Vec3& d) const;
-  /// RayHit for each unit direction from one point, faster when there are many: the faces within
-  /// `reach` of p (a box) are gathered once and each ray tested against them; a ray that hits none of
-  /// them within reach asks RayHit.
-  std::vector<std::optional<double>> RayHits(const Vec3& p, const std::vector<Vec3>& directions, double reach) const;
   /// Whether the segment a-b crosses the surface.
   bool Crosses(const Vec3& a, const Vec3& b) const;
 

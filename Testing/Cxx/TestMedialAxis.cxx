@@ -1,14 +1,10 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The medial axis on tubes whose answer is known: a straight tube, a Y, a T with two roots.
 #include "ArteryPipeline.h"
-#include "SurfaceQuery.h"
 #include "TestMeshes.h"
 #include "TreeUtils.h"
 
 #include <gtest/gtest.h>
-
-#include <cmath>
-#include <optional>
 
 using namespace medialabc;
 using medialabc::testing::Capsule;
@@ -202,44 +198,4 @@ TEST(MedialAxis, RootFarFromTheArteryIsRefused)
     EXPECT_NE(std::string(e.what()).find("tube.stl: root point"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("mm from the artery"), std::string::npos) << e.what();
   }
-}
-
-// RayHits (the faces near the point, gathered once) against RayHit (CGAL's AABB ray query) from
-// points inside a Y of two capsules, for a reach that holds every hit, one that holds some and one
-// that holds none (every ray then takes RayHit's path).
-TEST(SurfaceQuery, RayHitsEqualsRayHitForAnyReach)
-{
-  const SurfaceMesh surface = CapsuleUnion({{{0, 0, 0}, {40, 0, 0}, 1.5}, {{20, 0, 0}, {35, 20, 0}, 1.0}});
-  const SurfaceQuery query(surface);
-  std::vector<Vec3> directions;
-  for (int k = 0; k < 16; ++k)
-  {
-    const double a = 2.0 * M_PI * k / 16, b = 0.3 * k;
-    directions.push_back({std::cos(a) * std::cos(b), std::sin(a) * std::cos(b), std::sin(b)});
-  }
-  int rays = 0;
-  for (double x = 2.0; x < 38.0; x += 1.7)
-    for (const Vec3 offset : {Vec3{0, 0, 0}, Vec3{0, 0.7, 0.3}, Vec3{0, -0.4, -0.9}})
-    {
-      const Vec3 p = medialabc::testing::Rotate(Vec3{x, 0, 0} + offset);
-      std::vector<Vec3> d;
-      for (const Vec3& u : directions)
-        d.push_back(medialabc::testing::Rotate(u));
-      ASSERT_TRUE(query.Inside(p));
-      for (double reach : {100.0, 1.5, 1e-3})
-      {
-        const std::vector<std::optional<double>> hits = query.RayHits(p, d, reach);
-        ASSERT_EQ(hits.size(), d.size());
-        for (std::size_t k = 0; k < d.size(); ++k, ++rays)
-        {
-          const std::optional<double> expected = query.RayHit(p, d[k]);
-          ASSERT_EQ(bool(hits[k]), bool(expected));
-          if (expected)
-          {
-            ASSERT_NEAR(*hits[k], *expected, 1e-9) << "x " << x << " reach " << reach << " ray " << k;
-          }
-        }
-      }
-    }
-  EXPECT_GT(rays, 1000);
 }
