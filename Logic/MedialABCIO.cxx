@@ -17,9 +17,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <new>
 #include <iterator>
 #include <map>
+#include <new>
 #include <sstream>
 
 namespace medialabc {
@@ -423,8 +423,6 @@ SurfaceMesh ReadBinaryStl(const std::string& path, const std::string& bytes)
   return Checked(std::move(out), path);
 }
 
-/// STL, ASCII when it starts with "solid" and has "facet" soon after (some binary headers also
-/// start with "solid"), binary otherwise. Corners are not merged: `check` merges and counts them.
 /// Throws Error naming `path` if the VTK XML `text` (the whole file, `bytes` long) claims more points,
 /// cells or values than the file can hold (VTK's XML readers allocate them before reading any data).
 void RequireXmlCountsFit(const std::string& text, std::uintmax_t bytes, const std::string& path)
@@ -476,6 +474,8 @@ void RequireXmlUniqueArrayNames(const std::string& text, const std::string& path
     }
 }
 
+/// STL, ASCII when it starts with "solid" and has "facet" soon after (some binary headers also
+/// start with "solid"), binary otherwise. Corners are not merged: `check` merges and counts them.
 SurfaceMesh ReadStl(const std::string& path, std::uintmax_t size)
 {
   const std::string bytes = ReadPrefix(path, size);
