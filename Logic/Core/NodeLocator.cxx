@@ -53,13 +53,14 @@ int NodeLocator::Build(std::vector<std::pair<Vec3, int>>& items, int begin, int 
   for (int a = 1; a < 3; ++a)
     if (hi[a] - lo[a] > hi[axis] - lo[axis])
       axis = a;
-  // Sliding midpoint split (as CGAL's default): cut the widest side of the box in the middle, which
-  // keeps cells fat; where that leaves one side empty, cut at the median instead.
+  // Midpoint split: cut the widest side of the box in the middle, which keeps cells fat; where that
+  // leaves less than a quarter on one side, cut at the median instead, so that the depth stays below
+  // log4/3(N) (the search's stack holds about one entry per level).
   const double middle = 0.5 * (lo[axis] + hi[axis]);
   int mid = int(std::partition(items.begin() + begin, items.begin() + end,
                                [&](const auto& item) { return item.first[axis] < middle; }) -
                 items.begin());
-  if (mid == begin || mid == end)
+  if (4 * (mid - begin) < end - begin || 4 * (end - mid) < end - begin)
   {
     mid = (begin + end) / 2;
     std::nth_element(items.begin() + begin, items.begin() + mid, items.begin() + end,
@@ -88,7 +89,7 @@ void NodeLocator::Search(const Vec3& q, Bound&& bound, Visit&& visit) const
 {
   if (node_.empty())
     return;
-  std::pair<int, double> stack[128]; // (node, distance² from q to its points' box); ~2 per level
+  std::pair<int, double> stack[128]; // (node, distance² from q to its box): at most depth + 1 <= 80
   int top = 0;
   stack[top++] = {0, BoxDistance2(node_[0], q)};
   while (top > 0)

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 using namespace medialabc;
@@ -142,6 +143,26 @@ TEST(NodeLocator, NearestKInOrder)
         const std::vector<int> sorted = BruteForce(c.position, c.ids, c.queries[i]);
         ASSERT_EQ(locator.NearestK(c.queries[i], k), std::vector<int>(sorted.begin(), sorted.begin() + k));
       }
+  }
+}
+
+// Points at 2^-k (k = 0..1000) along a line: midpoint splits alone would cut one point off per
+// level, 1,000 levels deep; the tree stays shallow and answers like brute force.
+TEST(NodeLocator, GeometricallySpacedPoints)
+{
+  std::vector<Vec3> position;
+  std::vector<int> ids;
+  for (int k = 0; k <= 1000; ++k)
+  {
+    position.push_back({std::ldexp(1.0, -k), 0.0, 0.0});
+    ids.push_back(k);
+  }
+  const NodeLocator locator(position, ids);
+  for (const Vec3& q : {Vec3{0, 0, 0}, Vec3{0.3, 1, 0}, Vec3{1e-200, 0, 0}, Vec3{2, 0, 0}, Vec3{-1, 0, 0}})
+  {
+    ASSERT_EQ(locator.Nearest(q), BruteForce(position, ids, q).front());
+    const std::vector<int> sorted = BruteForce(position, ids, q);
+    ASSERT_EQ(locator.NearestK(q, 5), std::vector<int>(sorted.begin(), sorted.begin() + 5));
   }
 }
 
