@@ -7,6 +7,7 @@
 #include "InputLimits.h"
 #include "MedialABCIO.h"
 #include "ResultWriter.h"
+#include "TreeUtils.h"
 
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -559,27 +560,13 @@ long long vtkSlicerMedialABCLogic::GetStageSize(int artery, const char* stage)
   return r ? r->size : -1;
 }
 
-namespace {
-
-/// The axis nodes of an artery in increasing NodeId order.
-std::vector<int> AxisNodes(const ArteryResult& r)
-{
-  std::vector<int> nodes;
-  for (int n = 0; n < int(r.axis.parent.size()); ++n)
-    if (r.axis.Contains(n))
-      nodes.push_back(n);
-  return nodes;
-}
-
-} // namespace
-
 bool vtkSlicerMedialABCLogic::GetAxisNodePositions(int artery, vtkPoints* positions)
 {
   return Protected(this->LastErrorMessage, false, [&]() -> bool {
     MEDIALABC_ARTERY_RESULT(artery, false);
     if (!positions)
       return false;
-    const std::vector<int> nodes = AxisNodes(r);
+    const std::vector<int> nodes = Members(r.axis);
     positions->SetDataTypeToDouble();
     positions->SetNumberOfPoints(vtkIdType(nodes.size()));
     for (std::size_t i = 0; i < nodes.size(); ++i)
@@ -594,7 +581,7 @@ bool vtkSlicerMedialABCLogic::GetAxisNodeRadii(int artery, vtkDoubleArray* radii
     MEDIALABC_ARTERY_RESULT(artery, false);
     if (!radii)
       return false;
-    const std::vector<int> nodes = AxisNodes(r);
+    const std::vector<int> nodes = Members(r.axis);
     radii->SetNumberOfComponents(1);
     radii->SetNumberOfValues(vtkIdType(nodes.size()));
     if (!radii->GetName())
@@ -611,7 +598,7 @@ bool vtkSlicerMedialABCLogic::GetAxisNodeIds(int artery, vtkIntArray* nodeIds)
     MEDIALABC_ARTERY_RESULT(artery, false);
     if (!nodeIds)
       return false;
-    const std::vector<int> nodes = AxisNodes(r);
+    const std::vector<int> nodes = Members(r.axis);
     nodeIds->SetNumberOfComponents(1);
     nodeIds->SetNumberOfValues(vtkIdType(nodes.size()));
     if (!nodeIds->GetName())
@@ -628,7 +615,7 @@ bool vtkSlicerMedialABCLogic::GetAxisNodeParents(int artery, vtkIntArray* parent
     MEDIALABC_ARTERY_RESULT(artery, false);
     if (!parents)
       return false;
-    const std::vector<int> nodes = AxisNodes(r);
+    const std::vector<int> nodes = Members(r.axis);
     std::vector<int> indexOf(r.axis.parent.size(), -1);
     for (std::size_t i = 0; i < nodes.size(); ++i)
       indexOf[nodes[i]] = int(i);
@@ -649,7 +636,7 @@ bool vtkSlicerMedialABCLogic::GetAxisNodeSegments(int artery, vtkIntArray* segme
     MEDIALABC_ARTERY_RESULT(artery, false);
     if (!segments)
       return false;
-    const std::vector<int> nodes = AxisNodes(r);
+    const std::vector<int> nodes = Members(r.axis);
     const int offset = this->Internal->heart.SegmentOffsets()[artery];
     segments->SetNumberOfComponents(1);
     segments->SetNumberOfValues(vtkIdType(nodes.size()));

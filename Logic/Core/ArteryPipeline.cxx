@@ -10,6 +10,7 @@
 #include "Recentering.h"
 #include "SpurPruning.h"
 #include "Tetrahedralization.h"
+#include "TreeUtils.h"
 
 #include <algorithm>
 #include <chrono>
@@ -23,19 +24,6 @@ const char* StageName(Stage stage)
                                            "prune",      "recenter",   "segment-axis", "segment-artery"};
   return names[int(stage)];
 }
-
-namespace {
-
-std::vector<int> Members(const Tree& tree)
-{
-  std::vector<int> nodes;
-  for (int n = 0; n < int(tree.parent.size()); ++n)
-    if (tree.Contains(n))
-      nodes.push_back(n);
-  return nodes;
-}
-
-} // namespace
 
 ArteryPipeline::ArteryPipeline(std::string name, std::string file, SurfaceMesh raw)
   : name_(std::move(name)), file_(std::move(file)), raw_(std::move(raw))

@@ -11,10 +11,7 @@ namespace medialabc {
 std::vector<Vec3> FindCycleCuts(const Tree& axis, const std::vector<Vec3>& position, const std::vector<double>& radius)
 {
   const Children children = BuildChildren(axis);
-  std::vector<int> nodes;
-  for (int n = 0; n < int(axis.parent.size()); ++n)
-    if (axis.Contains(n))
-      nodes.push_back(n);
+  const std::vector<int> nodes = Members(axis);
   const NodeLocator locator(position, nodes);
   std::vector<Vec3> cuts;
   for (int leaf : nodes)

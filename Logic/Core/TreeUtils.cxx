@@ -3,6 +3,15 @@
 
 namespace medialabc {
 
+std::vector<int> Members(const Tree& tree)
+{
+  std::vector<int> nodes;
+  for (int n = 0; n < int(tree.parent.size()); ++n)
+    if (tree.Contains(n))
+      nodes.push_back(n);
+  return nodes;
+}
+
 Children BuildChildren(const Tree& tree)
 {
   const int n = int(tree.parent.size());

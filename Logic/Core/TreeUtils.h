@@ -18,6 +18,9 @@ struct Children
 
 Children BuildChildren(const Tree& tree);
 
+/// The nodes the tree contains, in increasing id order.
+std::vector<int> Members(const Tree& tree);
+
 /// Nodes of the tree, every parent before its children (breadth first from the roots, roots in id order).
 std::vector<int> TopDownOrder(const Tree& tree, const Children& children);
 
