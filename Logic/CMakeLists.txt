@@ -23,6 +23,7 @@ add_library(MedialABCCore STATIC
   Core/SpurPruning.cxx
   Core/Straightening.cxx
   Core/SurfaceQuery.cxx
+  Core/TetWalk.cxx
   Core/Tetrahedralization.cxx
   Core/TreeUtils.cxx
 )

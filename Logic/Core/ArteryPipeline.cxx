@@ -117,7 +117,7 @@ void ArteryPipeline::Run(Stage stage)
       size = (long long)r.backward.Size();
       break;
     case Stage::Outrageous:
-      r.outrageous = RemoveOutrageous(r.backward, r.graph.position, *query_);
+      r.outrageous = RemoveOutrageous(r.backward, r.graph.position, *query_, r.tets);
       size = (long long)r.outrageous.Size();
       break;
     case Stage::Shave:
@@ -148,7 +148,7 @@ void ArteryPipeline::Run(Stage stage)
       size = (long long)r.axis.Size();
       break;
     case Stage::Recenter:
-      r.axisPosition = parameters_.recenter ? Recenter(r.axis, r.graph.position, *query_, {}, &recenterCache_)
+      r.axisPosition = parameters_.recenter ? Recenter(r.axis, r.graph.position, *query_, r.tets, {}, &recenterCache_)
                                             : r.graph.position;
       r.radius.resize(r.axisPosition.size(), 0.0);
       radiusAt_.resize(r.axisPosition.size(), Vec3{NAN, NAN, NAN});

@@ -2,7 +2,10 @@
 #include "Recentering.h"
 
 #include "Parallel.h"
+#include "TetWalk.h"
 #include "TreeUtils.h"
+
+#include <limits>
 
 namespace medialabc {
 namespace {
@@ -24,7 +27,7 @@ void Frame(const Vec3& t, Vec3& u, Vec3& v)
 } // namespace
 
 std::vector<Vec3> Recenter(const Tree& tree, const std::vector<Vec3>& position, const SurfaceQuery& surface,
-                           const RecenterOptions& options, RecenterCache* cache)
+                           const TetMesh& tets, const RecenterOptions& options, RecenterCache* cache)
 {
   const Children children = BuildChildren(tree);
   const std::vector<int> order = TopDownOrder(tree, children);
@@ -59,28 +62,41 @@ std::vector<Vec3> Recenter(const Tree& tree, const std::vector<Vec3>& position, 
         cast.push_back(n);
       }
     }
-  // Ray casts and wall distances are const AABB queries, safe in parallel. A move shorter than the
-  // wall distance stays inside the node's inscribed ball, hence inside the artery.
+  // Walks and wall distances are const queries, safe in parallel. A move shorter than the wall
+  // distance stays inside the node's inscribed ball, hence inside the artery.
   ParallelFor(int(cast.size()), [&](int k) {
     const int n = cast[k];
     const Vec3& p = position[n];
+    const int in = LocateTet(tets, n, p);
     const Vec3 t = Normalized(position[c.key[n][1]] - position[c.key[n][0]]);
     Vec3 u, v;
     Frame(t, u, v);
     Vec3 sum{0, 0, 0};
+    double nearest = std::numeric_limits<double>::infinity();
+    Vec3 hint = p;
     c.centre[n] = p;
     c.clearance[n] = 0.0;
     for (int r = 0; r < options.rays; ++r)
     {
       const double a = 2.0 * M_PI * r / options.rays;
       const Vec3 d = std::cos(a) * u + std::sin(a) * v;
-      const auto h = surface.RayHit(p, d);
+      std::optional<double> h;
+      if (in >= 0)
+        if (const WalkResult w = Walk(tets, in, p, d, std::numeric_limits<double>::infinity()); w.tet == WalkResult::kLeft)
+          h = w.distance;
+      if (!h)
+        h = surface.RayHit(p, d);
       if (!h)
         return; // the section is not closed around the node: keep it where it is
       sum = sum + (*h) * d;
+      if (*h < nearest)
+      {
+        nearest = *h;
+        hint = p + (*h) * d;
+      }
     }
     const Vec3 centre = p + (1.0 / options.rays) * sum;
-    const double wall = surface.WallDistance(p), move = Distance(centre, p);
+    const double wall = surface.WallDistance(p, hint), move = Distance(centre, p);
     if (move < wall)
     {
       c.centre[n] = centre;

@@ -32,8 +32,10 @@ struct RecenterCache
 /// New positions for the nodes of `tree` (others copied): each chain node moves to the mean of the
 /// wall hits of rays cast in its normal plane, then 1-2-1 smoothing passes run along the chains.
 /// Every move is shorter than the wall distance left, so nodes stay inside the artery. Junctions
-/// and roots keep their places. O(|N| rays log F) without a cache, O(changed nodes) with one.
+/// and roots keep their places. The rays are walked through `tets`, the CDT of the graph (node n is
+/// tet n), O(tets crossed) each; the AABB tree casts a ray where a walk fails. O(|N| rays) without a
+/// cache, O(changed nodes) with one.
 std::vector<Vec3> Recenter(const Tree& tree, const std::vector<Vec3>& position, const SurfaceQuery& surface,
-                           const RecenterOptions& options = {}, RecenterCache* cache = nullptr);
+                           const TetMesh& tets, const RecenterOptions& options = {}, RecenterCache* cache = nullptr);
 
 } // namespace medialabc

@@ -58,6 +58,11 @@ double SurfaceQuery::WallDistance(const Vec3& p) const
   return std::sqrt(CGAL::to_double(impl_->tree->squared_distance(ToPoint(p))));
 }
 
+double SurfaceQuery::WallDistance(const Vec3& p, const Vec3& hint) const
+{
+  return std::sqrt(CGAL::to_double(impl_->tree->squared_distance(ToPoint(p), ToPoint(hint))));
+}
+
 Vec3 SurfaceQuery::ClosestPoint(const Vec3& p) const
 {
   const Point c = impl_->tree->closest_point(ToPoint(p));

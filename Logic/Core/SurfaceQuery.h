@@ -20,6 +20,9 @@ public:
 
   bool Inside(const Vec3& p) const;             // strictly inside or on the surface
   double WallDistance(const Vec3& p) const;     // unsigned distance to the surface, mm
+  /// The same, searched from `hint`, a point on the surface (a ray hit): the nearer the hint to the
+  /// closest point, the fewer boxes the search opens.
+  double WallDistance(const Vec3& p, const Vec3& hint) const;
   Vec3 ClosestPoint(const Vec3& p) const;
   /// Distance along the unit direction `d` from `p` to the first surface hit, if any.
   std::optional<double> RayHit(const Vec3& p, const Vec3& d) const;

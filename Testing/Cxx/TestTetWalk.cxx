@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Walks through a CDT against the answers they replace: where a ray leaves a cube (known), and on
+// a Y-shaped tube (not convex) the AABB tree's first ray hit, inside test and segment test.
+#include "SurfaceQuery.h"
+#include "TestMeshes.h"
+#include "TetWalk.h"
+#include "Tetrahedralization.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace medialabc;
+using medialabc::testing::Capsule;
+using medialabc::testing::CapsuleUnion;
+
+namespace {
+
+SurfaceMesh Cube()
+{
+  SurfaceMesh s;
+  for (int i = 0; i < 8; ++i)
+    s.points.push_back({double(i & 1), double((i >> 1) & 1), double((i >> 2) & 1)});
+  // Two outward triangles per face.
+  s.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  return s;
+}
+
+/// A uniformly random point of tet t.
+Vec3 PointIn(const TetMesh& mesh, int t, std::mt19937& rng)
+{
+  std::exponential_distribution<double> e(1.0);
+  double w[4], sum = 0;
+  for (double& x : w)
+    sum += x = e(rng);
+  Vec3 p{0, 0, 0};
+  for (int k = 0; k < 4; ++k)
+    p = p + (w[k] / sum) * mesh.points[mesh.tets[t][k]];
+  return p;
+}
+
+Vec3 Direction(std::mt19937& rng)
+{
+  std::normal_distribution<double> g(0.0, 1.0);
+  const Vec3 d{g(rng), g(rng), g(rng)};
+  return (1.0 / Norm(d)) * d;
+}
+
+/// Whether p lies in tet t, up to a relative tolerance.
+bool InTet(const TetMesh& mesh, int t, const Vec3& p)
+{
+  const auto& v = mesh.tets[t];
+  const double volume = TetVolume(mesh, t);
+  double sum = 0;
+  for (int k = 0; k < 4; ++k)
+  {
+    std::array<Vec3, 4> q;
+    for (int j = 0; j < 4; ++j)
+      q[j] = j == k ? p : mesh.points[v[j]];
+    sum += TetVolume(q[0], q[1], q[2], q[3]);
+  }
+  return sum <= volume * (1 + 1e-6) + 1e-12;
+}
+
+struct YTube
+{
+  SurfaceMesh surface = CapsuleUnion({{{0, 0, 0}, {0, 0, 6}, 1.0}, {{0, 0, 6}, {3, 0, 10}, 0.8}, {{0, 0, 6}, {-3, 0, 10}, 0.8}});
+  TetMesh tets = ConstrainedDelaunay(surface, "y.stl");
+  SurfaceQuery query{surface};
+};
+
+} // namespace
+
+TEST(TetWalk, RayFromTheCubeCentreLeavesHalfAnEdgeAway)
+{
+  const TetMesh mesh = ConstrainedDelaunay(Cube(), "cube.stl");
+  const Vec3 centre{0.5, 0.5, 0.5};
+  int holder = -1;
+  for (int t = 0; t < int(mesh.tets.size()) && holder < 0; ++t)
+    holder = LocateTet(mesh, t, centre);
+  ASSERT_GE(holder, 0);
+  EXPECT_TRUE(InTet(mesh, holder, centre));
+  const Vec3 d = (1.0 / std::sqrt(3.0)) * Vec3{1, 1, 1};
+  for (const auto& [dir, expected] : std::vector<std::pair<Vec3, double>>{
+         {{1, 0, 0}, 0.5}, {{0, -1, 0}, 0.5}, {{0, 0, 1}, 0.5}, {d, 0.5 * std::sqrt(3.0)}, {{0.6, 0.8, 0}, 0.625}})
+  {
+    const WalkResult w = Walk(mesh, holder, centre, dir, 1e9);
+    EXPECT_EQ(w.tet, WalkResult::kLeft);
+    EXPECT_NEAR(w.distance, expected, 1e-12);
+  }
+  // A segment that ends inside ends in the tet holding its end; one that reaches out leaves.
+  const int end = WalkSegment(mesh, holder, centre, {0.9, 0.1, 0.2});
+  ASSERT_GE(end, 0);
+  EXPECT_TRUE(InTet(mesh, end, {0.9, 0.1, 0.2}));
+  EXPECT_EQ(WalkSegment(mesh, holder, centre, {1.2, 0.5, 0.5}), WalkResult::kLeft);
+}
+
+TEST(TetWalk, RaysLeaveWhereTheAABBTreeHitsFirst)
+{
+  const YTube y;
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> tet(0, int(y.tets.tets.size()) - 1);
+  int failed = 0;
+  for (int i = 0; i < 3000; ++i)
+  {
+    const int t = tet(rng);
+    const Vec3 p = PointIn(y.tets, t, rng), d = Direction(rng);
+    const WalkResult w = Walk(y.tets, t, p, d, 1e9);
+    if (w.tet == WalkResult::kFailed)
+    {
+      ++failed;
+      continue;
+    }
+    ASSERT_EQ(w.tet, WalkResult::kLeft);
+    const auto hit = y.query.RayHit(p, d);
+    ASSERT_TRUE(hit);
+    EXPECT_NEAR(w.distance, *hit, 1e-9) << "ray " << i;
+  }
+  EXPECT_LE(failed, 3); // rounding may stop a walk; callers then ask the AABB tree
+}
+
+TEST(TetWalk, SegmentsStayInsideExactlyWhereTheAABBTreeSaysSo)
+{
+  const YTube y;
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> tet(0, int(y.tets.tets.size()) - 1);
+  std::uniform_real_distribution<double> box(-4.0, 11.0);
+  int inside = 0, left = 0, failed = 0;
+  for (int i = 0; i < 3000; ++i)
+  {
+    const int t = tet(rng);
+    const Vec3 a = PointIn(y.tets, t, rng);
+    // Half the ends near a (mostly inside), half anywhere in the box (mostly outside or across a fork).
+    const Vec3 b = i % 2 ? a + 0.7 * Direction(rng) : Vec3{box(rng) * 0.4, box(rng) * 0.3, box(rng)};
+    const int end = WalkSegment(y.tets, t, a, b);
+    if (end == WalkResult::kFailed)
+    {
+      ++failed;
+      continue;
+    }
+    const bool stays = y.query.Inside(b) && !y.query.Crosses(a, b);
+    ASSERT_EQ(end >= 0, stays) << "segment " << i;
+    if (end >= 0)
+    {
+      EXPECT_TRUE(InTet(y.tets, end, b)) << "segment " << i;
+      ++inside;
+    }
+    else
+      ++left;
+  }
+  EXPECT_GT(inside, 500);
+  EXPECT_GT(left, 500);
+  EXPECT_LE(failed, 3);
+}
+
+TEST(TetWalk, LocateFindsTheHolderOrSaysTheLineLeft)
+{
+  const YTube y;
+  std::mt19937 rng(13);
+  std::uniform_int_distribution<int> tet(0, int(y.tets.tets.size()) - 1);
+  int located = 0;
+  for (int i = 0; i < 2000; ++i)
+  {
+    const int hint = tet(rng), holder = tet(rng);
+    const Vec3 p = PointIn(y.tets, holder, rng);
+    const int found = LocateTet(y.tets, hint, p);
+    if (found >= 0)
+    {
+      EXPECT_TRUE(InTet(y.tets, found, p)) << "point " << i;
+      ++located;
+    }
+    else if (found == WalkResult::kLeft) // only where the straight line from the hint crosses the wall
+      EXPECT_TRUE(y.query.Crosses(TetCentroid(y.tets, hint), p)) << "point " << i;
+  }
+  EXPECT_GT(located, 1000);
+}
