@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <map>
 #include <new>
 #include <sstream>
@@ -124,6 +125,14 @@ std::size_t PlyTypeSize(const std::string& t)
   return t == "double" || t == "float64" || t == "int64" || t == "uint64" ? 8 : 0;
 }
 
+bool HostIsLittleEndian()
+{
+  const std::uint16_t one = 1;
+  unsigned char first = 0;
+  std::memcpy(&first, &one, 1);
+  return first == 1;
+}
+
 /// The data of a PLY or legacy VTK file: numbers as ASCII tokens or binary scalars of either byte
 /// order, and the keywords between them.
 class NumberStream
@@ -197,14 +206,6 @@ private:
       std::reverse(b, b + n);
     value = Decoded(type, b);
     return true;
-  }
-
-  static bool HostIsLittleEndian()
-  {
-    const std::uint16_t one = 1;
-    unsigned char first = 0;
-    std::memcpy(&first, &one, 1);
-    return first == 1;
   }
 
   template <class T>
@@ -395,30 +396,40 @@ SurfaceMesh ReadBinaryStl(const std::string& path, const std::string& bytes)
 {
   if (bytes.size() < 84)
     throw Error(path + ": not a mesh (" + std::to_string(bytes.size()) + " bytes is too short for an STL file)");
-  NumberStream data(bytes.substr(80), true, false);
-  double count = 0;
-  data.Next("uint", count);
-  const std::uintmax_t expected = 84 + 50ull * std::uintmax_t(count);
+  // Little-endian throughout: a uint32 count, then per triangle 12 float32 (normal, 3 corners) and
+  // a uint16. Decoded in place, record by record (the normal is recomputed from the corners).
+  const bool swap = !HostIsLittleEndian();
+  auto u32 = [&](std::size_t at) {
+    unsigned char b[4];
+    std::memcpy(b, bytes.data() + at, 4);
+    if (swap)
+      std::reverse(b, b + 4);
+    std::uint32_t v;
+    std::memcpy(&v, b, 4);
+    return v;
+  };
+  const std::uint32_t count = u32(80);
+  const std::uintmax_t expected = 84 + 50ull * count;
   if (bytes.size() < expected)
-    throw Error(path + ": truncated binary STL: " + std::to_string(std::uintmax_t(count)) + " triangles need " +
+    throw Error(path + ": truncated binary STL: " + std::to_string(count) + " triangles need " +
                 std::to_string(expected) + " bytes, the file has " + std::to_string(bytes.size()));
+  if (3ull * count > std::uintmax_t(std::numeric_limits<int>::max()))
+    throw Error(path + ": " + std::to_string(count) + " triangles are more than MedialABC can index");
   SurfaceMesh out;
-  out.points.reserve(3 * std::size_t(count));
-  for (double t = 0, v = 0; t < count; ++t)
+  out.points.resize(3 * std::size_t(count));
+  out.triangles.resize(count);
+  for (std::size_t t = 0; t < count; ++t)
   {
+    const std::size_t record = 84 + 50 * t;
     for (int k = 0; k < 3; ++k)
-      data.Next("float", v); // the normal, recomputed from the corners where needed
-    std::vector<double> ids;
-    for (int k = 0; k < 3; ++k)
-    {
-      Vec3 p{0, 0, 0};
-      for (double& c : p)
-        data.Next("float", c);
-      ids.push_back(double(out.points.size()));
-      out.points.push_back(p);
-    }
-    data.Next("ushort", v);
-    AddPolygon(ids, out, path);
+      for (int c = 0; c < 3; ++c)
+      {
+        const std::uint32_t bits = u32(record + 12 + 12 * k + 4 * c);
+        float f;
+        std::memcpy(&f, &bits, 4);
+        out.points[3 * t + k][c] = f;
+      }
+    out.triangles[t] = {int(3 * t), int(3 * t + 1), int(3 * t + 2)};
   }
   return Checked(std::move(out), path);
 }

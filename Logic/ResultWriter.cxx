@@ -314,7 +314,9 @@ nlohmann::json ArterySummary(const ArteryPipeline& artery)
 
 namespace {
 
-/// Tags `data` with its frame and writes it with the XML writer W (appended, zlib).
+/// Tags `data` with its frame and writes it with the XML writer W: appended raw binary (base64 would
+/// add a third to the size and the time), zlib at its fastest level (level 5 took twice as long to
+/// write the sample's results for 3 % less disk).
 template <typename W>
 void WriteTagged(vtkDataObject* data, const std::string& path, const std::string& space)
 {
@@ -327,6 +329,8 @@ void WriteTagged(vtkDataObject* data, const std::string& path, const std::string
   writer->SetInputData(data);
   writer->SetDataModeToAppended();
   writer->SetCompressorTypeToZLib();
+  writer->SetCompressionLevel(1);
+  writer->EncodeAppendedDataOff();
   if (writer->Write() != 1)
     throw Error(path + ": could not be written");
 }

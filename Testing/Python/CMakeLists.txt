@@ -1,5 +1,7 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 # Scripted module tests (pytest), run through the build tree's medialabc package on the phantoms.
+# Each test has its own temporary folder: pytest's shared one keeps only the three newest runs and
+# deletes older ones, which under `ctest -j` can be a run still in progress.
 set(_medialabc_python_test_env
   "PYTHONPATH=${MEDIALABC_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}"
   "MEDIALABC_PHANTOM_DIR=${CMAKE_BINARY_DIR}/Testing/phantoms"
@@ -8,6 +10,7 @@ set(_medialabc_python_test_env
 foreach(name session tuning obstructions bad_input parameter_node scene examples)
   add_test(NAME python.${name}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-${name}
                    ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
   set_tests_properties(python.${name} PROPERTIES LABELS "python" FIXTURES_REQUIRED phantoms
                        ENVIRONMENT "${_medialabc_python_test_env}")
