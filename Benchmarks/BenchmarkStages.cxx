@@ -219,7 +219,7 @@ long long RunPrune(ArteryState& a)
 
 long long RunRecenter(ArteryState& a)
 {
-  a.r.axisPosition = Recenter(a.r.axis, a.r.graph.position, *a.query, a.r.tets);
+  a.r.axisPosition = Recenter(a.r.shaved, a.r.axis, a.r.graph.position, *a.query, a.r.tets);
   a.r.radius.assign(a.r.axisPosition.size(), 0.0);
   for (int n : AxisNodes(a.r.axis))
     a.r.radius[n] = a.query->WallDistance(a.r.axisPosition[n]);

@@ -148,7 +148,7 @@ void ArteryPipeline::Run(Stage stage)
       size = (long long)r.axis.Size();
       break;
     case Stage::Recenter:
-      r.axisPosition = parameters_.recenter ? Recenter(r.axis, r.graph.position, *query_, r.tets, {}, &recenterCache_)
+      r.axisPosition = parameters_.recenter ? Recenter(r.shaved, r.axis, r.graph.position, *query_, r.tets, {}, &recenterCache_)
                                             : r.graph.position;
       r.radius.resize(r.axisPosition.size(), 0.0);
       radiusAt_.resize(r.axisPosition.size(), Vec3{NAN, NAN, NAN});

@@ -26,14 +26,14 @@ void Frame(const Vec3& t, Vec3& u, Vec3& v)
 
 } // namespace
 
-std::vector<Vec3> Recenter(const Tree& tree, const std::vector<Vec3>& position, const SurfaceQuery& surface,
-                           const TetMesh& tets, const RecenterOptions& options, RecenterCache* cache)
+std::vector<Vec3> Recenter(const Tree& shaved, const Tree& axis, const std::vector<Vec3>& position,
+                           const SurfaceQuery& surface, const TetMesh& tets, const RecenterOptions& options,
+                           RecenterCache* cache)
 {
-  const Children children = BuildChildren(tree);
-  const std::vector<int> order = TopDownOrder(tree, children);
+  const Children children = BuildChildren(shaved), axisChildren = BuildChildren(axis);
   auto up = [&](int n, int steps) {
-    for (int s = 0; s < steps && tree.parent[n] >= 0; ++s)
-      n = tree.parent[n];
+    for (int s = 0; s < steps && shaved.parent[n] >= 0; ++s)
+      n = shaved.parent[n];
     return n;
   };
   auto down = [&](int n, int steps) {
@@ -50,18 +50,26 @@ std::vector<Vec3> Recenter(const Tree& tree, const std::vector<Vec3>& position, 
     c.centre.assign(position.size(), Vec3{0, 0, 0});
     c.clearance.assign(position.size(), 0.0);
   }
-  std::vector<int> nodes, cast;
-  for (int n : order)
-    if (tree.parent[n] >= 0 && children.Count(n) <= 1)
+  // Centred: the chain nodes of the shaved tree, and the axis's chain nodes that were junctions
+  // there (a pruned spur's). Tangents and smoothing follow the shaved tree's chains, so a node's
+  // place never depends on which of its neighbours straightening and pruning keep: a θ_max change
+  // moves no node, it only drops some.
+  std::vector<int> nodes, junctions, cast;
+  for (int n = 0; n < int(shaved.parent.size()); ++n)
+  {
+    const bool chain = shaved.parent[n] >= 0 && children.Count(n) <= 1;
+    const bool formerJunction =
+      !chain && shaved.parent[n] >= 0 && axis.parent[n] >= 0 && axisChildren.Count(n) <= 1;
+    if (!chain && !formerJunction)
+      continue;
+    (chain ? nodes : junctions).push_back(n);
+    const std::array<int, 2> key{up(n, options.tangentReach), down(n, options.tangentReach)};
+    if (c.key[n] != key)
     {
-      nodes.push_back(n);
-      const std::array<int, 2> key{up(n, options.tangentReach), down(n, options.tangentReach)};
-      if (c.key[n] != key)
-      {
-        c.key[n] = key;
-        cast.push_back(n);
-      }
+      c.key[n] = key;
+      cast.push_back(n);
     }
+  }
   // Walks and wall distances are const queries, safe in parallel. A move shorter than the wall
   // distance stays inside the node's inscribed ball, hence inside the artery.
   ParallelFor(int(cast.size()), [&](int k) {
@@ -119,7 +127,7 @@ std::vector<Vec3> Recenter(const Tree& tree, const std::vector<Vec3>& position, 
       const int n = nodes[k];
       if (children.Count(n) != 1)
         continue;
-      const Vec3 candidate = 0.25 * (pos[tree.parent[n]] + 2.0 * pos[n] + pos[*children.begin(n)]);
+      const Vec3 candidate = 0.25 * (pos[shaved.parent[n]] + 2.0 * pos[n] + pos[*children.begin(n)]);
       const double move = Distance(candidate, pos[n]);
       if (move < clearance[k])
       {
@@ -129,6 +137,8 @@ std::vector<Vec3> Recenter(const Tree& tree, const std::vector<Vec3>& position, 
     }
     pos.swap(next);
   }
+  for (int n : junctions)
+    pos[n] = c.centre[n];
   return pos;
 }
 

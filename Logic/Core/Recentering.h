@@ -29,13 +29,16 @@ struct RecenterCache
   void Clear() { key.clear(); }
 };
 
-/// New positions for the nodes of `tree` (others copied): each chain node moves to the mean of the
+/// New positions for the nodes of `axis` (others copied): each chain node moves to the mean of the
 /// wall hits of rays cast in its normal plane, then 1-2-1 smoothing passes run along the chains.
-/// Every move is shorter than the wall distance left, so nodes stay inside the artery. Junctions
-/// and roots keep their places. The rays are walked through `tets`, the CDT of the graph (node n is
-/// tet n), O(tets crossed) each; the AABB tree casts a ray where a walk fails. O(|N| rays) without a
-/// cache, O(changed nodes) with one.
-std::vector<Vec3> Recenter(const Tree& tree, const std::vector<Vec3>& position, const SurfaceQuery& surface,
-                           const TetMesh& tets, const RecenterOptions& options = {}, RecenterCache* cache = nullptr);
+/// Tangents and chains are those of `shaved`, the tree `axis` was straightened and pruned from, so
+/// the places do not depend on θ_max: a θ_max change only drops nodes. Every move is shorter than
+/// the wall distance left, so nodes stay inside the artery. Junctions and roots keep their places.
+/// The rays are walked through `tets`, the CDT of the graph (node n is tet n), O(tets crossed)
+/// each; the AABB tree casts a ray where a walk fails. O(|N| rays) without a cache, O(changed
+/// nodes) with one.
+std::vector<Vec3> Recenter(const Tree& shaved, const Tree& axis, const std::vector<Vec3>& position,
+                           const SurfaceQuery& surface, const TetMesh& tets, const RecenterOptions& options = {},
+                           RecenterCache* cache = nullptr);
 
 } // namespace medialabc
