@@ -476,8 +476,8 @@ void RegisterAll()
     Register(std::string("BM_Stage/") + StageName(b.stage), b.iterations, BM_Stage, b);
   Register("BM_MedialAxis", 3, BM_MedialAxis);
   Register("BM_EndToEnd", 3, BM_EndToEnd);
-  Register("BM_DeltaMinChange", 4, BM_DeltaMinChange);
-  Register("BM_ThetaMaxChange", 4, BM_ThetaMaxChange);
+  Register("BM_DeltaMinChange", 20, BM_DeltaMinChange);
+  Register("BM_ThetaMaxChange", 20, BM_ThetaMaxChange);
   Register("BM_Query", 0, BM_Query)->Unit(benchmark::kMicrosecond);
   Register("BM_CdtLV", 3, BM_CdtLV);
   Register("BM_SegmentLV", 5, BM_SegmentLV);
