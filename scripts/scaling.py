@@ -3,8 +3,11 @@
 
 Makes phantoms at multiples of the Model-13 size (12,000 faces per artery, 70,000 LV faces), runs
 `medialabc run` on each (LCA + RCA + LV, roots from truth.json) under /usr/bin/time for the peak RSS,
-times `medialabc-mcf-skeleton` on each LCA, and writes into BUILD/scaling/:
-  scaling.tsv    one row per size: per-stage ms (artery stages summed over both arteries), total, RSS, MCF;
+then on the two arteries alone, times `medialabc-mcf-skeleton` on each LCA, and writes into BUILD/scaling/:
+  scaling.tsv    one row per size: per-stage ms, total and RSS of the whole run, MCF. The artery stages
+                 (summed over both arteries) are timed in the arteries-only run: in the whole run the
+                 LV's TetGen, 14 s at 8x, shares the memory bus and the caches with them, so that their
+                 times there measure the LV's size as much as their own work;
                  lv_refined 1 where the phantom's LV was too coarse and was refined (see lv_mesh)
   exponents.tsv  least-squares slope of log(ms) against log(faces) per stage: time ~ faces^exponent
   scaling.png    the log-log curves
@@ -84,13 +87,14 @@ def lv_mesh(phantom, lv_faces):
 
 
 def run_pipeline(build, phantom, lv, out):
-    """Runs medialabc on the phantom's arteries and `lv`; returns summary.json and the peak RSS in MB."""
+    """Runs medialabc on the phantom's arteries and `lv` (None: arteries only); returns summary.json
+    and the peak RSS in MB."""
     truth = json.loads((phantom / "truth.json").read_text())
     command = ["/usr/bin/time", "-f", "%M", "-o", str(out) + ".rss", tool(build, "medialabc"), "run"]
     for artery in truth["arteries"]:
         command += ["--artery", str(phantom / artery["file"]),
                     "--root", ",".join(repr(c) for c in artery["root_click"])]
-    command += ["--lv", str(lv), "--out", str(out)]
+    command += (["--lv", str(lv)] if lv else []) + ["--out", str(out)]
     subprocess.run(command, check=True, stdout=subprocess.DEVNULL)
     peak_kb = int(Path(str(out) + ".rss").read_text().split()[-1])
     return json.loads((out / "summary.json").read_text()), peak_kb / 1024.0
@@ -108,7 +112,7 @@ def measure(build, factor):
     phantom = make_phantom(build, artery_faces, lv_faces)
     lv = lv_mesh(phantom, lv_faces)
     summary, rss = run_pipeline(build, phantom, lv, build / "scaling" / f"run-{factor}x")
-    arteries = summary["arteries"]
+    arteries = run_pipeline(build, phantom, None, build / "scaling" / f"arteries-{factor}x")[0]["arteries"]
     row = {"factor": factor, "artery_faces": artery_faces, "lv_faces": lv_faces, "lv_refined": int(lv.name != "lv.stl"),
            "artery_faces_actual": sum(a["diagnostics"]["faces"] for a in arteries),
            "lv_faces_actual": summary["lv"]["diagnostics"]["faces"]}
@@ -209,7 +213,7 @@ def plot(rows, table, path):
     for stage, colour, marker in zip(ARTERY_STAGES, COLOURS, MARKERS):
         curve(ax, x, stage + "_ms", stage, color=colour, marker=marker, lw=1.6)
     guide(ax, x, rows[0]["recenter_ms"] / 3)
-    axis(ax, x, "Artery stages (summed over LCA + RCA)", "faces per artery mesh", "time (ms)")
+    axis(ax, x, "Artery stages (LCA + RCA, run without the LV)", "faces per artery mesh", "time (ms)")
 
     ax = axes[1]
     x = [r["lv_faces_actual"] for r in rows]

@@ -25,28 +25,39 @@ std::vector<int> AssignTetsToNearestNode(const TetMesh& mesh, const std::vector<
 
 std::vector<int> BoundaryFaceTets(const TetMesh& mesh, const SurfaceMesh& surface)
 {
-  std::vector<std::pair<std::array<int, 3>, int>> owner; // sorted vertex ids of a boundary face, its tet
+  // Surface triangles grouped by their smallest vertex id (a counting sort, linear): a boundary face
+  // of a tet is looked up among the few triangles at its own smallest vertex.
+  auto sorted = [](std::array<int, 3> f) {
+    std::sort(f.begin(), f.end());
+    return f;
+  };
+  const std::size_t vertices = std::max(mesh.points.size(), surface.points.size());
+  std::vector<std::array<int, 3>> key(surface.triangles.size());
+  std::vector<int> offset(vertices + 1, 0);
+  for (std::size_t i = 0; i < key.size(); ++i)
+  {
+    key[i] = sorted(surface.triangles[i]);
+    ++offset[key[i][0] + 1];
+  }
+  for (std::size_t v = 0; v < vertices; ++v)
+    offset[v + 1] += offset[v];
+  std::vector<int> atVertex(key.size()), next(offset.begin(), offset.end() - 1);
+  for (std::size_t i = 0; i < key.size(); ++i)
+    atVertex[next[key[i][0]]++] = int(i);
+
+  std::vector<int> result(surface.triangles.size(), -1);
   for (std::size_t t = 0; t < mesh.tets.size(); ++t)
     for (int k = 0; k < 4; ++k)
       if (mesh.neighbors[t][k] < 0)
       {
-        std::array<int, 3> f;
-        for (int j = 0, m = 0; j < 4; ++j)
-          if (j != k)
-            f[m++] = mesh.tets[t][j];
-        std::sort(f.begin(), f.end());
-        owner.push_back({f, int(t)});
+        const auto& v = mesh.tets[t];
+        const std::array<int, 3> f = sorted({v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4]});
+        if (std::size_t(f[0]) >= vertices)
+          continue;
+        for (int j = offset[f[0]]; j < offset[f[0] + 1]; ++j)
+          if (key[atVertex[j]] == f && result[atVertex[j]] < 0)
+            result[atVertex[j]] = int(t);
       }
-  std::sort(owner.begin(), owner.end());
-  std::vector<int> result(surface.triangles.size(), -1);
-  for (std::size_t i = 0; i < surface.triangles.size(); ++i)
-  {
-    std::array<int, 3> f = surface.triangles[i];
-    std::sort(f.begin(), f.end());
-    const auto it = std::lower_bound(owner.begin(), owner.end(), std::make_pair(f, -1));
-    if (it != owner.end() && it->first == f)
-      result[i] = it->second;
-  }
   return result;
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Walks through a CDT against the answers they replace: where a ray leaves a cube (known), and on
-// a Y-shaped tube (not convex) the AABB tree's first ray hit, inside test and segment test.
+// a Y-shaped tube (not convex) the AABB tree's first ray hit, inside test and segment test. Also the
+// CDT's boundary faces matched to the surface triangles.
+#include "ArterySegmentation.h"
 #include "SurfaceQuery.h"
 #include "TestMeshes.h"
 #include "TetWalk.h"
@@ -174,4 +176,37 @@ TEST(TetWalk, LocateFindsTheHolderOrSaysTheLineLeft)
       EXPECT_TRUE(y.query.Crosses(TetCentroid(y.tets, hint), p)) << "point " << i;
   }
   EXPECT_GT(located, 1000);
+}
+
+TEST(TetWalk, EverySurfaceTriangleGetsTheTetWhoseBoundaryFaceItIs)
+{
+  const YTube y;
+  const std::vector<int> owner = BoundaryFaceTets(y.tets, y.surface);
+  ASSERT_EQ(owner.size(), y.surface.triangles.size());
+  int boundaryFaces = 0;
+  for (const auto& n : y.tets.neighbors)
+    for (int nb : n)
+      boundaryFaces += nb < 0;
+  EXPECT_EQ(boundaryFaces, int(y.surface.triangles.size())); // switch Y: the surface is kept as it is
+  std::vector<char> taken(y.tets.tets.size() * 4, 0);
+  for (std::size_t i = 0; i < owner.size(); ++i)
+  {
+    ASSERT_GE(owner[i], 0) << "triangle " << i;
+    std::array<int, 3> f = y.surface.triangles[i];
+    std::sort(f.begin(), f.end());
+    int matches = 0;
+    for (int k = 0; k < 4; ++k)
+    {
+      const auto& v = y.tets.tets[owner[i]];
+      std::array<int, 3> g{v[(k + 1) % 4], v[(k + 2) % 4], v[(k + 3) % 4]};
+      std::sort(g.begin(), g.end());
+      if (g == f && y.tets.neighbors[owner[i]][k] < 0)
+      {
+        ++matches;
+        EXPECT_FALSE(taken[4 * owner[i] + k]) << "two triangles on one tet face";
+        taken[4 * owner[i] + k] = 1;
+      }
+    }
+    EXPECT_EQ(matches, 1) << "triangle " << i;
+  }
 }
