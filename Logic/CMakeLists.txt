@@ -20,6 +20,7 @@ add_library(MedialABCCore STATIC
   Core/MeshRepair.cxx
   Core/OutrageousRemoval.cxx
   Core/Recentering.cxx
+  Core/SpatialOrder.cxx
   Core/SpurPruning.cxx
   Core/Straightening.cxx
   Core/SurfaceQuery.cxx

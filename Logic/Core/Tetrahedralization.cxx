@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "Tetrahedralization.h"
 
+#include "SpatialOrder.h"
+
 #include <tetgen.h>
 
 #include <algorithm>
@@ -103,6 +105,7 @@ TetMesh ConstrainedDelaunay(const SurfaceMesh& surface, const std::string& file)
       mesh.tets[t][k] = out.tetrahedronlist[4 * t + k];
       mesh.neighbors[t][k] = out.neighborlist[4 * t + k] < 0 ? -1 : out.neighborlist[4 * t + k];
     }
+  SortTetsSpatially(mesh);
   return mesh;
 }
 

@@ -10,7 +10,8 @@ namespace medialabc {
 
 /// Tetrahedralizes the interior of a closed, oriented, self-intersection-free surface without
 /// inserting Steiner points on it (TetGen switches `pYnQ`), so every tet's circumcentre samples
-/// the interior Voronoi diagram of the surface vertices. Throws Error naming `file` if TetGen fails.
+/// the interior Voronoi diagram of the surface vertices. The tets come in Morton order of their
+/// centroids (SortTetsSpatially). Throws Error naming `file` if TetGen fails.
 TetMesh ConstrainedDelaunay(const SurfaceMesh& surface, const std::string& file);
 
 /// Unsigned volume of the tet a, b, c, d (mm^3).

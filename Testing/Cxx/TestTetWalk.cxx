@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Walks through a CDT against the answers they replace: where a ray leaves a cube (known), and on
 // a Y-shaped tube (not convex) the AABB tree's first ray hit, inside test and segment test. Also the
-// CDT's boundary faces matched to the surface triangles.
+// CDT's boundary faces matched to the surface triangles, and its tets' spatial order.
 #include "ArterySegmentation.h"
+#include "SpatialOrder.h"
 #include "SurfaceQuery.h"
 #include "TestMeshes.h"
 #include "TetWalk.h"
@@ -10,6 +11,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <numeric>
 #include <random>
 
 using namespace medialabc;
@@ -209,4 +212,57 @@ TEST(TetWalk, EverySurfaceTriangleGetsTheTetWhoseBoundaryFaceItIs)
     }
     EXPECT_EQ(matches, 1) << "triangle " << i;
   }
+}
+
+TEST(SpatialOrder, ReorderingKeepsEveryTetAndItsNeighboursAndPutsNearTetsNear)
+{
+  const YTube y;
+  TetMesh shuffled = y.tets;
+  // Undo any order: a fixed random permutation, neighbours remapped.
+  std::vector<int> perm(shuffled.tets.size());
+  std::iota(perm.begin(), perm.end(), 0);
+  std::shuffle(perm.begin(), perm.end(), std::mt19937(5));
+  for (std::size_t t = 0; t < perm.size(); ++t)
+  {
+    shuffled.tets[perm[t]] = y.tets.tets[t];
+    for (int k = 0; k < 4; ++k)
+      shuffled.neighbors[perm[t]][k] = y.tets.neighbors[t][k] < 0 ? -1 : perm[y.tets.neighbors[t][k]];
+  }
+  TetMesh sorted = shuffled;
+  SortTetsSpatially(sorted);
+
+  auto key = [](std::array<int, 4> v) {
+    std::sort(v.begin(), v.end());
+    return v;
+  };
+  std::vector<std::array<int, 4>> before, after;
+  for (const auto& v : y.tets.tets)
+    before.push_back(key(v));
+  for (const auto& v : sorted.tets)
+    after.push_back(key(v));
+  std::sort(before.begin(), before.end());
+  std::sort(after.begin(), after.end());
+  EXPECT_EQ(before, after);
+  // Neighbours still share the face opposite the vertex they are listed at.
+  for (std::size_t t = 0; t < sorted.tets.size(); ++t)
+    for (int k = 0; k < 4; ++k)
+    {
+      const int nb = sorted.neighbors[t][k];
+      if (nb < 0)
+        continue;
+      int shared = 0;
+      for (int j = 0; j < 4; ++j)
+        if (j != k)
+          shared += std::count(sorted.tets[nb].begin(), sorted.tets[nb].end(), sorted.tets[t][j]) > 0;
+      EXPECT_EQ(shared, 3) << "tet " << t << " face " << k;
+      EXPECT_NE(std::find(sorted.neighbors[nb].begin(), sorted.neighbors[nb].end(), int(t)), sorted.neighbors[nb].end());
+    }
+  // Consecutive tets are near: far nearer on average than in the shuffled order.
+  auto meanStep = [](const TetMesh& m) {
+    double sum = 0;
+    for (std::size_t t = 1; t < m.tets.size(); ++t)
+      sum += Distance(TetCentroid(m, int(t) - 1), TetCentroid(m, int(t)));
+    return sum / double(m.tets.size() - 1);
+  };
+  EXPECT_LT(meanStep(sorted), 0.2 * meanStep(shuffled));
 }
