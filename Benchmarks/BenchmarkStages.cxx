@@ -11,6 +11,7 @@
 #include "MedialABCIO.h"
 #include "NodeLocator.h"
 #include "OutrageousRemoval.h"
+#include "Parallel.h"
 #include "Recentering.h"
 #include "ResultWriter.h"
 #include "SpurPruning.h"
@@ -221,8 +222,8 @@ long long RunRecenter(ArteryState& a)
 {
   a.r.axisPosition = Recenter(a.r.shaved, a.r.axis, a.r.graph.position, *a.query, a.r.tets);
   a.r.radius.assign(a.r.axisPosition.size(), 0.0);
-  for (int n : AxisNodes(a.r.axis))
-    a.r.radius[n] = a.query->WallDistance(a.r.axisPosition[n]);
+  const std::vector<int> nodes = AxisNodes(a.r.axis);
+  ParallelFor(int(nodes.size()), [&](int k) { a.r.radius[nodes[k]] = a.query->WallDistance(a.r.axisPosition[nodes[k]]); });
   return (long long)a.r.axis.Size();
 }
 
