@@ -69,28 +69,41 @@ vtkNew<vtkUnstructuredGrid> Territories()
   return lv;
 }
 
-/// Writes `data` with an XML writer in `mode` to the scratch folder and returns the bytes.
+/// Writes `data` with an XML writer in `mode` (appended data raw, as ResultWriter writes it),
+/// zlib-compressed or not, to the scratch folder and returns the bytes.
 template <class Writer, class Data>
-std::string Written(Data data, int mode, const std::string& name)
+std::string Written(Data data, int mode, bool zlib, const std::string& name)
 {
   const std::string path = medialabc::fuzz::Scratch() + "/" + name;
   vtkNew<Writer> writer;
   writer->SetInputData(data);
   writer->SetDataMode(mode);
-  writer->SetCompressorTypeToNone();
+  writer->EncodeAppendedDataOff();
+  if (zlib)
+    writer->SetCompressorTypeToZLib();
+  else
+    writer->SetCompressorTypeToNone();
   writer->SetFileName(path.c_str());
   writer->Write();
   return medialabc::fuzz::ReadFile(path);
 }
 
-/// The phantom-like result folder in ASCII and in binary XML.
+/// The phantom-like result folder in ASCII, binary and appended raw XML (the last also compressed,
+/// as `medialabc run` writes it).
 void MakeCorpus(const std::string& dir)
 {
-  for (const auto& [mode, name] : {std::pair<int, const char*>{vtkXMLWriter::Ascii, "ascii"}, {vtkXMLWriter::Binary, "binary"}})
+  struct Form
   {
-    const std::string bytes = Written<vtkXMLPolyDataWriter>(Centerline().Get(), mode, "centerline.vtp") + kSplit +
-                              Written<vtkXMLUnstructuredGridWriter>(Territories().Get(), mode, "lv_territories.vtu");
-    medialabc::fuzz::WriteFile(dir + "/result-" + name, bytes.data(), bytes.size());
+    int mode;
+    bool zlib;
+    const char* name;
+  };
+  for (const Form& f : {Form{vtkXMLWriter::Ascii, false, "ascii"}, Form{vtkXMLWriter::Binary, false, "binary"},
+                        Form{vtkXMLWriter::Appended, false, "appended"}, Form{vtkXMLWriter::Appended, true, "appended-zlib"}})
+  {
+    const std::string bytes = Written<vtkXMLPolyDataWriter>(Centerline().Get(), f.mode, f.zlib, "centerline.vtp") + kSplit +
+                              Written<vtkXMLUnstructuredGridWriter>(Territories().Get(), f.mode, f.zlib, "lv_territories.vtu");
+    medialabc::fuzz::WriteFile(dir + "/result-" + f.name, bytes.data(), bytes.size());
   }
 }
 
