@@ -6,7 +6,7 @@ Makes phantoms at multiples of the Model-13 size (12,000 faces per artery, 70,00
 then on the two arteries alone, times `medialabc-mcf-skeleton` on each LCA, and writes into BUILD/scaling/:
   scaling.tsv    one row per size: per-stage ms, total and RSS of the whole run, MCF. The artery stages
                  (summed over both arteries) are timed in the arteries-only run: in the whole run the
-                 LV's TetGen, 14 s at 8x, shares the memory bus and the caches with them, so that their
+                 LV's TetGen, 12-14 s at 8x, shares the memory bus and the caches with them, so that their
                  times there measure the LV's size as much as their own work;
                  lv_refined 1 where the phantom's LV was too coarse and was refined (see lv_mesh)
   exponents.tsv  least-squares slope of log(ms) against log(faces) per stage: time ~ faces^exponent

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 # Scripted module tests (pytest), run through the build tree's medialabc package on the phantoms.
-# Each test has its own temporary folder: pytest's shared one keeps only the three newest runs and
-# deletes older ones, which under `ctest -j` can be a run still in progress.
+# Each test has its own temporary folder, so that tests run in parallel by `ctest -j` share no pytest
+# temporary root (every pytest run prunes older runs' folders there).
 set(_medialabc_python_test_env
   "PYTHONPATH=${MEDIALABC_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}"
   "MEDIALABC_PHANTOM_DIR=${CMAKE_BINARY_DIR}/Testing/phantoms"
