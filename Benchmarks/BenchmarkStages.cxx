@@ -16,6 +16,7 @@
 #include "ResultWriter.h"
 #include "SpurPruning.h"
 #include "Tetrahedralization.h"
+#include "TreeUtils.h"
 
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
@@ -137,15 +138,6 @@ struct ArteryState
   std::unique_ptr<SurfaceQuery> query;
 };
 
-std::vector<int> AxisNodes(const Tree& axis)
-{
-  std::vector<int> nodes;
-  for (std::size_t n = 0; n < axis.parent.size(); ++n)
-    if (axis.Contains(int(n)))
-      nodes.push_back(int(n));
-  return nodes;
-}
-
 long long RunCheck(ArteryState& a)
 {
   a.r.surface = CheckedSurface(a.raw, a.file, ArteryParameters{}.repair, a.r.diagnostics);
@@ -222,7 +214,7 @@ long long RunRecenter(ArteryState& a)
 {
   a.r.axisPosition = Recenter(a.r.shaved, a.r.axis, a.r.graph.position, *a.query, a.r.tets);
   a.r.radius.assign(a.r.axisPosition.size(), 0.0);
-  const std::vector<int> nodes = AxisNodes(a.r.axis);
+  const std::vector<int> nodes = Members(a.r.axis);
   ParallelFor(int(nodes.size()), [&](int k) { a.r.radius[nodes[k]] = a.query->WallDistance(a.r.axisPosition[nodes[k]]); });
   return (long long)a.r.axis.Size();
 }
@@ -235,7 +227,7 @@ long long RunSegmentAxis(ArteryState& a)
 
 long long RunSegmentArtery(ArteryState& a)
 {
-  a.r.tetNode = AssignTetsToNearestNode(a.r.tets, AxisNodes(a.r.axis), a.r.axisPosition);
+  a.r.tetNode = AssignTetsToNearestNode(a.r.tets, Members(a.r.axis), a.r.axisPosition);
   return (long long)a.r.tetNode.size();
 }
 

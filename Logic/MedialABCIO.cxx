@@ -434,20 +434,20 @@ SurfaceMesh ReadBinaryStl(const std::string& path, const std::string& bytes)
   return Checked(std::move(out), path);
 }
 
-/// Throws Error naming `path` if the VTK XML `text` (the whole file, `bytes` long) claims more points,
+/// Throws Error naming `path` if the VTK XML header `xml` (of a file `bytes` long) claims more points,
 /// cells or values than the file can hold (VTK's XML readers allocate them before reading any data).
-void RequireXmlCountsFit(const std::string& text, std::uintmax_t bytes, const std::string& path)
+void RequireXmlCountsFit(const std::string& xml, std::uintmax_t bytes, const std::string& path)
 {
   // zlib, LZ4 and LZMA expand at most ~1032 times; plain data needs at least a byte per value.
-  const double capacity = double(bytes) * (text.find("compressor=\"") != std::string::npos ? 1032.0 : 1.0);
+  const double capacity = double(bytes) * (xml.find("compressor=\"") != std::string::npos ? 1032.0 : 1.0);
   double largest = 0, components = 1;
-  for (std::size_t at = text.find("NumberOf"); at != std::string::npos; at = text.find("NumberOf", at + 1))
+  for (std::size_t at = xml.find("NumberOf"); at != std::string::npos; at = xml.find("NumberOf", at + 1))
   {
-    const std::size_t quote = text.find("=\"", at);
+    const std::size_t quote = xml.find("=\"", at);
     if (quote == std::string::npos || quote > at + 40)
       continue;
-    const double v = std::strtod(text.c_str() + quote + 2, nullptr);
-    if (text.compare(at, 18, "NumberOfComponents") == 0)
+    const double v = std::strtod(xml.c_str() + quote + 2, nullptr);
+    if (xml.compare(at, 18, "NumberOfComponents") == 0)
       components = std::max(components, v);
     else
       largest = std::max(largest, v);
@@ -456,11 +456,10 @@ void RequireXmlCountsFit(const std::string& text, std::uintmax_t bytes, const st
     throw Error(path + ": VTK XML header claims more points, cells or values than the file can hold");
 }
 
-/// Throws Error naming `path` if a <PointData> or <CellData> block of the VTK XML `text` holds two
-/// arrays of one name: ambiguous, and VTK's XML readers crash on such cell data.
-void RequireXmlUniqueArrayNames(const std::string& text, const std::string& path)
+/// Throws Error naming `path` if a <PointData> or <CellData> block of the VTK XML header `xml` holds
+/// two arrays of one name: ambiguous, and VTK's XML readers crash on such cell data.
+void RequireXmlUniqueArrayNames(const std::string& xml, const std::string& path)
 {
-  const std::string xml = text.substr(0, text.find("<AppendedData")); // raw appended bytes are no XML
   for (const std::string tag : {"PointData", "CellData"})
     for (std::size_t at = xml.find("<" + tag); at != std::string::npos; at = xml.find("<" + tag, at + 1))
     {
@@ -794,8 +793,9 @@ void ReadXmlFile(vtkXMLReader* reader, const std::string& path, const std::strin
   std::error_code ec;
   const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
   const std::string text = ec ? std::string() : ReadPrefix(path, bytes);
-  RequireXmlCountsFit(text, bytes, path);
-  RequireXmlUniqueArrayNames(text, path);
+  const std::string xml = text.substr(0, text.find("<AppendedData")); // raw appended bytes are no XML
+  RequireXmlCountsFit(xml, bytes, path);
+  RequireXmlUniqueArrayNames(xml, path);
   reader->SetFileName(path.c_str());
   try
   {
