@@ -2,6 +2,7 @@
 #include "qMedialABCMainWindow.h"
 
 #include "MedialABCIO.h"
+#include "OutputFolder.h"
 #include "ResultWriter.h"
 #include "qMedialABCSceneView.h"
 #include "vtkMRMLMedialABCNodeAdapters.h"
@@ -223,7 +224,8 @@ bool qMedialABCMainWindow::saveScene(const QString& dir, QString* error)
     m->sceneAboutToBeSaved();
   try
   {
-    WriteFolderAtomically(dir.toStdString(), [this](const std::string& tmp) { this->Scene->Write(tmp); });
+    WriteOutputFolder(dir.toStdString(), "medialabc workbench",
+                      [this](const std::string& tmp) { this->Scene->Write(tmp); });
   }
   catch (const std::exception& e)
   {

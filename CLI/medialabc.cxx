@@ -5,6 +5,7 @@
 #include "HeartPipeline.h"
 #include "InputLimits.h"
 #include "MedialABCIO.h"
+#include "OutputFolder.h"
 #include "ResultReader.h"
 #include "ResultWriter.h"
 #include "vtkMRMLMedialABCNodeAdapters.h"
@@ -34,17 +35,20 @@ const char* kUsage =
   "  medialabc run --artery A.stl --root X,Y,Z [--root ...] [--artery B.stl --root ...] [--lv LV.stl] --out DIR\n"
   "                [--delta-min auto|MM] [--theta-max-percentile P | --theta-max DEG] [--no-prune] [--no-recenter]\n"
   "                [--assignment nearest|paper] [--no-territory SEGMENT_ID ...] [--repair] [--scale S|SX,SY,SZ] [--ras]\n"
-  "                [--obstruction X,Y,Z ...] [--scene SCENEDIR]   (--out or --scene or both)\n"
+  "                [--obstruction X,Y,Z ...] [--scene SCENEDIR] [--force]   (--out or --scene or both)\n"
   "  medialabc run --from-scene SCENEDIR [--delta-min ...] [--theta-max-percentile P | --theta-max DEG]\n"
   "                [--assignment ...] [--no-territory ID ...] [--no-prune] [--no-recenter] [--repair]\n"
-  "                [--obstruction X,Y,Z ...] [--ras] [--scene NEWDIR] [--out DIR]\n"
+  "                [--obstruction X,Y,Z ...] [--ras] [--scene NEWDIR] [--out DIR] [--force]\n"
   "      --scene writes a 3D Slicer scene folder (SCENEDIR/Scene.mrml + Data/: the input models, roots,\n"
   "      obstructions, parameters and every result). --from-scene re-opens one: its input models, roots,\n"
   "      parameters and obstructions, the options given replacing the scene's (--obstruction replaces the\n"
   "      list), and recomputes everything from the stored input models (the CDTs too). An --obstruction\n"
   "      point is given like the first artery's --root (its file's frame, the input units); with\n"
   "      --from-scene in the scene's LPS, or RAS with --ras. The scene then holds the myocardium at risk.\n"
-  "  medialabc query --result DIR --obstruction X,Y,Z [--obstruction ...] [--out QDIR] [--ras]\n"
+  "      An output folder that exists must be empty or one MedialABC wrote (it is then replaced); --force\n"
+  "      writes MedialABC's files into any other folder and leaves its other files alone. A file, a device,\n"
+  "      an input's folder or the scene read is never an output, and --out and --scene must be apart.\n"
+  "  medialabc query --result DIR --obstruction X,Y,Z [--obstruction ...] [--out QDIR] [--ras] [--force]\n"
   "  medialabc check MESH [--repair] [--scale S|SX,SY,SZ]\n";
 
 struct ArteryArgument
@@ -141,6 +145,7 @@ int Run(const std::vector<std::string>& args)
   std::string sceneDir, fromScene;
   std::vector<Vec3> obstructions; // like --root: in the first artery file's frame and units
   std::set<std::string> given;    // options given, which --from-scene lets replace the scene's
+  bool force = false;
   for (std::size_t i = 0; i < args.size(); ++i)
   {
     const std::string& a = args[i];
@@ -212,6 +217,8 @@ int Run(const std::vector<std::string>& args)
       fromScene = value();
     else if (a == "--obstruction")
       obstructions.push_back(ParsePoint(value(), a));
+    else if (a == "--force")
+      force = true;
     else
       throw UsageError("unknown option '" + a + "'");
   }
@@ -237,6 +244,15 @@ int Run(const std::vector<std::string>& args)
   for (const std::string& f : files)
     (void)RequireReadable(f);
   RequireMemory(files);
+  // The output folders are checked before the run, so that a refusal costs no time.
+  std::string sceneRead; // the folder of the scene read, which no output may touch
+  if (!fromScene.empty())
+    sceneRead = std::filesystem::is_directory(fromScene) ? fromScene : std::filesystem::path(fromScene).parent_path().string();
+  const OutputPolicy outPolicy{force, files, {sceneDir, sceneRead}}, scenePolicy{force, files, {out, sceneRead}};
+  if (!out.empty())
+    RequireOutputFolder(out, outPolicy);
+  if (!sceneDir.empty())
+    RequireOutputFolder(sceneDir, scenePolicy);
 
   const auto start = std::chrono::steady_clock::now();
   HeartPipeline heart;
@@ -332,16 +348,19 @@ int Run(const std::vector<std::string>& args)
   }
   if (!out.empty())
   {
-    WriteFolderAtomically(out, [&](const std::string& dir) {
-      summary["total_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      WriteResults(dir, heart, summary);
-    });
+    WriteOutputFolder(
+      out, "medialabc run",
+      [&](const std::string& dir) {
+        summary["total_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        WriteResults(dir, heart, summary);
+      },
+      outPolicy);
     std::cout << "medialabc: results in " << out << " (" << heart.Forest().segmentEnd.size() << " segments"
               << (heart.HasLV() ? ", LV territories" : "") << ")" << std::endl;
   }
   if (!sceneDir.empty())
   {
-    WriteFolderAtomically(sceneDir, [&](const std::string& dir) { scene->Write(dir); });
+    WriteOutputFolder(sceneDir, "medialabc run --scene", [&](const std::string& dir) { scene->Write(dir); }, scenePolicy);
     std::cout << "medialabc: 3D Slicer scene in " << sceneDir << "/Scene.mrml (" << scene->GetModels().size()
               << " models, " << scene->GetMarkupsNodes().size() << " point lists, " << scene->GetTables().size()
               << " tables)" << std::endl;
@@ -372,6 +391,7 @@ int Query(const std::vector<std::string>& args)
   std::string result, out;
   std::vector<Vec3> points;
   bool ras = false; // points given in RAS
+  bool force = false;
   for (std::size_t i = 0; i < args.size(); ++i)
   {
     const std::string& a = args[i];
@@ -388,6 +408,8 @@ int Query(const std::vector<std::string>& args)
       out = value();
     else if (a == "--ras")
       ras = true;
+    else if (a == "--force")
+      force = true;
     else
       throw UsageError("unknown option '" + a + "'");
   }
@@ -399,6 +421,9 @@ int Query(const std::vector<std::string>& args)
   if (points.empty())
     throw UsageError("query needs at least one --obstruction X,Y,Z");
 
+  const OutputPolicy policy{force, {result + "/summary.json"}, {}};
+  if (!out.empty())
+    RequireOutputFolder(out, policy);
   const SavedResult saved = ReadSavedResult(result);
   const TerritoryIndex& index = *saved.index;
   std::vector<AtRisk> single;
@@ -417,7 +442,7 @@ int Query(const std::vector<std::string>& args)
                                  {"obstructions", list},
                                  {"union", AtRiskJson(all, index.Forest())}};
   if (!out.empty())
-    WriteFolderAtomically(out, [&](const std::string& dir) {
+    WriteOutputFolder(out, "medialabc query", [&](const std::string& dir) {
       vtkNew<vtkIntArray> risk;
       risk->SetName("AtRisk");
       risk->SetNumberOfValues(vtkIdType(saved.tetNode.size()));
@@ -430,7 +455,7 @@ int Query(const std::vector<std::string>& args)
       grid->GetCellData()->SetActiveScalars("AtRisk");
       WriteUnstructuredGrid(grid, dir + "/at_risk.vtu");
       std::ofstream(dir + "/query.json") << answer.dump(2) << '\n';
-    });
+    }, policy);
   std::cout << answer.dump(2) << std::endl;
   return 0;
 }

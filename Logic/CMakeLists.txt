@@ -38,6 +38,7 @@ set_target_properties(MedialABCCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 add_library(vtkSlicerMedialABCModuleLogic STATIC
   InputLimits.cxx
   MedialABCIO.cxx
+  OutputFolder.cxx
   ResultReader.cxx
   ResultWriter.cxx
   vtkSlicerMedialABCLogic.cxx

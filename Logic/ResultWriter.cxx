@@ -19,10 +19,7 @@
 #include <vtkXMLPolyDataWriter.h>
 #include <vtkXMLUnstructuredGridWriter.h>
 
-#include <filesystem>
 #include <fstream>
-#include <functional>
-#include <unistd.h>
 
 namespace medialabc {
 namespace {
@@ -460,31 +457,6 @@ void WriteResults(const std::string& dir, const HeartPipeline& heart, nlohmann::
   json.close();
   if (!json)
     throw Error(dir + "/summary.json: could not be written");
-}
-
-void WriteFolderAtomically(const std::string& dir, const std::function<void(const std::string&)>& write)
-{
-  namespace fs = std::filesystem;
-  const fs::path target = fs::absolute(dir);
-  const fs::path tmp = target.string() + ".partial-" + std::to_string(getpid());
-  std::error_code ec;
-  fs::remove_all(tmp, ec);
-  if (!fs::create_directories(tmp, ec))
-    throw Error(dir + ": cannot create the output folder (" + ec.message() + ")");
-  try
-  {
-    write(tmp.string());
-    const fs::path old = target.string() + ".old-" + std::to_string(getpid());
-    if (fs::exists(target))
-      fs::rename(target, old);
-    fs::rename(tmp, target);
-    fs::remove_all(old, ec);
-  }
-  catch (...)
-  {
-    fs::remove_all(tmp, ec);
-    throw;
-  }
 }
 
 } // namespace medialabc

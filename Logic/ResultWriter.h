@@ -9,7 +9,6 @@
 #include <nlohmann/json.hpp>
 #include <vtkSmartPointer.h>
 
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -83,9 +82,5 @@ void WriteSegmentSchema(const HeartPipeline& heart, const std::string& path);
 
 /// Writes the result files into `dir` (which must exist).
 void WriteResults(const std::string& dir, const HeartPipeline& heart, nlohmann::json summary);
-
-/// Runs `write(tmp)` in a fresh sibling folder of `dir` and renames it to `dir` only on success,
-/// so a failed run never leaves a folder that looks like a result.
-void WriteFolderAtomically(const std::string& dir, const std::function<void(const std::string&)>& write);
 
 } // namespace medialabc

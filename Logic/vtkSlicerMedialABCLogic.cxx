@@ -6,6 +6,7 @@
 #include "HeartPipeline.h"
 #include "InputLimits.h"
 #include "MedialABCIO.h"
+#include "OutputFolder.h"
 #include "ResultWriter.h"
 #include "TreeUtils.h"
 
@@ -781,7 +782,9 @@ vtkUnstructuredGrid* vtkSlicerMedialABCLogic::GetAtRiskTets()
   });
 }
 
-bool vtkSlicerMedialABCLogic::WriteResults(const char* dir)
+bool vtkSlicerMedialABCLogic::WriteResults(const char* dir) { return this->WriteResults(dir, false); }
+
+bool vtkSlicerMedialABCLogic::WriteResults(const char* dir, bool force)
 {
   Internals& in = *this->Internal;
   return Guarded(this->LastErrorMessage, [&] {
@@ -793,7 +796,9 @@ bool vtkSlicerMedialABCLogic::WriteResults(const char* dir)
                                     {"units", "mm"},
                                     {"frame", "LPS"},
                                     {"input_frames", in.frames}};
-    WriteFolderAtomically(dir, [&](const std::string& tmp) { medialabc::WriteResults(tmp, in.heart, summary); });
+    WriteOutputFolder(
+      dir, "medialabc logic", [&](const std::string& tmp) { medialabc::WriteResults(tmp, in.heart, summary); },
+      OutputPolicy{force, in.heart.InputFiles(), {}});
   });
 }
 

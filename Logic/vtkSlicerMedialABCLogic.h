@@ -184,7 +184,10 @@ public:
 
   /// Writes the result folder of `medialabc run` (centerline.vtp, arteries.vtp, lv_territories.vt[up],
   /// segments.tsv + schema, summary.json) atomically: `dir` appears only when everything was written.
+  /// An existing `dir` must be empty or a MedialABC output folder; with `force`, a folder with other
+  /// files gets MedialABC's files and keeps its own. A folder holding an input file is refused.
   bool WriteResults(const char* dir);
+  bool WriteResults(const char* dir, bool force);
 
   // Static functions on raw VTK data ----------------------------------------------------------------------
   /// The medial axis of one artery surface (LPS mm) from its root points, with the default parameters,

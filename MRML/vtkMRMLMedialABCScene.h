@@ -119,7 +119,7 @@ public:
   const std::vector<medialabc::MRMLTable>& GetTables() const { return this->Tables; }
   const std::vector<medialabc::MRMLColorTable>& GetColorTables() const { return this->ColorTables; }
 
-  /// Writes `dir`/Scene.mrml and `dir`/Data/ into `dir`, which must exist (use WriteFolderAtomically
+  /// Writes `dir`/Scene.mrml and `dir`/Data/ into `dir`, which must exist (use WriteOutputFolder
   /// around it for an atomic save). Throws medialabc::Error naming the file on failure.
   void Write(const std::string& dir) const;
   /// Replaces the contents by the scene in `dir` (Scene.mrml, or `dir` itself when it is a .mrml

@@ -2,6 +2,7 @@
 #include "vtkMRMLMedialABCSceneIO.h"
 
 #include "Guarded.h"
+#include "OutputFolder.h"
 #include "vtkMRMLMedialABCNodeAdapters.h"
 #include "vtkMRMLMedialABCScene.h"
 #include "vtkSlicerMedialABCLogic.h"
@@ -23,6 +24,11 @@ void vtkMRMLMedialABCSceneIO::PrintSelf(ostream& os, vtkIndent indent)
 using namespace medialabc;
 
 bool vtkMRMLMedialABCSceneIO::Save(vtkSlicerMedialABCLogic* logic, vtkPoints* obstructions, const char* dir)
+{
+  return this->Save(logic, obstructions, dir, false);
+}
+
+bool vtkMRMLMedialABCSceneIO::Save(vtkSlicerMedialABCLogic* logic, vtkPoints* obstructions, const char* dir, bool force)
 {
   return Guarded(this->LastErrorMessage, [&] {
     if (!logic || !dir || !*dir)
@@ -56,7 +62,8 @@ bool vtkMRMLMedialABCSceneIO::Save(vtkSlicerMedialABCLogic* logic, vtkPoints* ob
     vtkNew<vtkMRMLMedialABCScene> scene;
     SetSceneInputs(scene, inputs);
     SetSceneResults(scene, heart, inputs.obstructions);
-    WriteFolderAtomically(dir, [&](const std::string& tmp) { scene->Write(tmp); });
+    WriteOutputFolder(dir, "medialabc scene", [&](const std::string& tmp) { scene->Write(tmp); },
+                      OutputPolicy{force, heart.InputFiles(), {}});
   });
 }
 

@@ -20,8 +20,11 @@ public:
 
   /// Saves `logic`'s inputs (its meshes as given, roots, parameters), `obstructions` (LPS mm; may be
   /// null) and its results, with the at-risk models when there are obstructions, as a 3D Slicer scene
-  /// folder `dir` (Scene.mrml + Data/), atomically. The logic must have run (Update()).
+  /// folder `dir` (Scene.mrml + Data/), atomically. The logic must have run (Update()). An existing
+  /// `dir` must be empty or a MedialABC output folder; with `force`, a folder with other files gets
+  /// MedialABC's files and keeps its own. A folder holding an input file is refused.
   bool Save(vtkSlicerMedialABCLogic* logic, vtkPoints* obstructions, const char* dir);
+  bool Save(vtkSlicerMedialABCLogic* logic, vtkPoints* obstructions, const char* dir, bool force);
 
   /// Hands a saved scene's input models, roots and parameters to `logic`, which must hold no artery
   /// yet, and its obstruction points to `obstructions` (may be null). Call logic->Update() next: the

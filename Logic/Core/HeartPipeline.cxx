@@ -85,6 +85,16 @@ void HeartPipeline::SetParameters(const HeartParameters& p)
   parameters_ = p;
 }
 
+std::vector<std::string> HeartPipeline::InputFiles() const
+{
+  std::vector<std::string> files;
+  for (const auto& a : arteries_)
+    files.push_back(a->File());
+  if (hasLV_)
+    files.push_back(lvFile_);
+  return files;
+}
+
 std::vector<const ArteryPipeline*> HeartPipeline::Arteries() const
 {
   std::vector<const ArteryPipeline*> view;

@@ -54,6 +54,8 @@ public:
   std::vector<const ArteryPipeline*> Arteries() const;
   bool HasLV() const { return hasLV_; }
   const std::string& LVFile() const { return lvFile_; }
+  /// The artery and LV file names given (for inputs given as meshes, their names).
+  std::vector<std::string> InputFiles() const;
   /// The LV mesh as given, before `check`.
   const SurfaceMesh& LVInput() const { return lvRaw_; }
   const LVResult& LV() const { return lv_; }

@@ -5,6 +5,7 @@
 #include "MedialABCIO.h"
 #include "PhantomTruth.h"
 #include "ResultReader.h"
+#include "OutputFolder.h"
 #include "ResultWriter.h"
 #include "Tetrahedralization.h"
 
@@ -233,7 +234,7 @@ TEST_P(Territories, MassPropertiesAddUpToMeshVolumes)
 TEST_P(Territories, SavedResultAnswersLikeTheRun)
 {
   const std::string out = ::testing::TempDir() + "/medialabc-roundtrip-" + std::to_string(GetParam());
-  WriteFolderAtomically(out, [&](const std::string& d) { WriteResults(d, *heart, {}); });
+  WriteOutputFolder(out, "medialabc test", [&](const std::string& d) { WriteResults(d, *heart, {}); });
   const SavedResult saved = ReadSavedResult(out);
   EXPECT_NEAR(saved.index->LVVolume(), heart->LV().volume, 1e-9 * heart->LV().volume);
   for (const char* name : {"LAD", "LCX", "D1", "OM1"})
