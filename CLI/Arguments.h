@@ -17,15 +17,15 @@ struct UsageError : Error
   using Error::Error;
 };
 
-/// "X,Y,Z" (mm, finite); `axes` names them in the message ("X,Y,Z" or "R,A,S").
+/// "X,Y,Z" (mm, finite, within ±kCoordinateLimitMm); `axes` names them in the message ("X,Y,Z" or "R,A,S").
 inline Vec3 ParsePoint(const std::string& text, const std::string& option, const std::string& axes = "X,Y,Z")
 {
   Vec3 p{};
   std::istringstream in(text);
   char comma1 = 0, comma2 = 0;
   if (!(in >> p[0] >> comma1 >> p[1] >> comma2 >> p[2]) || comma1 != ',' || comma2 != ',' || !(in >> std::ws).eof() ||
-      !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
-    throw UsageError(option + " expects " + axes + " in mm, got '" + text + "'");
+      !SaneCoordinates(p))
+    throw UsageError(option + " expects " + axes + " in mm (finite, within +-100000), got '" + text + "'");
   return p;
 }
 

@@ -222,6 +222,8 @@ int Run(const std::vector<std::string>& args)
     else
       throw UsageError("unknown option '" + a + "'");
   }
+  if (given.count("--theta-max-percentile") && given.count("--theta-max"))
+    throw UsageError("give --theta-max-percentile or --theta-max, not both");
   if (!fromScene.empty() && (!arteries.empty() || !lvFile.empty() || given.count("--scale")))
     throw UsageError("--from-scene takes the input models and roots from the scene: no --artery, --root, --lv or --scale");
   if (arteries.empty() && fromScene.empty())

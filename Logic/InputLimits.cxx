@@ -40,12 +40,11 @@ double FaceBound(const std::string& path)
 
 } // namespace
 
-/// The file itself, or the reader's own clear error (missing, a directory, empty) before any estimate.
+/// The file itself, or the reader's own clear error (missing, a directory, a FIFO or device, empty) before any estimate.
 const std::string& RequireReadable(const std::string& path)
 {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec) || std::filesystem::is_directory(path, ec) ||
-      std::filesystem::file_size(path, ec) == 0)
+  if (!std::filesystem::is_regular_file(path, ec) || std::filesystem::file_size(path, ec) == 0)
     (void)ReadSurfaceMesh(path); // throws the one-line reason
   return path;
 }

@@ -492,6 +492,16 @@ SurfaceMesh ReadStl(const std::string& path, std::uintmax_t size)
   const std::string head = bytes.substr(0, 512);
   if (head.rfind("solid", 0) == 0 && head.find("facet") != std::string::npos)
     return ReadAsciiStl(path, bytes);
+  // Text is no binary STL whose count happens to fit: say what the file is rather than what a binary
+  // header read from its first characters would claim.
+  const bool text = std::all_of(head.begin(), head.end(), [](unsigned char c) {
+    return c == '\t' || c == '\n' || c == '\r' || (c >= 0x20 && c < 0x7f);
+  });
+  std::uint32_t count = 0;
+  if (bytes.size() >= 84)
+    std::memcpy(&count, bytes.data() + 80, 4);
+  if (text && (bytes.size() < 84 || HostIsLittleEndian() && bytes.size() != 84 + 50ull * count))
+    throw Error(path + ": not a mesh: a text file that is neither an ASCII STL (\"solid\" ... \"facet\") nor a binary STL");
   return ReadBinaryStl(path, bytes);
 }
 
@@ -788,12 +798,48 @@ SurfaceMesh FromPolyData(vtkPolyData* polyData, const std::string& name)
   return out;
 }
 
+/// Throws Error naming `path` if the XML `text` nests more than `maxDepth` elements (VTK's XML element
+/// tree recurses, so a deep file overflows the stack) or holds a tag, with its attributes, longer than
+/// `maxTag` bytes (expat rescans a token on every buffer refill: a huge attribute takes quadratic time).
+/// Comments, CDATA, declarations and quoted values are skipped as XML defines them.
+void RequireXmlShape(const std::string& text, const std::string& path, int maxDepth, std::size_t maxTag)
+{
+  int depth = 0;
+  for (std::size_t i = text.find('<'); i != std::string::npos && i + 1 < text.size(); i = text.find('<', i))
+  {
+    const char next = text[i + 1];
+    const char* close = text.compare(i, 4, "<!--") == 0 ? "-->" : text.compare(i, 9, "<![CDATA[") == 0 ? "]]>" : ">";
+    if (next == '!' || next == '?' || next == '/')
+    {
+      depth -= next == '/';
+      i = text.find(close, i + 1);
+      continue;
+    }
+    std::size_t j = i + 1;
+    for (char quote = 0; j < text.size() && (quote || text[j] != '>'); ++j)
+      if (quote ? text[j] == quote : (text[j] == '"' || text[j] == '\''))
+        quote = quote ? 0 : text[j];
+    if (j - i > maxTag)
+      throw Error(path + ": an XML element's tag and attributes take more than " + std::to_string(maxTag >> 20) +
+                  " MB (a corrupt or hostile file)");
+    if (text[j - 1] != '/' && ++depth > maxDepth)
+      throw Error(path + ": XML elements nested more than " + std::to_string(maxDepth) +
+                  " deep (a corrupt or hostile file)");
+    i = j;
+  }
+}
+
 void ReadXmlFile(vtkXMLReader* reader, const std::string& path, const std::string& what)
 {
   std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw Error(path + ": no such file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error(path + ": is not a regular file (a folder, FIFO or device), not a " + what + " file");
   const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
   const std::string text = ec ? std::string() : ReadPrefix(path, bytes);
   const std::string xml = text.substr(0, text.find("<AppendedData")); // raw appended bytes are no XML
+  RequireXmlShape(xml, path, kMaxXmlDepth, kMaxXmlTag);
   RequireXmlCountsFit(xml, bytes, path);
   RequireXmlUniqueArrayNames(xml, path);
   reader->SetFileName(path.c_str());
@@ -817,6 +863,8 @@ SurfaceMesh ReadSurfaceMesh(const std::string& path, std::optional<Frame>* tag)
     throw Error(path + ": no such file");
   if (fs::is_directory(path, ec))
     throw Error(path + ": is a directory, not a mesh file");
+  if (!fs::is_regular_file(path, ec))
+    throw Error(path + ": is not a regular file (a FIFO, device or socket), not a mesh file");
   const std::uintmax_t bytes = fs::file_size(path, ec);
   if (ec || bytes == 0)
     throw Error(path + ": empty file");

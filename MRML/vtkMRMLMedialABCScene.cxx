@@ -112,9 +112,16 @@ void WriteText(const std::string& path, const std::string& text)
 
 std::string ReadText(const std::string& path)
 {
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw Error(path + ": no such file (referenced by the scene)");
+  if (!fs::is_regular_file(path, ec))
+    throw Error(path + ": is not a regular file (a folder, FIFO or device; referenced by the scene)");
+  if (fs::file_size(path, ec) > (std::uintmax_t(64) << 20))
+    throw Error(path + ": larger than 64 MB, more than a scene's text file holds (a corrupt or hostile file?)");
   std::ifstream in(path, std::ios::binary);
   if (!in)
-    throw Error(path + ": no such file (referenced by the scene)");
+    throw Error(path + ": cannot be opened for reading (referenced by the scene)");
   std::ostringstream s;
   s << in.rdbuf();
   return s.str();
@@ -809,6 +816,9 @@ void vtkMRMLMedialABCScene::ReadReplacing(const std::string& path)
   if (!fs::is_regular_file(file, ec))
     throw Error(file + ": no such scene file");
   const std::string dir = fs::path(file).parent_path().string();
+  // Bounded before expat and VTK's element tree see it (deep nesting overflows the stack, a huge
+  // attribute takes quadratic time; ReadText takes at most 64 MB). Slicer's scenes take a few 100 kB.
+  RequireXmlShape(ReadText(file), file);
   const QuietVtkWarnings quiet;
   vtkSmartPointer<vtkXMLDataElement> root;
   root.TakeReference(vtkXMLUtilities::ReadElementFromFile(file.c_str()));

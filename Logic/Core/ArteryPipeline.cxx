@@ -32,6 +32,20 @@ ArteryPipeline::ArteryPipeline(std::string name, std::string file, SurfaceMesh r
 
 ArteryPipeline::~ArteryPipeline() = default;
 
+void RequireValid(const ArteryParameters& p, const std::string& file)
+{
+  for (const Vec3& r : p.rootPoints)
+    RequireSaneCoordinates(r, file + ": root point");
+  for (const Vec3& s : p.splitPoints)
+    RequireSaneCoordinates(s, file + ": split point");
+  if (p.deltaMin && !(std::isfinite(*p.deltaMin) && *p.deltaMin >= 0))
+    throw Error(file + ": delta_min must be a finite length >= 0 mm");
+  if (p.thetaMaxDegrees && !(*p.thetaMaxDegrees > 0 && *p.thetaMaxDegrees <= 180))
+    throw Error(file + ": theta_max must lie in (0, 180] degrees");
+  if (!p.thetaMaxDegrees && !(p.thetaMaxPercentile > 0 && p.thetaMaxPercentile < 100))
+    throw Error(file + ": the theta_max percentile must lie strictly between 0 and 100");
+}
+
 void ArteryPipeline::SetParameters(const ArteryParameters& p)
 {
   Stage from = Stage::Count;
@@ -62,6 +76,7 @@ void ArteryPipeline::Update(const ProgressCallback& progress, int index)
     r.ran = false;
   if (parameters_.rootPoints.empty())
     throw Error(file_ + ": no root point given for this artery");
+  RequireValid(parameters_, file_);
   for (int s = firstStale_; s < kStageCount; ++s)
   {
     if (progress && !progress(index, StageName(Stage(s))))
@@ -136,7 +151,7 @@ void ArteryPipeline::Run(Stage stage)
       else if (r.nodalAngles.degrees.size() >= 2)
       {
         r.angleFit = FitLogNormal(r.nodalAngles.degrees);
-        r.thetaMax = LogNormalPercentile(r.angleFit, parameters_.thetaMaxPercentile);
+        r.thetaMax = std::min(180.0, LogNormalPercentile(r.angleFit, parameters_.thetaMaxPercentile)); // no angle exceeds 180°
       }
       else
         r.thetaMax = 180.0; // too few chain nodes to fit: nothing is bumpy

@@ -60,6 +60,10 @@ struct ArteryParameters
   bool repair = false;                      // `check` repairs what it can (MeshRepair)
 };
 
+/// Throws Error naming `file` unless the parameters are usable: points finite and within
+/// ±kCoordinateLimitMm, delta_min finite and >= 0, theta_max in (0, 180], the percentile in (0, 100).
+void RequireValid(const ArteryParameters& p, const std::string& file);
+
 struct StageRecord
 {
   bool ran = false;      // recomputed by the last Update()

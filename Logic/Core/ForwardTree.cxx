@@ -49,6 +49,7 @@ ForwardTree ForwardDijkstra(const AdjacencyGraph& graph, const std::vector<int>&
 int FindRootNode(const AdjacencyGraph& graph, const TetMesh& tets, const SurfaceQuery& surface, const Vec3& picked,
                  const std::string& file, double maxDistance, double tolerance)
 {
+  RequireSaneCoordinates(picked, file + ": root point");
   const double wall = surface.Inside(picked) ? 0.0 : surface.WallDistance(picked);
   if (wall > maxDistance)
   {

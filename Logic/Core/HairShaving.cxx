@@ -65,10 +65,29 @@ Tree ShaveHairs(const Tree& tree, const HairContributions& contributions, double
   for (std::size_t n = 0; n < tree.parent.size(); ++n)
     if (tree.parent[n] == Tree::kRoot)
       out.parent[n] = Tree::kRoot;
+  auto keep = [&](int leaf) {
+    for (int v = leaf; !out.Contains(v); v = tree.parent[v])
+      out.parent[v] = tree.parent[v];
+  };
   for (std::size_t i = 0; i < contributions.leaf.size(); ++i)
     if (contributions.delta[i] >= deltaMin)
-      for (int v = contributions.leaf[i]; !out.Contains(v); v = tree.parent[v])
-        out.parent[v] = tree.parent[v];
+      keep(contributions.leaf[i]);
+  // 0: a root without children, 1: every child shaved, 2: keeps one
+  std::vector<char> rootState(tree.parent.size(), 0);
+  bool bare = false;
+  for (std::size_t n = 0; n < tree.parent.size(); ++n)
+    if (const int p = tree.parent[n]; p >= 0 && tree.parent[p] == Tree::kRoot)
+      rootState[p] = std::max<char>(rootState[p], out.parent[n] == p ? 2 : 1);
+  for (char state : rootState)
+    bare = bare || state == 1;
+  for (std::size_t k = 0; bare && k < contributions.leaf.size(); ++k) // deepest first
+  {
+    int root = contributions.leaf[k];
+    while (tree.parent[root] >= 0)
+      root = tree.parent[root];
+    if (rootState[root] == 1)
+      keep(contributions.leaf[k]), rootState[root] = 2;
+  }
   return out;
 }
 

@@ -23,7 +23,8 @@ struct HairContributions
 /// `linkLength[n]` is the length of the link from n to its parent.
 HairContributions ComputeHairContributions(const Tree& tree, const std::vector<double>& linkLength);
 
-/// T^Shaved: the roots and the root paths of the leaves whose delta_i >= deltaMin. O(|N|).
+/// T^Shaved: the roots and the root paths of the leaves whose delta_i >= deltaMin, and of every root
+/// that would keep no leaf (a deltaMin above every delta_i) the trunk: its deepest leaf's path. O(|N|).
 Tree ShaveHairs(const Tree& tree, const HairContributions& contributions, double deltaMin);
 
 } // namespace medialabc

@@ -247,6 +247,9 @@ void RequireUsable(const MeshDiagnostics& d, const std::string& file)
 SurfaceMesh CheckedSurface(const SurfaceMesh& raw, const std::string& file, bool repair, MeshDiagnostics& diag)
 {
   diag = MeshDiagnostics{};
+  for (std::size_t v = 0; v < raw.points.size(); ++v)
+    if (!SaneCoordinates(raw.points[v]))
+      RequireSaneCoordinates(raw.points[v], file + ": vertex " + std::to_string(v) + " (a wrong --scale or unit?)");
   SurfaceMesh surface = CleanMesh(raw, diag);
   diag = Diagnose(surface, diag);
   if (repair && !Problem(diag).empty())

@@ -95,6 +95,7 @@ AtRisk TerritoryIndex::Answer(const std::vector<int>& nodes) const
 
 AtRisk TerritoryIndex::Query(const Vec3& p, double maxDistance) const
 {
+  RequireSaneCoordinates(p, "obstruction point");
   const std::vector<int> near = locator_->NearestK(p, 32);
   if (near.empty())
     throw Error("no medial axis to query");

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -77,5 +78,30 @@ class Cancelled : public Error
 public:
   using Error::Error;
 };
+
+/// Coordinates beyond this (mm) are no anatomy: a wrong unit or a corrupt value. Refusing them keeps
+/// every geometric predicate exact (CGAL's exact arithmetic fails on values near the double range).
+constexpr double kCoordinateLimitMm = 1e5;
+
+/// True for a point whose coordinates are finite and within ±kCoordinateLimitMm.
+inline bool SaneCoordinates(const Vec3& p)
+{
+  for (double c : p)
+    if (!(std::abs(c) <= kCoordinateLimitMm)) // NaN fails too
+      return false;
+  return true;
+}
+
+/// Throws Error "`what` (x, y, z): ..." unless SaneCoordinates(p).
+inline void RequireSaneCoordinates(const Vec3& p, const std::string& what)
+{
+  if (SaneCoordinates(p))
+    return;
+  std::ostringstream msg;
+  msg.precision(6);
+  msg << what << " (" << p[0] << ", " << p[1] << ", " << p[2]
+      << "): coordinates must be finite and within +-100000 mm";
+  throw Error(msg.str());
+}
 
 } // namespace medialabc
