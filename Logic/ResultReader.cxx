@@ -126,6 +126,9 @@ SavedResult ReadSavedResult(const std::string& dir)
     cl->GetPoint(i, f.position[i].data());
     f.radius[i] = radius->GetTuple1(i);
     f.localNode[i] = IntAt(nodeId, i, clFile);
+    RequireSaneCoordinates(f.position[i], clFile + ": point " + std::to_string(i));
+    if (!(std::isfinite(f.radius[i]) && f.radius[i] >= 0))
+      throw Error(clFile + ": point " + std::to_string(i) + " has a Radius that is negative or not finite");
   }
   if (cl->GetNumberOfVerts() + cl->GetNumberOfPolys() + cl->GetNumberOfStrips() > 0)
     throw Error(clFile + ": holds cells other than lines (not a medialabc centerline)");
@@ -183,7 +186,10 @@ SavedResult ReadSavedResult(const std::string& dir)
       throw Error(lvFile + ": cell " + std::to_string(t) + " is a tetrahedron without 4 points");
     Vec3 p[4];
     for (int k = 0; k < 4; ++k)
+    {
       lv->GetPoint(lvCells.id[lvCells.offset[t] + k], p[k].data());
+      RequireSaneCoordinates(p[k], lvFile + ": point " + std::to_string(lvCells.id[lvCells.offset[t] + k]));
+    }
     const double volume = TetVolume(p[0], p[1], p[2], p[3]);
     nodeVolume[it->second] += volume;
     total += volume;

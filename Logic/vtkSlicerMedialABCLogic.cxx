@@ -229,6 +229,11 @@ bool vtkSlicerMedialABCLogic::AddRootPoint(int artery, double x, double y, doubl
     this->LastErrorMessage = "AddRootPoint: there is no artery " + std::to_string(artery);
     return false;
   }
+  if (!SaneCoordinates({x, y, z}))
+  {
+    this->LastErrorMessage = "AddRootPoint: coordinates must be finite and within +-100000 mm";
+    return false;
+  }
   this->Internal->arteries[artery].roots.push_back({x, y, z});
   this->Modified();
   return true;
@@ -467,7 +472,7 @@ vtkTable* vtkSlicerMedialABCLogic::GetSegmentTable()
   return Protected(this->LastErrorMessage, static_cast<vtkTable*>(nullptr), [&]() -> vtkTable* {
     Internals& in = *this->Internal;
     if (!in.hasResults)
-      return nullptr;
+      throw Error("no results yet: Update() (Python: run()) has not succeeded");
     if (in.segmentTable)
       return in.segmentTable;
     in.segmentTable = SegmentVtkTable(BuildSegmentRows(in.heart), in.heart.HasLV());
@@ -498,6 +503,13 @@ int vtkSlicerMedialABCLogic::GetFirstSegmentId(int artery)
   if (!this->Internal->hasResults || (artery) < 0 || (artery) >= this->GetNumberOfArteries())              \
     return otherwise;                                                                                      \
   const ArteryResult& r = this->Internal->heart.Artery(artery).Result()
+
+/// Inside Protected: the reason an artery's results cannot be read, as the error message.
+#define MEDIALABC_REQUIRE_ARTERY_RESULT(artery)                                                             \
+  if (!this->Internal->hasResults)                                                                         \
+    throw Error("no results yet: Update() (Python: run()) has not succeeded");                             \
+  if ((artery) < 0 || (artery) >= this->GetNumberOfArteries())                                             \
+    throw Error("there is no artery " + std::to_string(artery))
 
 double vtkSlicerMedialABCLogic::GetDeltaMinUsed(int artery)
 {
@@ -652,9 +664,10 @@ bool vtkSlicerMedialABCLogic::GetAxisNodeSegments(int artery, vtkIntArray* segme
 bool vtkSlicerMedialABCLogic::GetDeltaProfile(int artery, vtkDoubleArray* deltas)
 {
   return Protected(this->LastErrorMessage, false, [&]() -> bool {
+    MEDIALABC_REQUIRE_ARTERY_RESULT(artery);
     MEDIALABC_ARTERY_RESULT(artery, false);
     if (!deltas)
-      return false;
+      throw Error("GetDeltaProfile needs an output array");
     deltas->SetNumberOfComponents(1);
     deltas->SetNumberOfValues(vtkIdType(r.contributions.delta.size()));
     for (std::size_t i = 0; i < r.contributions.delta.size(); ++i)
@@ -666,9 +679,10 @@ bool vtkSlicerMedialABCLogic::GetDeltaProfile(int artery, vtkDoubleArray* deltas
 bool vtkSlicerMedialABCLogic::GetNodalAngles(int artery, vtkDoubleArray* degrees)
 {
   return Protected(this->LastErrorMessage, false, [&]() -> bool {
+    MEDIALABC_REQUIRE_ARTERY_RESULT(artery);
     MEDIALABC_ARTERY_RESULT(artery, false);
     if (!degrees)
-      return false;
+      throw Error("GetNodalAngles needs an output array");
     degrees->SetNumberOfComponents(1);
     degrees->SetNumberOfValues(vtkIdType(r.nodalAngles.degrees.size()));
     for (std::size_t i = 0; i < r.nodalAngles.degrees.size(); ++i)
@@ -678,6 +692,7 @@ bool vtkSlicerMedialABCLogic::GetNodalAngles(int artery, vtkDoubleArray* degrees
 }
 
 #undef MEDIALABC_ARTERY_RESULT
+#undef MEDIALABC_REQUIRE_ARTERY_RESULT
 
 // Obstructions -----------------------------------------------------------------------------------------
 

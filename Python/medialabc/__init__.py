@@ -42,15 +42,45 @@ class MedialABCError(RuntimeError):
     """Bad input: the one-line message of the core (the CLI prints it after ``medialabc: ``)."""
 
 
-def _points(points):
+_LIMIT_MM = 1e5  # the core's bound on coordinates (kCoordinateLimitMm)
+
+
+def _iterable(value):
+    if value is None:
+        return True
+    try:
+        iter(value)
+    except TypeError:
+        return False
+    return not isinstance(value, (str, bytes))
+
+
+def _short(value):
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
+def _point(p, what):
+    """(x, y, z) as floats, finite and within the core's bounds; MedialABCError otherwise."""
+    try:
+        x, y, z = (float(c) for c in p)
+    except (TypeError, ValueError):
+        raise MedialABCError("a %s point must be (x, y, z) in mm, got %s" % (what, _short(p))) from None
+    if not all(abs(c) <= _LIMIT_MM for c in (x, y, z)):  # NaN fails too
+        raise MedialABCError("%s point (%r, %r, %r): coordinates must be finite and within +-100000 mm" % (what, x, y, z))
+    return x, y, z
+
+
+def _points(points, what="obstruction"):
     """A vtkPoints from an iterable of (x, y, z), or the vtkPoints itself."""
     if isinstance(points, vtkPoints):
         return points
+    if points is None or not _iterable(points):
+        raise MedialABCError("%s points must be a list of (x, y, z), got %s" % (what, _short(points)))
     out = vtkPoints()
     out.SetDataTypeToDouble()
     for p in points:
-        x, y, z = (float(c) for c in p)
-        out.InsertNextPoint(x, y, z)
+        out.InsertNextPoint(*_point(p, what))
     return out
 
 
@@ -72,7 +102,11 @@ class Session:
 
     # Inputs ---------------------------------------------------------------------------------------
     def add_artery(self, surface, name=None, roots=()):
-        """An artery from a mesh file path or a vtkPolyData (LPS mm); returns its index."""
+        """An artery from a mesh file path or a vtkPolyData (LPS mm); returns its index. `roots` (an
+        iterable of (x, y, z), or None for none) is checked before the artery is added."""
+        if not _iterable(roots):
+            raise MedialABCError("roots must be a list of (x, y, z) points, got %s" % _short(roots))
+        roots = [_point(r, "root") for r in (roots if roots is not None else ())]
         if isinstance(surface, str):
             index = self.logic.AddArteryFromFile(surface)
         else:
@@ -83,7 +117,7 @@ class Session:
         return index
 
     def add_root(self, artery, point):
-        x, y, z = (float(c) for c in point)
+        x, y, z = _point(point, "root")
         self._check(self.logic.AddRootPoint(artery, x, y, z))
 
     def set_lv(self, surface, name=None):
@@ -201,18 +235,21 @@ class Session:
         self._check(self.logic.QueryAtRisk(_points(points)))
         return self.logic.GetAtRiskVolume(), self.logic.GetAtRiskFraction()
 
-    def write_results(self, folder):
-        """The result folder of `medialabc run`, written atomically."""
-        self._check(self.logic.WriteResults(str(folder)))
+    def write_results(self, folder, force=False):
+        """The result folder of `medialabc run`, written atomically. An existing folder must be empty
+        or one MedialABC wrote; with force=True MedialABC's files go into any other folder, whose
+        other files stay. A folder holding an input file is never written."""
+        self._check(self.logic.WriteResults(str(folder), bool(force)))
 
     # 3D Slicer scene folders ----------------------------------------------------------------------
-    def save_scene(self, folder, obstructions=()):
+    def save_scene(self, folder, obstructions=(), force=False):
         """A 3D Slicer scene folder (Scene.mrml + Data/) of the inputs, parameters, results and, with
-        obstructions (LPS mm), the myocardium at risk: what `medialabc run --scene` writes."""
+        obstructions (LPS mm), the myocardium at risk: what `medialabc run --scene` writes. `force` as
+        for write_results."""
         if vtkMRMLMedialABCSceneIO is None:
             raise MedialABCError("this build has no MRML layer")
         io = vtkMRMLMedialABCSceneIO()
-        if not io.Save(self.logic, _points(obstructions), str(folder)):
+        if not io.Save(self.logic, _points(obstructions), str(folder), bool(force)):
             raise MedialABCError(io.GetLastErrorMessage())
 
     @classmethod
