@@ -45,6 +45,10 @@ add_test(NAME cli.contract_and_bad_input
          COMMAND bash ${PROJECT_SOURCE_DIR}/Testing/CLI/cli_tests.sh ${CMAKE_BINARY_DIR}/bin
                  ${PHANTOM_DIR}/seed1 ${CMAKE_BINARY_DIR}/Testing/cli)
 set_tests_properties(cli.contract_and_bad_input PROPERTIES FIXTURES_REQUIRED phantoms LABELS "cli")
+add_test(NAME cli.hostile_user
+         COMMAND bash ${PROJECT_SOURCE_DIR}/Testing/CLI/cli_hostile_tests.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PHANTOM_DIR}/seed1 ${CMAKE_BINARY_DIR}/Testing/cli-hostile)
+set_tests_properties(cli.hostile_user PROPERTIES FIXTURES_REQUIRED phantoms LABELS "cli")
 
 # Inputs the fuzzers found crashing a reader, each now refused with one clear line.
 add_test(NAME fuzz.regressions
