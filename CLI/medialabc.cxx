@@ -249,7 +249,9 @@ int Run(const std::vector<std::string>& args)
   // The output folders are checked before the run, so that a refusal costs no time.
   std::string sceneRead; // the folder of the scene read, which no output may touch
   if (!fromScene.empty())
-    sceneRead = std::filesystem::is_directory(fromScene) ? fromScene : std::filesystem::path(fromScene).parent_path().string();
+    sceneRead = std::filesystem::is_directory(fromScene)      ? fromScene
+                : std::filesystem::is_regular_file(fromScene) ? std::filesystem::path(fromScene).parent_path().string()
+                                                              : std::string(); // missing: the reader says so
   const OutputPolicy outPolicy{force, files, {sceneDir, sceneRead}}, scenePolicy{force, files, {out, sceneRead}};
   if (!out.empty())
     RequireOutputFolder(out, outPolicy);

@@ -31,17 +31,17 @@ fs::path Resolve(const std::string& path)
   fs::path p = fs::weakly_canonical(fs::absolute(path), ec);
   if (ec)
     p = fs::absolute(path).lexically_normal();
+  while (p.filename().empty() && p != p.root_path()) // "a/b/" -> "a/b"
+    p = p.parent_path();
   return p;
 }
 
 /// `inner` is `outer` or lies inside it (both resolved).
 bool Within(const fs::path& inner, const fs::path& outer)
 {
-  auto i = inner.begin(), o = outer.begin();
-  for (; o != outer.end(); ++i, ++o)
-    if (o->empty() && std::next(o) == outer.end()) // "a/b/" ends in an empty element
-      break;
-    else if (i == inner.end() || *i != *o)
+  auto i = inner.begin();
+  for (auto o = outer.begin(); o != outer.end(); ++i, ++o)
+    if (i == inner.end() || *i != *o)
       return false;
   return true;
 }
@@ -248,8 +248,9 @@ void RequireOutputFolder(const std::string& dir, const OutputPolicy& policy)
   const fs::file_status status = fs::status(target, ec);
   if (fs::exists(status) && !fs::is_directory(status))
     throw Error(dir + ": exists and is not a folder (a file or a device cannot be an output folder)");
-  for (const std::string& input : policy.inputs)
-    if (!input.empty() && Within(Resolve(input), target))
+  for (const std::string& input : policy.inputs) // the file itself may be a symlink to elsewhere
+    if (!input.empty() && (Within(Resolve(input), target) ||
+                           Within(Resolve(fs::absolute(input).parent_path().string()) / fs::path(input).filename(), target)))
       throw Error(dir + ": holds the input " + input + " (an input's folder is never an output folder)");
   for (const std::string& other : policy.apart)
     if (!other.empty() && (Within(Resolve(other), target) || Within(target, Resolve(other))))

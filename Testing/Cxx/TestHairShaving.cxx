@@ -65,5 +65,35 @@ TEST(HairShaving, LargerThresholdNeverKeepsMore)
     EXPECT_LE(size, previous) << "delta_min " << t;
     previous = size;
   }
-  EXPECT_EQ(ShaveHairs(fig.tree, c, 60.0).Size(), 1u); // only the root is left
+  // Above every delta_i (59) the trunk is left: the root path of the deepest leaf, pi_1 = 0-1-2-3-4.
+  for (double t : {60.0, 1e6, 1e308})
+  {
+    const Tree trunk = ShaveHairs(fig.tree, c, t);
+    EXPECT_EQ(trunk.Size(), 5u) << "delta_min " << t;
+    for (int n : {0, 1, 2, 3, 4})
+      EXPECT_TRUE(trunk.Contains(n)) << "node " << n << ", delta_min " << t;
+  }
+}
+
+TEST(HairShaving, EveryRootOfAForestKeepsItsTrunk)
+{
+  // Fig. A2's tree (nodes 0-9) beside a second tree: root(10) -3- a(11) -1- leaf(12), a(11) -2- leaf(13).
+  FigA2 fig;
+  Tree forest = fig.tree;
+  std::vector<double> length = fig.length;
+  for (int p : {Tree::kRoot, 10, 11, 11})
+    forest.parent.push_back(p);
+  for (double l : {0.0, 3.0, 1.0, 2.0})
+    length.push_back(l);
+  const HairContributions c = ComputeHairContributions(forest, length);
+  const Tree t = ShaveHairs(forest, c, 1e308);
+  EXPECT_EQ(t.Size(), 5u + 3u);
+  for (int n : {0, 1, 2, 3, 4, 10, 11, 13}) // 13 is the deeper leaf of the second tree (5 mm against 4)
+    EXPECT_TRUE(t.Contains(n)) << "node " << n;
+  // delta_min 9: Fig. A2's tree keeps pi_1, pi_3, pi_5 by their delta (59, 10, 9) and gets nothing more;
+  // the second tree's deltas (8 for leaf 13, 1 for leaf 12) are both below, so it keeps its trunk.
+  const Tree some = ShaveHairs(forest, c, 9.0);
+  const std::vector<bool> expected = {true, true, true, true, true, false, true, true, false, true, true, true, false, true};
+  for (int n = 0; n < 14; ++n)
+    EXPECT_EQ(some.Contains(n), expected[n]) << "node " << n;
 }

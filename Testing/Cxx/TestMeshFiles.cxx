@@ -134,3 +134,56 @@ TEST(MeshFiles, UntaggedFilesTakeTheGivenFrame)
 }
 
 } // namespace
+
+TEST(MeshFiles, XmlShapeIsBoundedBeforeAnyParser)
+{
+  auto nested = [](int depth) {
+    std::string s = "<?xml version=\"1.0\"?><!-- <a><a><a> --><VTKFile>";
+    for (int k = 1; k < depth; ++k)
+      s += "<a x=\"<b>\" y='>'>";
+    s += "<empty/><![CDATA[<c><c><c>]]>";
+    for (int k = 1; k < depth; ++k)
+      s += "</a>";
+    return s + "</VTKFile>";
+  };
+  EXPECT_NO_THROW(RequireXmlShape(nested(kMaxXmlDepth), "f.vtp"));
+  EXPECT_THROW(RequireXmlShape(nested(kMaxXmlDepth + 1), "f.vtp"), Error);
+  // Siblings do not add up: depth is nesting, not count.
+  std::string wide = "<MRML>";
+  for (int k = 0; k < 1000; ++k)
+    wide += "<Model id=\"m\"></Model><Empty/>";
+  EXPECT_NO_THROW(RequireXmlShape(wide + "</MRML>", "Scene.mrml"));
+  // A start tag with its attributes is bounded; character data is not.
+  EXPECT_NO_THROW(RequireXmlShape("<a x=\"" + std::string(kMaxXmlTag - 16, 'y') + "\"/>", "Scene.mrml"));
+  EXPECT_THROW(RequireXmlShape("<a x=\"" + std::string(kMaxXmlTag, 'y') + "\"/>", "Scene.mrml"), Error);
+  EXPECT_NO_THROW(RequireXmlShape("<a>" + std::string(4 * kMaxXmlTag, 'y') + "</a>", "Scene.mrml"));
+  try
+  {
+    RequireXmlShape(nested(1000), "deep.vtp");
+    FAIL() << "a 1000-deep file passed";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_EQ(std::string(e.what()).rfind("deep.vtp: XML elements nested more than 64 deep", 0), 0u) << e.what();
+  }
+}
+
+TEST(MeshFiles, TextNamedStlIsNeitherStl)
+{
+  const std::string path = std::filesystem::temp_directory_path() / ("medialabc-text-" + std::to_string(getpid()) + ".stl");
+  {
+    std::ofstream out(path);
+    for (int k = 0; k < 2000; ++k)
+      out << "this is a text file, not a mesh\n";
+  }
+  try
+  {
+    ReadSurfaceMesh(path);
+    FAIL() << "text read as a mesh";
+  }
+  catch (const Error& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("neither an ASCII STL"), std::string::npos) << e.what();
+  }
+  std::filesystem::remove(path);
+}
