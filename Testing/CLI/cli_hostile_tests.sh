@@ -6,7 +6,7 @@
 set -u
 bindir=$(cd "$1" && pwd); phantom=$(cd "$2" && pwd); work=$3
 bin=$bindir/medialabc; slicercli=$bindir/MedialABCTerritories
-rm -rf "$work"; mkdir -p "$work"; cd "$work" || exit 1
+rm -rf "$work"; mkdir -p "$work"; cd "$work" || exit 1; work=$PWD
 pass=0; fail=0
 ok()  { pass=$((pass + 1)); }
 bad() { fail=$((fail + 1)); echo "FAIL: $*"; }
@@ -103,6 +103,17 @@ echo "a user's" > left.partial-999999998/data.txt
 expect_ok leftovers -- "$bin" run "${A[@]}" --out left
 check "dead leftovers cleaned up, live and foreign kept" '[ ! -e left.partial-999999999 ] && [ ! -e left.old-999999999 ] && [ -d left.partial-$$ ] && [ -d left.partial-abc ] && [ -f left.partial-999999998/data.txt ] && [ -f left/centerline.vtp ]'
 rm -rf left.partial-$$ left.partial-abc left.partial-999999998
+
+# scene paths as Slicer reads them: relative with ../, absolute, through a symlink; writing stays inside
+expect_ok paths-scene -- "$bin" run "${A[@]}" --lv in/lv.stl --scene sp --out sp-fresh
+mkdir -p outside/linked
+mv sp/Data/lca.vtp outside/ && mv sp/Data/lv.vtp outside/ && mv sp/Data/lca_roots.mrk.json outside/linked/
+ln -s ../../outside/linked sp/Data/link
+sed -i "s|fileName=\"Data/lca.vtp\"|fileName=\"../outside/lca.vtp\"|; s|fileName=\"Data/lv.vtp\"|fileName=\"$work/outside/lv.vtp\"|; s|fileName=\"Data/lca_roots.mrk.json\"|fileName=\"Data/link/lca_roots.mrk.json\"|" sp/Scene.mrml
+sum_outside=$(find outside -type f | sort | xargs cat | md5sum)
+expect_ok paths-from-scene -- "$bin" run --from-scene sp --out sp-again --scene sp-new
+check "a scene naming files outside itself reads as the fresh run" 'cmp -s sp-fresh/segments.tsv sp-again/segments.tsv'
+check "the new scene holds its own copies, nothing outside was written" '[ -f sp-new/Data/lca.vtp ] && [ -f sp-new/Data/lv.vtp ] && [ "$(find outside -type f | sort | xargs cat | md5sum)" = "$sum_outside" ]'
 
 # --- Crashes -------------------------------------------------------------------------------------
 for d in 1e6 1e308; do
