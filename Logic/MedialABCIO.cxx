@@ -497,10 +497,10 @@ SurfaceMesh ReadStl(const std::string& path, std::uintmax_t size)
   const bool text = std::all_of(head.begin(), head.end(), [](unsigned char c) {
     return c == '\t' || c == '\n' || c == '\r' || (c >= 0x20 && c < 0x7f);
   });
-  std::uint32_t count = 0;
-  if (bytes.size() >= 84)
-    std::memcpy(&count, bytes.data() + 80, 4);
-  if (text && (bytes.size() < 84 || HostIsLittleEndian() && bytes.size() != 84 + 50ull * count))
+  std::uint64_t count = 0; // little-endian uint32 at byte 80
+  for (std::size_t k = 84; k-- > 80 && bytes.size() >= 84;)
+    count = (count << 8) | static_cast<unsigned char>(bytes[k]);
+  if (text && (bytes.size() < 84 || bytes.size() != 84 + 50 * count))
     throw Error(path + ": not a mesh: a text file that is neither an ASCII STL (\"solid\" ... \"facet\") nor a binary STL");
   return ReadBinaryStl(path, bytes);
 }

@@ -294,10 +294,63 @@ GrowSpec SideSpec(const GrownBranch& parent, int index, double length, std::mt19
   return BasicSpec(length, fraction * parent.branch.radii[index], kMinRadius, rng);
 }
 
+// A side branch as patients have them (--anatomy varied): it leaves at 15-70 degrees on either side
+// of its parent; past the junction the parent narrows to q = 0.80-0.95 of its radius and the child
+// takes the rest of the flow by Murray's law (r_p^3 = r_d^3 + r_s^3), within +-20 %.
+struct SideDraw {
+  double angle;    // degrees, signed as in AddChild
+  double fraction; // child's starting radius / the parent's at the junction
+  double narrowing; // q: the parent's radius past the junction / before
+};
+
+SideDraw DrawSide(std::mt19937& rng) {
+  const double magnitude = Uniform(rng, 15.0, 70.0);
+  const double sign = Uniform(rng, 0.0, 1.0) < 0.5 ? -1.0 : 1.0;
+  const double q = Uniform(rng, 0.80, 0.95);
+  const double murray = std::cbrt(1.0 - q * q * q) * Uniform(rng, 0.8, 1.2);
+  return {sign * magnitude, std::min(murray, 0.85), q};
+}
+
+// Narrows tree[parent] past point `index` by `factor` (blended over 1.5 mm): the share of the flow
+// its side branch takes there.
+void NarrowPast(GrownBranch& parent, int index, double factor) {
+  ph::Branch& b = parent.branch;
+  double arc = 0.0;
+  for (std::size_t k = static_cast<std::size_t>(index) + 1; k < b.points.size(); ++k) {
+    arc += Dist(b.points[k - 1], b.points[k]);
+    b.radii[k] = Round4(std::max(kMinRadius, b.radii[k] * (1.0 - (1.0 - factor) * SmoothStep(arc / 1.5))));
+  }
+}
+
+// Adds a drawn side branch of `length` mm at arc `at` mm of tree[parent] and narrows the parent past it.
+void AddVariedSide(std::vector<GrownBranch>& tree, int parent, double at, double length, const SideDraw& d,
+                   const std::string& name, std::mt19937& rng) {
+  const int index = IndexAtArc(tree[parent].branch, at);
+  GrowSpec g = BasicSpec(length, std::max(kMinRadius, d.fraction * tree[parent].branch.radii[index]), kMinRadius, rng);
+  AddChild(tree, parent, index, d.angle, g, name);
+  NarrowPast(tree[parent], index, d.narrowing);
+}
+
+// Side branches of one parent at the given arcs (mm), each with probability `pairChance` followed
+// 2.5-5 mm on by a second one on the other side (two side branches within a few millimetres).
+void AddVariedSides(std::vector<GrownBranch>& tree, int parent, const std::vector<double>& arcs, double minLength,
+                    double maxLength, const std::string& prefix, std::mt19937& rng) {
+  for (std::size_t k = 0; k < arcs.size(); ++k) {
+    const SideDraw d = DrawSide(rng);
+    const std::string name = prefix + std::to_string(k + 1);
+    AddVariedSide(tree, parent, arcs[k], Uniform(rng, minLength, maxLength), d, name, rng);
+    if (Uniform(rng, 0.0, 1.0) < 0.35) {
+      SideDraw e = DrawSide(rng);
+      e.angle = std::copysign(e.angle, -d.angle);
+      AddVariedSide(tree, parent, arcs[k] + Uniform(rng, 2.5, 5.0), Uniform(rng, minLength, maxLength), e, name + "b", rng);
+    }
+  }
+}
+
 // Left coronary tree: LM splitting into LAD (down the anterior wall, over the apex onto the posterior
 // wall) and LCX (left AV groove), with 2-3 diagonals and 2 obtuse marginals.
 // Ids: LM 0, LAD 1, LCX 2, D1 3, D2 4, [D3 5], OM1, OM2.
-std::vector<GrownBranch> BuildLca(std::mt19937& rng) {
+std::vector<GrownBranch> BuildLca(std::mt19937& rng, bool varied) {
   const int diagonals = Uniform(rng, 0.0, 1.0) < 0.5 ? 2 : 3;
   const double theta = 74.0 + Uniform(rng, -1.5, 1.5);
   const double phi = -88.0 + Uniform(rng, -5.0, 5.0);
@@ -330,6 +383,14 @@ std::vector<GrownBranch> BuildLca(std::mt19937& rng) {
 
   // Diagonals at 10-14, 33-37 and 56-60 mm keep 3 mm clear of the LAD's 30 % point (27-31 mm), where
   // the territory tests obstruct: a junction's place is defined only to about a vessel diameter.
+  if (varied) {
+    std::vector<double> diagonalArcs, marginalArcs;
+    for (int d = 0; d < diagonals; ++d) diagonalArcs.push_back(12.0 + 23.0 * d + Uniform(rng, -2.0, 2.0));
+    for (int m = 0; m < 2; ++m) marginalArcs.push_back(22.0 + 20.0 * m + Uniform(rng, -3.0, 3.0));
+    AddVariedSides(tree, 1, diagonalArcs, 18.0, 28.0, "D", rng);
+    AddVariedSides(tree, 2, marginalArcs, 20.0, 28.0, "OM", rng);
+    return tree;
+  }
   for (int d = 0; d < diagonals; ++d) {
     const double at = 12.0 + 23.0 * d + Uniform(rng, -2.0, 2.0);
     const double angle = 50.0 + Uniform(rng, -8.0, 8.0);
@@ -349,7 +410,7 @@ std::vector<GrownBranch> BuildLca(std::mt19937& rng) {
 
 // Right coronary tree: RCA trunk in the right AV groove with an acute marginal (AM) and the
 // posterior descending artery (PDA). Ids: RCA 0, AM 1, PDA 2.
-std::vector<GrownBranch> BuildRca(std::mt19937& rng) {
+std::vector<GrownBranch> BuildRca(std::mt19937& rng, bool varied) {
   const double theta = 74.0 + Uniform(rng, -1.5, 1.5);
   const double phi = -135.0 + Uniform(rng, -5.0, 5.0);
   const Point ostium = EpicardiumAt(theta, phi);
@@ -363,6 +424,19 @@ std::vector<GrownBranch> BuildRca(std::mt19937& rng) {
   std::vector<GrownBranch> tree{*Grow(ostium, HeadingAt(ostium, heading), rca)};
   tree[0].branch.name = "RCA";
 
+  if (varied) {
+    AddVariedSides(tree, 0, {20.0 + Uniform(rng, -3.0, 3.0)}, 22.0, 32.0, "AM", rng);
+    const SideDraw d = DrawSide(rng);
+    GrowSpec pda = BasicSpec(Uniform(rng, 38.0, 48.0), 0.0, kMinRadius, rng);
+    const int pdaIndex = IndexAtArc(tree[0].branch, 42.0 + Uniform(rng, -3.0, 3.0));
+    pda.r0 = std::max(kMinRadius, d.fraction * tree[0].branch.radii[pdaIndex]);
+    pda.steer = Toward({0.0, 0.0, -kOuter[2]});
+    pda.gain = 0.05;
+    pda.maxTurn = 0.03;
+    AddChild(tree, 0, pdaIndex, std::abs(d.angle), pda, "PDA"); // toward the apex: on the apex side
+    NarrowPast(tree[0], pdaIndex, d.narrowing);
+    return tree;
+  }
   const int amIndex = IndexAtArc(tree[0].branch, 20.0 + Uniform(rng, -3.0, 3.0));
   const double amAngle = 60.0 + Uniform(rng, -8.0, 8.0);
   const double amLength = Uniform(rng, 22.0, 32.0);
@@ -387,13 +461,22 @@ struct Junction {
 };
 
 // Junctions of a tree with neighbourhood scale x (largest radius meeting there) + pad mm.
-std::vector<Junction> TreeJunctions(const std::vector<GrownBranch>& tree, double scale, double pad) {
+// With `merging`, the neighbourhood also covers the run over which an acute side branch's lumen
+// is still merged with its parent's: (r_p + r_c + 1 mm) / sin(take-off angle).
+std::vector<Junction> TreeJunctions(const std::vector<GrownBranch>& tree, double scale, double pad, bool merging = false) {
   std::vector<Junction> out;
   for (const GrownBranch& g : tree) {
     const ph::Branch& b = g.branch;
     if (b.parent < 0) continue;
-    const double r = std::max(tree[b.parent].branch.radii[b.parentPointIndex], b.radii[0]);
-    out.push_back({b.points[0], scale * r + pad});
+    const ph::Branch& parent = tree[b.parent].branch;
+    const double r = std::max(parent.radii[b.parentPointIndex], b.radii[0]);
+    double reach = scale * r + pad;
+    if (merging) {
+      const double c = Dot(TangentAt(b, 1), TangentAt(parent, b.parentPointIndex));
+      const double sine = std::max(0.2, std::sqrt(std::max(0.0, 1.0 - c * c)));
+      reach = std::max(reach, (parent.radii[b.parentPointIndex] + b.radii[0] + 1.0) / sine + pad);
+    }
+    out.push_back({b.points[0], reach});
   }
   return out;
 }
@@ -1098,6 +1181,7 @@ struct Options {
   unsigned seed = 1;
   int arteryFaces = 12000, lvFaces = 70000, holes = 0;
   bool loop = false, verify = false;
+  bool varied = false; // --anatomy varied
   double noise = 0.0;
 };
 
@@ -1107,7 +1191,7 @@ struct UsageError : std::runtime_error {
 
 const char* kUsage =
     "usage: medialabc-phantom --out DIR [--seed N] [--artery-faces N] [--lv-faces N] [--loop]\n"
-    "                         [--holes N] [--noise SIGMA_MM] [--verify] [--help]\n"
+    "                         [--holes N] [--noise SIGMA_MM] [--anatomy classic|varied] [--verify] [--help]\n"
     "Writes DIR/lca.stl, DIR/rca.stl, DIR/lv.stl and DIR/truth.json (mm, LPS); same seed, same bytes.\n"
     "  --seed N          random seed (default 1)\n"
     "  --artery-faces N  faces per artery mesh, 2000..200000 (default 12000)\n"
@@ -1115,6 +1199,8 @@ const char* kUsage =
     "  --loop            join two LCA diagonals by a thin vessel (LCA genus 1)\n"
     "  --holes N         cut N holes (~1-2 mm) into the LCA surface, 0..8\n"
     "  --noise SIGMA     displace artery vertices along their normals by U[-SIGMA, SIGMA] mm, 0..0.1\n"
+    "  --anatomy A       classic (default): side branches leave at 42-68 degrees; varied: at 15-70 degrees\n"
+    "                    on either side, some in pairs 2.5-5 mm apart, radii by Murray's law +-20 %\n"
     "  --verify          re-read the outputs and check topology/geometry; exit 1 on failure\n";
 
 // Short text of a number for error messages.
@@ -1159,6 +1245,11 @@ std::optional<Options> ParseOptions(int argc, char** argv) {
     else if (a == "--holes") o.holes = static_cast<int>(ParseNumber(a, value(), 0, 8, true));
     else if (a == "--noise") o.noise = ParseNumber(a, value(), 0.0, 0.1, false);
     else if (a == "--loop") o.loop = true;
+    else if (a == "--anatomy") {
+      const std::string v = value();
+      if (v != "classic" && v != "varied") throw UsageError("--anatomy must be classic or varied, got '" + v + "'");
+      o.varied = v == "varied";
+    }
     else if (a == "--verify") o.verify = true;
     else throw UsageError("unknown option '" + a + "'");
   }
@@ -1173,11 +1264,12 @@ double Seconds(std::chrono::steady_clock::time_point since) {
 }
 
 // Both trees, resampled until they are clear of themselves and of each other.
-std::pair<std::vector<GrownBranch>, std::vector<GrownBranch>> BuildTrees(unsigned seed, int* attempts) {
+std::pair<std::vector<GrownBranch>, std::vector<GrownBranch>> BuildTrees(unsigned seed, bool varied, int* attempts) {
   std::mt19937 rng = Stream(seed, 0);
   for (*attempts = 1; *attempts <= 200; ++*attempts) {
-    std::vector<GrownBranch> lca = BuildLca(rng), rca = BuildRca(rng);
-    if (TubesClear(Tubes(lca), TreeJunctions(lca, 2.0, 2.0), 0.6) && TubesClear(Tubes(rca), TreeJunctions(rca, 2.0, 2.0), 0.6) &&
+    std::vector<GrownBranch> lca = BuildLca(rng, varied), rca = BuildRca(rng, varied);
+    if (TubesClear(Tubes(lca), TreeJunctions(lca, 2.0, 2.0, varied), 0.6) &&
+        TubesClear(Tubes(rca), TreeJunctions(rca, 2.0, 2.0, varied), 0.6) &&
         TreesApart(lca, rca, 1.0))
       return {lca, rca};
   }
@@ -1251,7 +1343,7 @@ int Run(const Options& o) {
   namespace fs = std::filesystem;
   fs::create_directories(o.out);
   int attempts = 0;
-  auto [lcaTree, rcaTree] = BuildTrees(o.seed, &attempts);
+  auto [lcaTree, rcaTree] = BuildTrees(o.seed, o.varied, &attempts);
   std::vector<ArteryOutput> arteries{{"LCA", "lca.stl", lcaTree, {}, {}, {}, 0.0}, {"RCA", "rca.stl", rcaTree, {}, {}, {}, 0.0}};
   if (o.loop) {
     std::mt19937 rng = Stream(o.seed, 1);
