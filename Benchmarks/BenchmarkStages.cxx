@@ -206,17 +206,26 @@ long long RunStraighten(ArteryState& a)
 
 long long RunPrune(ArteryState& a)
 {
-  a.r.axis = PruneSpurs(a.r.straightened, a.r.graph.position, *a.query);
-  return (long long)a.r.axis.Size();
+  a.r.pruned = PruneSpurs(a.r.straightened, a.r.graph.position, *a.query);
+  return (long long)a.r.pruned.Size();
 }
 
 long long RunRecenter(ArteryState& a)
 {
-  a.r.axisPosition = Recenter(a.r.shaved, a.r.axis, a.r.graph.position, *a.query, a.r.tets);
-  a.r.radius.assign(a.r.axisPosition.size(), 0.0);
-  const std::vector<int> nodes = Members(a.r.axis);
-  ParallelFor(int(nodes.size()), [&](int k) { a.r.radius[nodes[k]] = a.query->WallDistance(a.r.axisPosition[nodes[k]]); });
-  return (long long)a.r.axis.Size();
+  a.r.centred = Recenter(a.r.shaved, a.r.pruned, a.r.graph.position, *a.query, a.r.tets);
+  a.r.centredRadius.assign(a.r.centred.size(), 0.0);
+  const std::vector<int> nodes = Members(a.r.pruned);
+  ParallelFor(int(nodes.size()), [&](int k) { a.r.centredRadius[nodes[k]] = a.query->WallDistance(a.r.centred[nodes[k]]); });
+  return (long long)a.r.pruned.Size();
+}
+
+long long RunJunction(ArteryState& a)
+{
+  PlacedJunctions placed = PlaceJunctions(a.r.pruned, a.r.centred, a.r.centredRadius, *a.query, a.r.tets);
+  a.r.axis = std::move(placed.axis);
+  a.r.axisPosition = std::move(placed.position);
+  a.r.radius = std::move(placed.radius);
+  return (long long)placed.moves.size();
 }
 
 long long RunSegmentAxis(ArteryState& a)
@@ -245,7 +254,7 @@ const StageBenchmark kStages[] = {
   {Stage::Backward, RunBackward, 0}, {Stage::Outrageous, RunOutrageous, 0},
   {Stage::Shave, RunShave, 0},       {Stage::Straighten, RunStraighten, 0},
   {Stage::Prune, RunPrune, 0},       {Stage::Recenter, RunRecenter, 3},
-  {Stage::SegmentAxis, RunSegmentAxis, 0}, {Stage::SegmentArtery, RunSegmentArtery, 0},
+  {Stage::Junction, RunJunction, 0}, {Stage::SegmentAxis, RunSegmentAxis, 0}, {Stage::SegmentArtery, RunSegmentArtery, 0},
 };
 static_assert(std::size(kStages) == std::size_t(kStageCount), "one benchmark per artery stage");
 

@@ -35,7 +35,7 @@ const char* kUsage =
   "  medialabc run --artery A.stl --root X,Y,Z [--root ...] [--artery B.stl --root ...] [--lv LV.stl] --out DIR\n"
   "                [--delta-min auto|MM] [--theta-max-percentile P | --theta-max DEG] [--no-prune] [--no-recenter]\n"
   "                [--assignment nearest|paper] [--no-territory SEGMENT_ID ...] [--repair] [--scale S|SX,SY,SZ] [--ras]\n"
-  "                [--obstruction X,Y,Z ...] [--scene SCENEDIR] [--force]   (--out or --scene or both)\n"
+  "                [--no-junction] [--obstruction X,Y,Z ...] [--scene SCENEDIR] [--force]   (--out or --scene or both)\n"
   "  medialabc run --from-scene SCENEDIR [--delta-min ...] [--theta-max-percentile P | --theta-max DEG]\n"
   "                [--assignment ...] [--no-territory ID ...] [--no-prune] [--no-recenter] [--repair]\n"
   "                [--obstruction X,Y,Z ...] [--ras] [--scene NEWDIR] [--out DIR] [--force]\n"
@@ -211,6 +211,8 @@ int Run(const std::vector<std::string>& args)
       common.prune = false;
     else if (a == "--no-recenter")
       common.recenter = false;
+    else if (a == "--no-junction")
+      common.placeJunctions = false;
     else if (a == "--scene")
       sceneDir = value();
     else if (a == "--from-scene")

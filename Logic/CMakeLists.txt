@@ -10,6 +10,7 @@ add_library(MedialABCCore STATIC
   Core/ForwardTree.cxx
   Core/HairShaving.cxx
   Core/HeartPipeline.cxx
+  Core/JunctionPlacement.cxx
   Core/LVSegmentation.cxx
   Core/NearestUpdate.cxx
   Core/NodeLocator.cxx

@@ -289,6 +289,14 @@ nlohmann::json ArterySummary(const ArteryPipeline& artery)
                      {"nodal_angles", r.angleFit.samples}};
   j["recenter"] = p.recenter;
   j["prune"] = p.prune;
+  j["junction"] = p.placeJunctions;
+  nlohmann::json moves = nlohmann::json::array(); // side branches `junction` moved to their take-off
+  for (const JunctionMove& m : r.junctionMoves)
+    moves.push_back({{"take_off", ToJson(m.takeOff)},
+                     {"branch_point_before", ToJson(r.centred[m.branchPoint])},
+                     {"branch_point", ToJson(r.axisPosition[m.newBranchPoint])},
+                     {"parting", ToJson(r.axisPosition[m.parting])}});
+  j["junction_moves"] = moves;
   j["assignment"] = AssignmentAsString(p.assignment);
   int ends = 0;
   {

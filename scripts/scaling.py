@@ -26,7 +26,7 @@ import numpy as np
 ARTERY_FACES = 12000  # per artery mesh, Model-13 size
 LV_FACES = 70000
 ARTERY_STAGES = ["check", "cdt", "graph", "forward", "backward", "outrageous", "shave", "straighten",
-                 "prune", "recenter", "segment-axis", "segment-artery"]
+                 "prune", "recenter", "junction", "segment-axis", "segment-artery"]
 AXIS_STAGES = ARTERY_STAGES[:ARTERY_STAGES.index("segment-axis") + 1]  # what MCF skeletonization replaces
 LV_STAGES = {"lv-check": "check", "cdt-lv": "cdt-lv", "segment-lv": "segment-lv"}  # column -> summary key
 

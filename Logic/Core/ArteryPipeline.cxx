@@ -21,7 +21,7 @@ const char* StageName(Stage stage)
 {
   static const char* names[kStageCount] = {"check",      "cdt",     "graph",      "forward",
                                            "backward",   "outrageous", "shave", "straighten",
-                                           "prune",      "recenter",   "segment-axis", "segment-artery"};
+                                           "prune",      "recenter",   "junction",   "segment-axis", "segment-artery"};
   return names[int(stage)];
 }
 
@@ -62,6 +62,8 @@ void ArteryPipeline::SetParameters(const ArteryParameters& p)
     stale(Stage::Prune);
   if (p.recenter != parameters_.recenter)
     stale(Stage::Recenter);
+  if (p.placeJunctions != parameters_.placeJunctions)
+    stale(Stage::Junction);
   if (p.splitPoints != parameters_.splitPoints)
     stale(Stage::SegmentAxis);
   if (p.assignment != parameters_.assignment)
@@ -159,22 +161,35 @@ void ArteryPipeline::Run(Stage stage)
       size = (long long)r.straightened.Size();
       break;
     case Stage::Prune:
-      r.axis = parameters_.prune ? PruneSpurs(r.straightened, r.graph.position, *query_, 3.0, &graphWall_) : r.straightened;
-      size = (long long)r.axis.Size();
+      r.pruned = parameters_.prune ? PruneSpurs(r.straightened, r.graph.position, *query_, 3.0, &graphWall_) : r.straightened;
+      size = (long long)r.pruned.Size();
       break;
     case Stage::Recenter:
-      r.axisPosition = parameters_.recenter ? Recenter(r.shaved, r.axis, r.graph.position, *query_, r.tets, {}, &recenterCache_)
-                                            : r.graph.position;
-      r.radius.resize(r.axisPosition.size(), 0.0);
-      radiusAt_.resize(r.axisPosition.size(), Vec3{NAN, NAN, NAN});
-      ParallelFor(int(r.axis.parent.size()), [&](int n) {
-        if (r.axis.Contains(n) && r.axisPosition[n] != radiusAt_[n])
+      r.centred = parameters_.recenter ? Recenter(r.shaved, r.pruned, r.graph.position, *query_, r.tets, {}, &recenterCache_)
+                                       : r.graph.position;
+      r.centredRadius.resize(r.centred.size(), 0.0);
+      radiusAt_.resize(r.centred.size(), Vec3{NAN, NAN, NAN});
+      ParallelFor(int(r.pruned.parent.size()), [&](int n) {
+        if (r.pruned.Contains(n) && r.centred[n] != radiusAt_[n])
         {
-          r.radius[n] = query_->WallDistance(r.axisPosition[n]);
-          radiusAt_[n] = r.axisPosition[n];
+          r.centredRadius[n] = query_->WallDistance(r.centred[n]);
+          radiusAt_[n] = r.centred[n];
         }
       });
-      size = (long long)r.axis.Size();
+      size = (long long)r.pruned.Size();
+      break;
+    case Stage::Junction:
+      if (parameters_.placeJunctions)
+      {
+        PlacedJunctions placed = PlaceJunctions(r.pruned, r.centred, r.centredRadius, *query_, r.tets);
+        r.axis = std::move(placed.axis);
+        r.axisPosition = std::move(placed.position);
+        r.radius = std::move(placed.radius);
+        r.junctionMoves = std::move(placed.moves);
+      }
+      else
+        r.axis = r.pruned, r.axisPosition = r.centred, r.radius = r.centredRadius, r.junctionMoves.clear();
+      size = (long long)r.junctionMoves.size();
       break;
     case Stage::SegmentAxis:
     {

@@ -8,6 +8,7 @@
 #include "AxisSegmentation.h"
 #include "ForwardTree.h"
 #include "HairShaving.h"
+#include "JunctionPlacement.h"
 #include "LogNormalFit.h"
 #include "MeshCheck.h"
 #include "NearestUpdate.h"
@@ -35,6 +36,7 @@ enum class Stage
   Straighten,
   Prune,
   Recenter,
+  Junction,
   SegmentAxis,
   SegmentArtery,
   Count
@@ -55,6 +57,7 @@ struct ArteryParameters
   double thetaMaxPercentile = 95.0;         // of the log-normal fit of the nodal angles (Appendix B)
   bool prune = true;                        // the extra `prune` stage
   bool recenter = true;                     // the extra `recenter` stage
+  bool placeJunctions = true;               // the extra `junction` stage
   std::vector<Vec3> splitPoints;            // manual split points (§5.1), snapped to the nearest axis node
   Assignment assignment = Assignment::Nearest; // `segment-artery`
   bool repair = false;                      // `check` repairs what it can (MeshRepair)
@@ -86,9 +89,13 @@ struct ArteryResult
   NodalAngles nodalAngles;
   LogNormal angleFit;
   double thetaMax = 0.0;
-  Tree axis;                       // the medial axis: straightened, then pruned
-  std::vector<Vec3> axisPosition;  // node positions after `recenter` (circumcentres where it is off)
+  Tree pruned;                     // straightened, then pruned
+  std::vector<Vec3> centred;       // node positions after `recenter` (circumcentres where it is off)
+  std::vector<double> centredRadius; // per node of `pruned`: distance to the wall at `centred`, mm
+  Tree axis;                       // the medial axis: `pruned` with branch points at the take-offs
+  std::vector<Vec3> axisPosition;  // node positions after `junction`
   std::vector<double> radius;      // per node: distance to the wall, mm (0 off the axis)
+  std::vector<JunctionMove> junctionMoves; // the side branches `junction` moved
   AxisSegments segments;
   std::vector<Vec3> cycleCuts;     // with genus > 0: where the axis's loops were cut open
   std::vector<int> tetNode;        // per tet: the axis node it is assigned to

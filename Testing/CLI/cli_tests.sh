@@ -130,7 +130,7 @@ assert rows[0].split("\t")[:3] == ["SegmentId", "ArteryId", "ParentSegmentId"], 
 assert len([x for x in rows[1:] if x]) == c.GetNumberOfCells()
 s = json.load(open(f"{d}/summary.json"))["arteries"][0]
 stages = ["check", "cdt", "graph", "forward", "backward", "outrageous", "shave", "straighten", "prune",
-          "recenter", "segment-axis", "segment-artery"]
+          "recenter", "junction", "segment-axis", "segment-artery"]
 assert list(s["stages"]) == sorted(stages) or set(s["stages"]) == set(stages), s["stages"].keys()
 assert s["thresholds"]["delta_min"] > 0 and 0 < s["thresholds"]["theta_max_deg"] <= 180
 PY

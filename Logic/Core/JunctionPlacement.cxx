@@ -1,0 +1,246 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "JunctionPlacement.h"
+
+#include "TetWalk.h"
+#include "TreeUtils.h"
+
+#include <Eigen/Eigenvalues>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace medialabc {
+namespace {
+
+/// `first` and the nodes below it while each has exactly one child: up to a branch point or a leaf.
+std::vector<int> ChainFrom(int first, const Children& children)
+{
+  std::vector<int> chain{first};
+  while (children.Count(chain.back()) == 1)
+    chain.push_back(*children.begin(chain.back()));
+  return chain;
+}
+
+/// Mean radius of the first few nodes of a chain: how wide the branch it starts is.
+double ChainWidth(const std::vector<int>& chain, const std::vector<double>& radius)
+{
+  const std::size_t n = std::min<std::size_t>(chain.size(), 8);
+  double sum = 0.0;
+  for (std::size_t k = 0; k < n; ++k)
+    sum += radius[chain[k]];
+  return sum / double(n);
+}
+
+/// The median radius of a chain's nodes within `reach` mm of its start: the branch's own width.
+double MedianRadius(const std::vector<int>& chain, const std::vector<Vec3>& position, const std::vector<double>& radius,
+                    double reach)
+{
+  std::vector<double> r{radius[chain[0]]};
+  double arc = 0.0;
+  for (std::size_t k = 1; k < chain.size() && arc < reach; ++k)
+  {
+    arc += Distance(position[chain[k - 1]], position[chain[k]]);
+    r.push_back(radius[chain[k]]);
+  }
+  std::nth_element(r.begin(), r.begin() + long(r.size() / 2), r.end());
+  return r[r.size() / 2];
+}
+
+/// The parent's axis through branch point `j`: up to `reach` mm upstream, then down the widest child
+/// (through further branch points) up to `reach` mm; `skip` is not taken downstream at `j`.
+std::vector<int> ParentPath(int j, int skip, const Tree& tree, const Children& children,
+                            const std::vector<Vec3>& position, const std::vector<double>& radius, double reach)
+{
+  std::vector<int> up{j};
+  for (double arc = 0.0; tree.parent[up.back()] >= 0 && arc < reach;)
+  {
+    const int p = tree.parent[up.back()];
+    arc += Distance(position[p], position[up.back()]);
+    up.push_back(p);
+  }
+  std::vector<int> path(up.rbegin(), up.rend());
+  for (double arc = 0.0; arc < reach && children.Count(path.back()) > 0;)
+  {
+    int next = -1;
+    double widest = -1.0;
+    for (const int* c = children.begin(path.back()); c != children.end(path.back()); ++c)
+      if (!(path.back() == j && *c == skip))
+        if (const double w = ChainWidth(ChainFrom(*c, children), radius); w > widest)
+          widest = w, next = *c;
+    if (next < 0)
+      break;
+    arc += Distance(position[path.back()], position[next]);
+    path.push_back(next);
+  }
+  return path;
+}
+
+/// Parameter in [0, 1] of the point of segment ab nearest to p.
+double SegmentParameter(const Vec3& p, const Vec3& a, const Vec3& b)
+{
+  const Vec3 ab = b - a;
+  const double l2 = Dot(ab, ab);
+  return l2 > 0.0 ? std::clamp(Dot(p - a, ab) / l2, 0.0, 1.0) : 0.0;
+}
+
+/// The nearest point of the polyline through `path` to p: its distance and the path index nearest to it.
+std::pair<double, int> NearestOnPath(const Vec3& p, const std::vector<int>& path, const std::vector<Vec3>& position)
+{
+  double best = std::numeric_limits<double>::infinity();
+  int node = 0;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k)
+  {
+    const Vec3 &a = position[path[k]], &b = position[path[k + 1]];
+    const double t = SegmentParameter(p, a, b);
+    const double d = Distance(p, a + t * (b - a));
+    if (d < best)
+      best = d, node = int(t < 0.5 ? k : k + 1);
+  }
+  return {best, node};
+}
+
+/// Least-squares line through the points: centroid and unit direction (the principal axis).
+std::pair<Vec3, Vec3> FitLine(const std::vector<Vec3>& points)
+{
+  Vec3 centroid{0, 0, 0};
+  for (const Vec3& p : points)
+    centroid = centroid + p;
+  centroid = (1.0 / double(points.size())) * centroid;
+  Eigen::Matrix3d scatter = Eigen::Matrix3d::Zero();
+  for (const Vec3& p : points)
+  {
+    const Eigen::Vector3d d(p[0] - centroid[0], p[1] - centroid[1], p[2] - centroid[2]);
+    scatter += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
+  const Eigen::Vector3d u = solver.eigenvectors().col(2); // the largest eigenvalue's
+  return {centroid, {u[0], u[1], u[2]}};
+}
+
+/// Closest approach of the ray m + t u (t >= 0) to the polyline through `path`: the point of the
+/// polyline, the distance, and the path index nearest to that point.
+struct Approach
+{
+  Vec3 point{};
+  double distance = std::numeric_limits<double>::infinity();
+  int index = -1;
+};
+
+Approach RayToPath(const Vec3& m, const Vec3& u, const std::vector<int>& path, const std::vector<Vec3>& position)
+{
+  Approach best;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k)
+  {
+    const Vec3 &a = position[path[k]], &b = position[path[k + 1]];
+    // Minimise |m + t u - (a + s (b - a))| over t >= 0, s in [0, 1] (u is a unit vector).
+    const Vec3 v = b - a, w = m - a;
+    const double vv = Dot(v, v), uv = Dot(u, v), uw = Dot(u, w), vw = Dot(v, w);
+    const double den = vv - uv * uv;
+    double s = den > 1e-12 ? std::clamp((vw - uv * uw) / den, 0.0, 1.0) : 0.0;
+    double t = std::max(0.0, Dot(u, a + s * v - m));
+    s = vv > 0.0 ? std::clamp(Dot(m + t * u - a, v) / vv, 0.0, 1.0) : 0.0;
+    t = std::max(0.0, Dot(u, a + s * v - m));
+    const Vec3 onPath = a + s * v;
+    const double d = Distance(m + t * u, onPath);
+    if (d < best.distance)
+      best = {onPath, d, int(s < 0.5 ? k : k + 1)};
+  }
+  return best;
+}
+
+} // namespace
+
+PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& position, const std::vector<double>& radius,
+                               const SurfaceQuery& surface, const TetMesh& tets, const JunctionOptions& options)
+{
+  PlacedJunctions out{axis, position, radius, {}};
+  const Children children = BuildChildren(axis);
+  Tree& tree = out.axis;
+  for (int j : Members(axis))
+  {
+    if (axis.parent[j] < 0 || children.Count(j) < 2)
+      continue;
+    // The widest child continues the parent; every other one is a side branch.
+    int main = -1;
+    double widest = -1.0;
+    for (const int* c = children.begin(j); c != children.end(j); ++c)
+      if (const double w = ChainWidth(ChainFrom(*c, children), radius); w > widest)
+        widest = w, main = *c;
+    for (const int* c = children.begin(j); c != children.end(j); ++c)
+    {
+      if (*c == main)
+        continue;
+      const std::vector<int> side = ChainFrom(*c, children);
+      const std::vector<int> parent = ParentPath(j, *c, axis, children, position, radius, options.parentReachMm);
+      if (parent.size() < 3)
+        continue;
+      // The parting: the first side node a ball of the side branch's own radius around which is
+      // clear of the parent's (node radii dip in the crotch, so the branch's median radius is used).
+      const double sideRadius = MedianRadius(side, position, radius, options.sideRadiusReachMm);
+      std::size_t part = 0;
+      for (; part < side.size(); ++part)
+      {
+        const auto [d, k] = NearestOnPath(position[side[part]], parent, position);
+        if (d >= radius[parent[k]] + sideRadius)
+          break;
+      }
+      if (part == side.size())
+        continue;
+      // The side branch's own axis past the parting, followed back to the parent's axis.
+      const double fitLength = std::max(options.minFitMm, options.fitRadii * sideRadius);
+      std::vector<Vec3> fit{position[side[part]]};
+      double link = 0.0;
+      for (std::size_t k = part + 1; k < side.size() && link < fitLength; ++k)
+      {
+        link += Distance(position[side[k - 1]], position[side[k]]);
+        fit.push_back(position[side[k]]);
+      }
+      if (fit.size() < 3)
+        continue;
+      auto [centre, u] = FitLine(fit);
+      if (Dot(u, fit.back() - fit.front()) > 0.0)
+        u = -1.0 * u; // point back, toward the parent
+      const Approach meet = RayToPath(centre, u, parent, position);
+      const int attach = parent[meet.index];
+      if (!(meet.distance <= radius[attach]) || !tree.Contains(attach))
+        continue; // the continuation misses the parent's lumen: keep the branch as it is
+      // Nodes on the straight line from the take-off to the parting, spaced as the side's nodes are.
+      const Vec3 from = meet.point, to = position[side[part]];
+      const double length = Distance(from, to);
+      const double spacing = std::max(0.05, link / double(fit.size() - 1));
+      const int steps = int(length / spacing);
+      std::vector<int> route;
+      std::vector<Vec3> places;
+      int hint = side[part];
+      bool ok = true;
+      Vec3 previous = out.position[attach];
+      for (int s = 1; s < steps && ok; ++s)
+      {
+        const Vec3 x = from + (double(s) / double(steps)) * (to - from);
+        const int t = LocateTet(tets, hint, x);
+        if (t < 0 || tree.Contains(t) || std::find(route.begin(), route.end(), t) != route.end())
+          continue;
+        ok = surface.Inside(x) && !surface.Crosses(previous, x);
+        route.push_back(t), places.push_back(x), previous = x, hint = t;
+      }
+      if (!ok || surface.Crosses(previous, to))
+        continue;
+      for (std::size_t k = 0; k < part; ++k)
+        tree.parent[side[k]] = Tree::kAbsent;
+      int up = attach;
+      for (std::size_t k = 0; k < route.size(); ++k)
+      {
+        tree.parent[route[k]] = up;
+        out.position[route[k]] = places[k];
+        out.radius[route[k]] = surface.WallDistance(places[k]);
+        up = route[k];
+      }
+      tree.parent[side[part]] = up;
+      out.moves.push_back({j, attach, side[part], from});
+    }
+  }
+  return out;
+}
+
+} // namespace medialabc

@@ -1,0 +1,54 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Stage `junction` (an addition to the paper): branch points at the true take-off of each side
+// branch. Where a side branch leaves at an acute angle its lumen stays merged with the parent's
+// for several millimetres; the medial axis follows the parent through that merged part and turns
+// off at right angles where the lumens part, downstream of the true take-off. This stage continues
+// the side branch's own axis, fitted past the parting, back to where it meets the parent's axis,
+// moves the branch point there along the parent and re-routes the side branch's first part along
+// that continuation.
+#pragma once
+
+#include "SurfaceQuery.h"
+#include "Types.h"
+
+namespace medialabc {
+
+struct JunctionOptions
+{
+  double parentReachMm = 12.0; // how far up- and downstream of a branch point the parent's axis is followed
+  double fitRadii = 3.0;       // the side branch's axis is fitted over this many of its radii past the parting
+  double minFitMm = 2.0;       // ... and over at least this length
+  double sideRadiusReachMm = 10.0; // a side branch's radius: the median over this length of its chain
+};
+
+/// One side branch whose start was moved.
+struct JunctionMove
+{
+  int branchPoint = -1; // the node the side branch left from before
+  int newBranchPoint = -1; // the parent's axis node it leaves from now
+  int parting = -1;     // the side branch's first node whose lumen is apart from the parent's
+  Vec3 takeOff{};       // where its fitted axis meets the parent's (mm)
+};
+
+struct PlacedJunctions
+{
+  Tree axis;                    // the tree with the side branches re-attached
+  std::vector<Vec3> position;   // node positions (the re-routed nodes on the continuation)
+  std::vector<double> radius;   // wall distance per node (re-measured for the re-routed nodes)
+  std::vector<JunctionMove> moves;
+};
+
+/// For every branch point of `axis` (a node with a parent and two or more children): the child chain
+/// whose radius downstream is largest continues the parent; each other child chain is a side branch.
+/// Its parting is its first node whose inscribed ball is clear of the parent's (distance to the
+/// parent's axis >= the two radii); a line fitted (least squares) to its nodes over the next
+/// `fitRadii` radii is followed back to its closest approach to the parent's axis, the take-off. The
+/// side branch then leaves from the parent's node nearest the take-off, and its nodes before the
+/// parting are replaced by nodes of the CDT (node n is tet n) on the straight line from the take-off
+/// to the parting, each placed on that line. A move is made only when every new node lies inside the
+/// artery and no new link crosses its wall; otherwise the side branch stays as it was.
+/// O(branch points x (parent reach + chain length)) plus a walk through `tets` per new node.
+PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& position, const std::vector<double>& radius,
+                               const SurfaceQuery& surface, const TetMesh& tets, const JunctionOptions& options = {});
+
+} // namespace medialabc
