@@ -40,8 +40,8 @@ struct PlacedJunctions
 
 /// For every branch point of `axis` (a node with a parent and two or more children): the child chain
 /// whose radius downstream is largest continues the parent; each other child chain is a side branch.
-/// Its parting is its first node whose inscribed ball is clear of the parent's (distance to the
-/// parent's axis >= the two radii); a line fitted (least squares) to its nodes over the next
+/// Its parting is its first node where a ball of the side branch's radius (the median of its nodes'
+/// wall distances over `sideRadiusReachMm`) is clear of the parent's inscribed ball; a line fitted (least squares) to its nodes over the next
 /// `fitRadii` radii is followed back to its closest approach to the parent's axis, the take-off. The
 /// side branch then leaves from the parent's node nearest the take-off, and its nodes before the
 /// parting are replaced by nodes of the CDT (node n is tet n) on the straight line from the take-off
