@@ -388,6 +388,21 @@ void BM_ThetaMaxChange(benchmark::State& state)
                   [](ArteryParameters& p, double degrees) { p.thetaMaxDegrees = degrees; });
 }
 
+/// The same without the `junction` stage: what the stage adds to a θ_max change.
+void BM_ThetaMaxChangeWithoutJunction(benchmark::State& state)
+{
+  ChangeThreshold(state, Interactive().thetaMax, 0.8, [](ArteryParameters& p, double degrees) {
+    p.thetaMaxDegrees = degrees;
+    p.placeJunctions = false;
+  });
+  for (int a = 0; a < Interactive().heart.ArteryCount(); ++a) // as the other benchmarks expect it
+  {
+    ArteryParameters p = Interactive().heart.Artery(a).Parameters();
+    p.placeJunctions = true;
+    Interactive().heart.Artery(a).SetParameters(p);
+  }
+}
+
 /// One obstruction query, cycling through the true centerline points of both arteries.
 void BM_Query(benchmark::State& state)
 {
@@ -480,6 +495,7 @@ void RegisterAll()
   Register("BM_EndToEnd", 3, BM_EndToEnd);
   Register("BM_DeltaMinChange", 20, BM_DeltaMinChange);
   Register("BM_ThetaMaxChange", 20, BM_ThetaMaxChange);
+  Register("BM_ThetaMaxChangeWithoutJunction", 20, BM_ThetaMaxChangeWithoutJunction);
   Register("BM_Query", 0, BM_Query)->Unit(benchmark::kMicrosecond);
   Register("BM_CdtLV", 3, BM_CdtLV);
   Register("BM_SegmentLV", 5, BM_SegmentLV);

@@ -22,13 +22,13 @@ std::vector<int> ChainFrom(int first, const Children& children)
   return chain;
 }
 
-/// Mean radius of the first few nodes of a chain: how wide the branch it starts is.
-double ChainWidth(const std::vector<int>& chain, const std::vector<double>& radius)
+/// Mean radius of the first few nodes down the chain that starts at `first`: how wide its branch is.
+double ChainWidth(int first, const Children& children, const std::vector<double>& radius)
 {
-  const std::size_t n = std::min<std::size_t>(chain.size(), 8);
-  double sum = 0.0;
-  for (std::size_t k = 0; k < n; ++k)
-    sum += radius[chain[k]];
+  double sum = radius[first];
+  int n = 1;
+  for (int v = first; n < 8 && children.Count(v) == 1; ++n)
+    v = *children.begin(v), sum += radius[v];
   return sum / double(n);
 }
 
@@ -64,10 +64,13 @@ std::vector<int> ParentPath(int j, int skip, const Tree& tree, const Children& c
   {
     int next = -1;
     double widest = -1.0;
-    for (const int* c = children.begin(path.back()); c != children.end(path.back()); ++c)
-      if (!(path.back() == j && *c == skip))
-        if (const double w = ChainWidth(ChainFrom(*c, children), radius); w > widest)
-          widest = w, next = *c;
+    if (children.Count(path.back()) == 1 && path.back() != j)
+      next = *children.begin(path.back());
+    else
+      for (const int* c = children.begin(path.back()); c != children.end(path.back()); ++c)
+        if (!(path.back() == j && *c == skip))
+          if (const double w = ChainWidth(*c, children, radius); w > widest)
+            widest = w, next = *c;
     if (next < 0)
       break;
     arc += Distance(position[path.back()], position[next]);
@@ -165,7 +168,7 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
     int main = -1;
     double widest = -1.0;
     for (const int* c = children.begin(j); c != children.end(j); ++c)
-      if (const double w = ChainWidth(ChainFrom(*c, children), radius); w > widest)
+      if (const double w = ChainWidth(*c, children, radius); w > widest)
         widest = w, main = *c;
     for (const int* c = children.begin(j); c != children.end(j); ++c)
     {
