@@ -197,6 +197,27 @@ const char* const kXml = R"XML(<?xml version="1.0" encoding="UTF-8"?>
       <default>0</default>
       <description><![CDATA[The myocardium at risk over the LV volume, 0 to 1.]]></description>
     </double>
+    <boolean>
+      <name>bifurcationLesion</name>
+      <label>Bifurcation lesion</label>
+      <channel>output</channel>
+      <default>false</default>
+      <description><![CDATA[Whether an obstruction point lies within max(2 mm, the vessel's radius) of a branch point, along the axis.]]></description>
+    </boolean>
+    <double>
+      <name>atRiskWithSideBranchMl</name>
+      <label>At risk with the side branch (mL)</label>
+      <channel>output</channel>
+      <default>0</default>
+      <description><![CDATA[For the first obstruction point that is a bifurcation lesion: the myocardium at risk if the lesion also blocks the branch point's side branches, mL; 0 when none is.]]></description>
+    </double>
+    <double>
+      <name>atRiskWithoutSideBranchMl</name>
+      <label>At risk without the side branch (mL)</label>
+      <channel>output</channel>
+      <default>0</default>
+      <description><![CDATA[For the same obstruction point: the myocardium at risk if the lesion spares the side branches, mL; 0 when none is a bifurcation lesion.]]></description>
+    </double>
     <double>
       <name>lvVolumeMl</name>
       <label>LV volume (mL)</label>
@@ -505,11 +526,16 @@ int Run(const Arguments& a)
   }
 
   AtRisk risk;
+  BifurcationLesion lesion; // of the first obstruction point that is one
   if (!a.obstructions.empty())
   {
     std::vector<AtRisk> single;
     for (const Vec3& p : a.obstructions)
+    {
       single.push_back(heart.Index().Query(p));
+      if (!lesion.lesion && single.back().bifurcation.lesion)
+        lesion = single.back().bifurcation;
+    }
     risk = heart.Index().Union(single);
   }
   Progress(0.9);
@@ -538,7 +564,10 @@ int Run(const Arguments& a)
       out.precision(std::numeric_limits<double>::max_digits10);
       out << "atRiskVolumeMl = " << risk.volumeMm3 / 1000.0 << "\n"
           << "atRiskFraction = " << risk.fraction << "\n"
-          << "lvVolumeMl = " << (heart.HasLV() ? heart.LV().volume : 0.0) / 1000.0 << "\n";
+          << "lvVolumeMl = " << (heart.HasLV() ? heart.LV().volume : 0.0) / 1000.0 << "\n"
+          << "bifurcationLesion = " << (lesion.lesion ? "true" : "false") << "\n"
+          << "atRiskWithSideBranchMl = " << (lesion.lesion ? lesion.withSideBranchMm3 / 1000.0 : 0.0) << "\n"
+          << "atRiskWithoutSideBranchMl = " << (lesion.lesion ? lesion.withoutSideBranchMm3 / 1000.0 : 0.0) << "\n";
       out.close();
       if (!out)
         throw Error(path + ": could not be written");

@@ -392,6 +392,36 @@ nlohmann::json AtRiskJson(const AtRisk& a, const AxisForest& forest)
   return j;
 }
 
+/// The branch points next to an obstruction and, for a bifurcation lesion, the answer with and
+/// without its side branches (README: "Lesions at a bifurcation").
+nlohmann::json BifurcationJson(const BifurcationLesion& b, const TerritoryIndex& index)
+{
+  const AxisForest& f = index.Forest();
+  auto point = [&](const NearBranchPoint& p) -> nlohmann::json {
+    if (p.node < 0)
+      return nullptr;
+    const Vec3& x = f.position[p.node];
+    return {{"node", f.localNode[p.node]}, {"artery", f.artery[p.node]}, {"position", {x[0], x[1], x[2]}},
+            {"distance_mm", p.distanceMm}};
+  };
+  nlohmann::json j = {{"upstream_branch_point", point(b.upstream)},
+                      {"downstream_branch_point", point(b.downstream)},
+                      {"lesion", b.lesion}};
+  if (b.lesion)
+  {
+    std::vector<int> segments;
+    for (int c : b.sideBranchNodes)
+      segments.push_back(f.segment[c]);
+    const double lv = index.LVVolume() > 0 ? index.LVVolume() : 1.0;
+    j["side_branch_segments"] = segments;
+    j["at_risk_volume_with_side_branch_mm3"] = b.withSideBranchMm3;
+    j["at_risk_fraction_with_side_branch"] = b.withSideBranchMm3 / lv;
+    j["at_risk_volume_without_side_branch_mm3"] = b.withoutSideBranchMm3;
+    j["at_risk_fraction_without_side_branch"] = b.withoutSideBranchMm3 / lv;
+  }
+  return j;
+}
+
 int Query(const std::vector<std::string>& args)
 {
   std::string result, out;
@@ -440,6 +470,7 @@ int Query(const std::vector<std::string>& args)
     nlohmann::json j = AtRiskJson(single.back(), index.Forest());
     j["point"] = {p[0], p[1], p[2]};
     j["distance_mm"] = single.back().distanceMm;
+    j["bifurcation"] = BifurcationJson(single.back().bifurcation, index);
     list.push_back(j);
   }
   const AtRisk all = index.Union(single);

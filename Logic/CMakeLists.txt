@@ -6,6 +6,7 @@ add_library(MedialABCCore STATIC
   Core/ArterySegmentation.cxx
   Core/AxisSegmentation.cxx
   Core/BackwardTree.cxx
+  Core/BifurcationLesion.cxx
   Core/CycleCuts.cxx
   Core/ForwardTree.cxx
   Core/HairShaving.cxx

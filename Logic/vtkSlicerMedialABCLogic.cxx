@@ -746,6 +746,42 @@ double vtkSlicerMedialABCLogic::GetObstructionDistance(int obstruction)
   return this->Internal->single[obstruction].distanceMm;
 }
 
+double vtkSlicerMedialABCLogic::GetObstructionUpstreamBranchPointDistance(int obstruction)
+{
+  if (obstruction < 0 || obstruction >= this->GetNumberOfObstructions())
+    return std::nan("");
+  const NearBranchPoint& b = this->Internal->single[obstruction].bifurcation.upstream;
+  return b.node >= 0 ? b.distanceMm : std::nan("");
+}
+
+double vtkSlicerMedialABCLogic::GetObstructionDownstreamBranchPointDistance(int obstruction)
+{
+  if (obstruction < 0 || obstruction >= this->GetNumberOfObstructions())
+    return std::nan("");
+  const NearBranchPoint& b = this->Internal->single[obstruction].bifurcation.downstream;
+  return b.node >= 0 ? b.distanceMm : std::nan("");
+}
+
+bool vtkSlicerMedialABCLogic::GetObstructionIsBifurcationLesion(int obstruction)
+{
+  return obstruction >= 0 && obstruction < this->GetNumberOfObstructions() &&
+         this->Internal->single[obstruction].bifurcation.lesion;
+}
+
+double vtkSlicerMedialABCLogic::GetObstructionAtRiskVolumeWithSideBranch(int obstruction)
+{
+  if (!this->GetObstructionIsBifurcationLesion(obstruction))
+    return std::nan("");
+  return this->Internal->single[obstruction].bifurcation.withSideBranchMm3;
+}
+
+double vtkSlicerMedialABCLogic::GetObstructionAtRiskVolumeWithoutSideBranch(int obstruction)
+{
+  if (!this->GetObstructionIsBifurcationLesion(obstruction))
+    return std::nan("");
+  return this->Internal->single[obstruction].bifurcation.withoutSideBranchMm3;
+}
+
 bool vtkSlicerMedialABCLogic::GetAtRiskSegments(vtkIntArray* segments)
 {
   return Protected(this->LastErrorMessage, false, [&]() -> bool {

@@ -175,6 +175,15 @@ public:
   double GetObstructionAtRiskVolume(int obstruction);
   int GetObstructionSegment(int obstruction);
   double GetObstructionDistance(int obstruction);
+  /// Bifurcation lesions: the distance along the axis (mm) to the nearest branch point up- and
+  /// downstream of an obstruction's node (NaN: none within 50 mm); whether one lies within max(2 mm,
+  /// the vessel's radius there); and then the at-risk volume (mm^3) if the lesion also blocks that
+  /// branch point's side branches, and if it does not (NaN when it is no bifurcation lesion).
+  double GetObstructionUpstreamBranchPointDistance(int obstruction);
+  double GetObstructionDownstreamBranchPointDistance(int obstruction);
+  bool GetObstructionIsBifurcationLesion(int obstruction);
+  double GetObstructionAtRiskVolumeWithSideBranch(int obstruction);
+  double GetObstructionAtRiskVolumeWithoutSideBranch(int obstruction);
   /// Global SegmentIds whose distal end lies at or below an obstruction.
   bool GetAtRiskSegments(vtkIntArray* segments);
   /// The LV surface with cell data SegmentId and AtRisk (0/1).

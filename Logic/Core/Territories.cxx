@@ -11,7 +11,9 @@ TerritoryIndex::TerritoryIndex(AxisForest forest, std::vector<double> nodeVolume
   : forest_(std::move(forest)), subtreeVolume_(std::move(nodeVolume)), lvVolume_(lvVolume)
 {
   const int n = forest_.NodeCount();
-  std::vector<int> offset(n + 1, 0), child;
+  std::vector<int>& offset = childOffset_;
+  std::vector<int>& child = child_;
+  offset.assign(n + 1, 0);
   for (int p : forest_.parent)
     if (p >= 0)
       ++offset[p + 1];
@@ -116,6 +118,7 @@ AtRisk TerritoryIndex::Query(const Vec3& p, double maxDistance) const
       node = v;
   AtRisk a = Answer({node});
   a.distanceMm = distance;
+  a.bifurcation = ReportBifurcationLesion(*this, node, a.volumeMm3);
   return a;
 }
 

@@ -4,6 +4,7 @@
 // their subtree sums are precomputed, so a query is a nearest-node search plus O(1) per obstruction.
 #pragma once
 
+#include "BifurcationLesion.h"
 #include "NodeLocator.h"
 #include "Types.h"
 
@@ -32,6 +33,7 @@ struct AtRisk
   double volumeMm3 = 0.0;
   double fraction = 0.0;               // of the LV volume
   double distanceMm = 0.0;             // from the point to the nearest artery wall (single queries)
+  BifurcationLesion bifurcation;       // single queries: the branch points next to it
 };
 
 class TerritoryIndex
@@ -57,6 +59,10 @@ public:
 
   const AxisForest& Forest() const { return forest_; }
   double SubtreeVolume(int node) const { return subtreeVolume_[node]; }
+  int ChildCount(int node) const { return childOffset_[node + 1] - childOffset_[node]; }
+  int Child(int node, int k) const { return child_[childOffset_[node] + k]; }
+  /// Path length from the node's root along the axis, mm.
+  double Depth(int node) const { return depth_[node]; }
   double LVVolume() const { return lvVolume_; }
 
 private:
@@ -64,6 +70,7 @@ private:
 
   AxisForest forest_;
   std::vector<double> subtreeVolume_;
+  std::vector<int> childOffset_, child_; // children of node n: child_[childOffset_[n] .. childOffset_[n + 1])
   std::vector<int> enter_, leave_; // Euler-tour interval of each node's subtree
   std::vector<double> depth_;      // path length from the root, mm
   double lvVolume_;

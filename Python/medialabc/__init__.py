@@ -18,6 +18,8 @@ come as numpy arrays, and every other method of the logic is reachable through i
 All coordinates are LPS millimetres (3D Slicer's file convention; a file's SPACE tag is honoured).
 """
 
+import math
+
 from vtkmodules.util import numpy_support as _numpy_support
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray, vtkPoints
 
@@ -234,6 +236,24 @@ class Session:
         """Obstruction points (LPS mm); returns (at-risk volume mm^3, fraction of the LV) of their union."""
         self._check(self.logic.QueryAtRisk(_points(points)))
         return self.logic.GetAtRiskVolume(), self.logic.GetAtRiskFraction()
+
+    def bifurcations(self):
+        """Per obstruction of the last query_at_risk: a dict with the distances (mm, along the axis) to
+        the nearest branch point upstream and downstream (None: none within 50 mm), whether it is a
+        bifurcation lesion (a branch point within max(2 mm, the vessel's radius there)) and, if so, the
+        at-risk volume (mm^3) with and without that branch point's side branches."""
+        logic, out = self.logic, []
+        for i in range(logic.GetNumberOfObstructions()):
+            up, down = logic.GetObstructionUpstreamBranchPointDistance(i), logic.GetObstructionDownstreamBranchPointDistance(i)
+            lesion = bool(logic.GetObstructionIsBifurcationLesion(i))
+            entry = {"upstream_branch_point_mm": None if math.isnan(up) else up,
+                     "downstream_branch_point_mm": None if math.isnan(down) else down,
+                     "lesion": lesion, "at_risk_volume_mm3": logic.GetObstructionAtRiskVolume(i)}
+            if lesion:
+                entry["at_risk_volume_with_side_branch_mm3"] = logic.GetObstructionAtRiskVolumeWithSideBranch(i)
+                entry["at_risk_volume_without_side_branch_mm3"] = logic.GetObstructionAtRiskVolumeWithoutSideBranch(i)
+            out.append(entry)
+        return out
 
     def write_results(self, folder, force=False):
         """The result folder of `medialabc run`, written atomically. An existing folder must be empty

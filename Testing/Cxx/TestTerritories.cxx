@@ -175,6 +175,59 @@ TEST_P(Territories, ObstructionsMatchTruth)
   }
 }
 
+TEST_P(Territories, LesionsNextToTakeOffs)
+{
+  // Obstructions 2 mm up- and downstream (along the parent's true centerline) of every side
+  // branch's true take-off: the side branch's true territory is at risk upstream, not downstream.
+  const LVResult& lv = heart->LV();
+  const TerritoryIndex& index = heart->Index();
+  int cases = 0, flagged = 0;
+  for (std::size_t a = 0; a < truth.arteries.size(); ++a)
+    for (const phantom::Branch& side : truth.arteries[a].branches)
+    {
+      if (side.parent < 0)
+        continue;
+      const phantom::Branch& parent = truth.arteries[a].branches[side.parent];
+      const int at = side.parentPointIndex;
+      if (at + 1 >= int(parent.points.size()))
+        continue; // the parent ends there: a bifurcation into two, no side branch
+      auto along = [&](int step) { // the first parent point 2 mm from the take-off that way
+        double arc = 0.0;
+        int i = at;
+        while (arc < 2.0 && i + step >= 0 && i + step < int(parent.points.size()))
+          arc += Distance(parent.points[i], parent.points[i + step]), i += step;
+        return parent.points[i];
+      };
+      double territory = 0.0;
+      for (std::size_t t = 0; t < lv.tetNode.size(); ++t)
+        if (const int s = trueSample[t];
+            samples.artery[s] == int(a) && Downstream(truth.arteries[a], samples.branch[s], samples.index[s], side.id, 0))
+          territory += lv.tetVolume[t];
+      for (const int step : {-1, +1})
+      {
+        const AtRisk q = index.Query(along(step));
+        double atRisk = 0.0;
+        for (std::size_t t = 0; t < lv.tetNode.size(); ++t)
+          if (const int s = trueSample[t];
+              samples.artery[s] == int(a) && Downstream(truth.arteries[a], samples.branch[s], samples.index[s], side.id, 0) &&
+              index.Below(q.nodes[0], lv.tetNode[t]))
+            atRisk += lv.tetVolume[t];
+        const double fraction = territory > 0 ? atRisk / territory : 0.0;
+        ++cases, flagged += q.bifurcation.lesion;
+        std::cout << "seed " << GetParam() << " " << side.name << ": 2 mm " << (step < 0 ? "upstream" : "downstream")
+                  << " of its take-off, " << 100 * fraction << " % of its territory at risk"
+                  << (q.bifurcation.lesion ? " (bifurcation lesion)" : "") << std::endl;
+        if (step < 0)
+          EXPECT_GE(fraction, 0.9) << side.name << " 2 mm upstream";
+        else
+          EXPECT_LE(fraction, 0.1) << side.name << " 2 mm downstream";
+      }
+    }
+  std::cout << "seed " << GetParam() << ": " << flagged << " of " << cases << " obstructions flagged as bifurcation lesions"
+            << std::endl;
+  EXPECT_GT(cases, 0);
+}
+
 TEST_P(Territories, QueryInvariants)
 {
   const TerritoryIndex& index = heart->Index();

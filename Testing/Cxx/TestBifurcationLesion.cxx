@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Part of stage `query`: obstructions next to a branch point get the answer with and without its side
+// branch, on a hand-made forest whose volumes are known.
+#include "Territories.h"
+
+#include <gtest/gtest.h>
+
+using namespace medialabc;
+
+namespace {
+
+// A parent 0-1-...-10 along x (1 mm apart, radius 1 mm) with a side branch 11-...-15 leaving node 5;
+// every node holds 1 mm^3 of myocardium. Segments: 0 (nodes 1-5), 1 (6-10), 2 (11-15).
+TerritoryIndex Forest()
+{
+  AxisForest f;
+  for (int i = 0; i <= 10; ++i)
+  {
+    f.position.push_back({double(i), 0, 0});
+    f.parent.push_back(i - 1);
+    f.segment.push_back(i <= 5 ? 0 : 1);
+  }
+  for (int k = 1; k <= 5; ++k)
+  {
+    f.position.push_back({5.0 + 0.7 * k, 0.7 * k, 0});
+    f.parent.push_back(k == 1 ? 5 : 10 + k - 1);
+    f.segment.push_back(2);
+  }
+  const int n = int(f.position.size());
+  f.radius.assign(n, 1.0);
+  f.artery.assign(n, 0);
+  for (int i = 0; i < n; ++i)
+    f.localNode.push_back(i);
+  f.segmentEnd = {5, 10, 15};
+  return TerritoryIndex(f, std::vector<double>(n, 1.0), double(n));
+}
+
+} // namespace
+
+TEST(BifurcationLesion, UpstreamOfABranchPointWithAndWithoutTheSideBranch)
+{
+  const TerritoryIndex index = Forest();
+  const AtRisk a = index.Query({4.0, 0.0, 0.0}); // 1 mm before the branch point, on the parent
+  EXPECT_DOUBLE_EQ(a.volumeMm3, 12.0);            // nodes 4-10 and the side branch
+  const BifurcationLesion& b = a.bifurcation;
+  ASSERT_TRUE(b.lesion);
+  EXPECT_EQ(b.downstream.node, 5);
+  EXPECT_DOUBLE_EQ(b.downstream.distanceMm, 1.0);
+  EXPECT_EQ(b.upstream.node, -1); // node 0 is the root, no branch point above
+  EXPECT_EQ(b.sideBranchNodes, std::vector<int>{11});
+  EXPECT_DOUBLE_EQ(b.withSideBranchMm3, 12.0);
+  EXPECT_DOUBLE_EQ(b.withoutSideBranchMm3, 7.0);
+}
+
+TEST(BifurcationLesion, DownstreamOfABranchPointWithAndWithoutTheSideBranch)
+{
+  const TerritoryIndex index = Forest();
+  const AtRisk a = index.Query({7.0, 0.0, 0.0}); // 2 mm past the branch point, on the parent
+  EXPECT_DOUBLE_EQ(a.volumeMm3, 4.0);             // nodes 7-10
+  const BifurcationLesion& b = a.bifurcation;
+  ASSERT_TRUE(b.lesion);
+  EXPECT_EQ(b.upstream.node, 5);
+  EXPECT_DOUBLE_EQ(b.upstream.distanceMm, 2.0);
+  EXPECT_EQ(b.downstream.node, -1);
+  EXPECT_EQ(b.sideBranchNodes, std::vector<int>{11});
+  EXPECT_DOUBLE_EQ(b.withSideBranchMm3, 9.0);
+  EXPECT_DOUBLE_EQ(b.withoutSideBranchMm3, 4.0);
+}
+
+TEST(BifurcationLesion, FarFromEveryBranchPointIsNoBifurcationLesion)
+{
+  const TerritoryIndex index = Forest();
+  const AtRisk a = index.Query({2.0, 0.0, 0.0}); // 3 mm before the branch point: beyond max(2 mm, 1 mm)
+  EXPECT_FALSE(a.bifurcation.lesion);
+  EXPECT_EQ(a.bifurcation.downstream.node, 5);
+  EXPECT_DOUBLE_EQ(a.bifurcation.downstream.distanceMm, 3.0);
+  EXPECT_DOUBLE_EQ(a.bifurcation.withSideBranchMm3, a.volumeMm3);
+  EXPECT_DOUBLE_EQ(a.bifurcation.withoutSideBranchMm3, a.volumeMm3);
+  // On the side branch, 3 mm from its branch point: no lesion either; the branch point is upstream.
+  const AtRisk s = index.Query(index.Forest().position[14]);
+  EXPECT_FALSE(s.bifurcation.lesion);
+  EXPECT_EQ(s.bifurcation.upstream.node, 5);
+  EXPECT_NEAR(s.bifurcation.upstream.distanceMm, 4 * 0.7 * std::sqrt(2.0), 1e-9);
+}
