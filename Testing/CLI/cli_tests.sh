@@ -162,6 +162,13 @@ assert 0 < a["at_risk_volume_mm3"] < b["at_risk_volume_mm3"], (a, b)   # the roo
 assert abs(q["union"]["at_risk_volume_mm3"] - b["at_risk_volume_mm3"]) < 1e-6  # the union is the root's answer
 for k in ["node", "segment", "downstream_segments", "at_risk_volume_mm3", "at_risk_fraction"]:
     assert k in a, k
+for o in q["obstructions"]:
+    bif = o["bifurcation"]
+    assert set(bif) >= {"upstream_branch_point", "downstream_branch_point", "lesion"}, bif
+    for side in ("upstream_branch_point", "downstream_branch_point"):
+        assert bif[side] is None or (bif[side]["distance_mm"] >= 0 and len(bif[side]["position"]) == 3), bif
+    if bif["lesion"]:
+        assert bif["at_risk_volume_with_side_branch_mm3"] >= bif["at_risk_volume_without_side_branch_mm3"], bif
 r = vtk.vtkXMLUnstructuredGridReader(); r.SetFileName(f"{w}/q/at_risk.vtu"); r.Update(); g = r.GetOutput()
 risk = g.GetCellData().GetArray("AtRisk")
 assert risk and risk.GetRange() == (0.0, 1.0)

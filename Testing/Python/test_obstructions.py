@@ -48,3 +48,22 @@ def test_further_downstream_never_puts_more_at_risk(session, lad):
         volume, _ = session.query_at_risk([lad[k * (len(lad) - 1) // 10]])
         assert volume <= previous + 1e-9
         previous = volume
+
+
+def test_bifurcation_lesion_next_to_a_diagonal(session, phantom):
+    """1 mm down the LAD past D1's take-off: a bifurcation lesion; with D1 more is at risk."""
+    import math
+    _, truth = phantom
+    lad, d1 = branch(truth, 0, "LAD")["points"], branch(truth, 0, "D1")
+    at, arc = d1["parent_point_index"], 0.0
+    while arc < 1.0:
+        arc += math.dist(lad[at], lad[at + 1])
+        at += 1
+    far = lad[len(lad) * 3 // 10]  # the territory tests' LAD point, clear of every diagonal
+    volume, _ = session.query_at_risk([lad[at], far])
+    near, clear = session.bifurcations()
+    assert near["lesion"] and near["upstream_branch_point_mm"] <= 2.0, near
+    assert near["at_risk_volume_with_side_branch_mm3"] > near["at_risk_volume_without_side_branch_mm3"]
+    assert near["at_risk_volume_without_side_branch_mm3"] == pytest.approx(near["at_risk_volume_mm3"], rel=1e-12)
+    assert not clear["lesion"] and "at_risk_volume_with_side_branch_mm3" not in clear, clear
+    assert clear["upstream_branch_point_mm"] > 2.0 and clear["downstream_branch_point_mm"] > 2.0, clear

@@ -266,7 +266,8 @@ def test_phantom(bin_dir, work):
     p = run([os.path.join(bin_dir, "medialabc"), "query", "--result", batch, "--obstruction", lps(obstruction)])
     if p.returncode != 0:
         raise SystemExit("medialabc query: " + p.stderr.strip())
-    answer = json.loads(p.stdout)["union"]
+    queried = json.loads(p.stdout)
+    answer = queried["union"]
 
     out = os.path.join(work, "module")
     shutil.rmtree(out, ignore_errors=True)
@@ -340,7 +341,7 @@ def test_phantom(bin_dir, work):
     for line in open(os.path.join(out, "return.txt")):
         m = re.match(r"^(\w+) = (\S+)$", line.strip())
         if check(m, "return parameter line %r is not 'name = value'" % line):
-            values[m.group(1)] = float(m.group(2))
+            values[m.group(1)] = m.group(2) == "true" if m.group(2) in ("true", "false") else float(m.group(2))
     declared = {(p.findtext("name") or "").strip() for p in parameters_of(describe(bin_dir)) if is_return_parameter(p)}
     check(set(values) == declared, "return parameters %s, --xml declares %s" % (sorted(values), sorted(declared)))
     summary = json.load(open(os.path.join(batch, "summary.json")))
@@ -350,6 +351,17 @@ def test_phantom(bin_dir, work):
     check(close(values.get("atRiskFraction", -1), answer["at_risk_fraction"]),
           "at-risk fraction %s, medialabc query says %s" % (values.get("atRiskFraction"), answer["at_risk_fraction"]))
     check(close(values.get("lvVolumeMl", -1), summary["lv"]["volume_mm3"] / 1000.0), "LV volume differs from summary.json")
+    # bifurcation lesions: as medialabc query reports them for the first such obstruction
+    lesions = [o["bifurcation"] for o in queried["obstructions"] if o["bifurcation"]["lesion"]]
+    check(values.get("bifurcationLesion") is bool(lesions), "bifurcationLesion %s, medialabc query: %s" % (values.get("bifurcationLesion"), bool(lesions)))
+    if lesions:
+        check(close(values.get("atRiskWithSideBranchMl", -1), lesions[0]["at_risk_volume_with_side_branch_mm3"] / 1000.0),
+              "at risk with the side branch differs from medialabc query")
+        check(close(values.get("atRiskWithoutSideBranchMl", -1), lesions[0]["at_risk_volume_without_side_branch_mm3"] / 1000.0),
+              "at risk without the side branch differs from medialabc query")
+    else:
+        check(values.get("atRiskWithSideBranchMl") == 0 and values.get("atRiskWithoutSideBranchMl") == 0,
+              "no bifurcation lesion, yet side-branch volumes are given")
 
     # models tagged SPACE=RAS are turned to LPS: the same table
     tagged = os.path.join(work, "module-ras")
