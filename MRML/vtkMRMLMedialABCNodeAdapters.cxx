@@ -383,6 +383,8 @@ void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, c
   auto arteryId = IntColumn("ArteryId", rows), segmentId = IntColumn("SegmentId", rows), nodeId = IntColumn("NodeId", rows);
   auto distance = DoubleColumn("Distance_mm", rows), volume = DoubleColumn("AtRiskVolume_mm3", rows);
   auto fraction = DoubleColumn("AtRiskFraction", rows);
+  auto lesion = IntColumn("BifurcationLesion", rows);
+  auto withSide = DoubleColumn("AtRiskWithSideBranch_mm3", rows), withoutSide = DoubleColumn("AtRiskWithoutSideBranch_mm3", rows);
   vtkNew<vtkStringArray> downstream;
   downstream->SetName("DownstreamSegments");
   downstream->SetNumberOfValues(rows);
@@ -401,12 +403,17 @@ void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, c
     volume->SetValue(r, a.volumeMm3);
     fraction->SetValue(r, a.fraction);
     downstream->SetValue(r, Join(a.downstreamSegments));
+    const BifurcationLesion& b = a.bifurcation; // single obstructions only; the union's is empty
+    lesion->SetValue(r, !isUnion && b.lesion ? 1 : 0);
+    withSide->SetValue(r, !isUnion && b.lesion ? b.withSideBranchMm3 : a.volumeMm3);
+    withoutSide->SetValue(r, !isUnion && b.lesion ? b.withoutSideBranchMm3 : a.volumeMm3);
   }
   MRMLTable t;
   t.name = "MedialABC at risk";
   t.table = vtkSmartPointer<vtkTable>::New();
   for (vtkAbstractArray* c : std::initializer_list<vtkAbstractArray*>{name, x, y, z, arteryId, segmentId, nodeId, distance,
-                                                                      volume, fraction, downstream})
+                                                                      volume, fraction, downstream, lesion, withSide,
+                                                                      withoutSide})
     t.table->AddColumn(c);
   t.columns = {{"Obstruction", "", "obstruction point (label of the Obstructions list), or the union of all"},
                {"X", "mm", "obstruction point, LPS (0 for the union)"},
@@ -418,7 +425,10 @@ void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, c
                {"Distance_mm", "mm", "from the point to the nearest artery wall"},
                {"AtRiskVolume_mm3", "mm3", "LV volume supplied downstream of the obstruction"},
                {"AtRiskFraction", "", "AtRiskVolume_mm3 over the LV volume"},
-               {"DownstreamSegments", "", "SegmentIds at or below the obstruction"}};
+               {"DownstreamSegments", "", "SegmentIds at or below the obstruction"},
+               {"BifurcationLesion", "", "1 when a branch point lies within max(2 mm, the vessel's radius) along the axis"},
+               {"AtRiskWithSideBranch_mm3", "mm3", "at risk if the lesion also blocks that branch point's side branches (a bifurcation lesion; else AtRiskVolume_mm3)"},
+               {"AtRiskWithoutSideBranch_mm3", "mm3", "at risk if the lesion spares them (a bifurcation lesion; else AtRiskVolume_mm3)"}};
   node->SetNodeReferenceID(Node::AtRiskTableRole(), scene->AddTable(std::move(t)));
 }
 

@@ -369,9 +369,10 @@ void qSlicerMedialABCModuleWidget::buildObstructions(QVBoxLayout* layout)
   row->addWidget(this->AddObstructionButton);
   row->addWidget(this->PlaceObstructionButton);
   v->addLayout(row);
-  this->ObstructionTable = new QTableWidget(0, 7, box);
+  this->ObstructionTable = new QTableWidget(0, 9, box);
   this->ObstructionTable->setObjectName("ObstructionTable");
-  this->ObstructionTable->setHorizontalHeaderLabels({"point", "X", "Y", "Z", "segment", "at risk mL", "% LV"});
+  this->ObstructionTable->setHorizontalHeaderLabels(
+    {"point", "X", "Y", "Z", "segment", "at risk mL", "% LV", "bifurcation", "with / without side mL"});
   this->ObstructionTable->verticalHeader()->hide();
   this->ObstructionTable->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   this->ObstructionTable->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -1157,8 +1158,17 @@ void qSlicerMedialABCModuleWidget::updateObstructionTable()
       QTableWidgetItem* v = cell(r, 5, QString::number(volume / 1000.0, 'f', 2), false);
       v->setData(Qt::UserRole, volume);
       cell(r, 6, QString::number(100.0 * Value(t, "AtRiskFraction", r), 'f', 1), false);
+      const bool lesion = Value(t, "BifurcationLesion", r) > 0.5;
+      cell(r, 7, lesion ? "lesion" : QString(), false)
+        ->setToolTip("a branch point within max(2 mm, the vessel's radius) along the axis");
+      cell(r, 8,
+           lesion ? QString("%1 / %2")
+                      .arg(Value(t, "AtRiskWithSideBranch_mm3", r) / 1000.0, 0, 'f', 2)
+                      .arg(Value(t, "AtRiskWithoutSideBranch_mm3", r) / 1000.0, 0, 'f', 2)
+                  : QString(),
+           false);
       if (isUnion)
-        for (int c = 0; c < 7; ++c)
+        for (int c = 0; c < 9; ++c)
         {
           QFont f = this->ObstructionTable->item(r, c)->font();
           f.setBold(true);

@@ -345,6 +345,10 @@ void MedialABCWidgetTest::session()
   QVERIFY(std::abs(shown - answer.volumeMm3) <= 1e-9 * answer.volumeMm3);
   QCOMPARE(table->item(0, 5)->text(), QString::number(answer.volumeMm3 / 1000.0, 'f', 2));
   QCOMPARE(table->item(1, 6)->text(), QString::number(100.0 * answer.fraction, 'f', 1));
+  // The bifurcation columns say what the core says (the LAD's 30 % point is clear of every diagonal).
+  QCOMPARE(table->columnCount(), 9);
+  QCOMPARE(table->item(0, 7)->text(), answer.bifurcation.lesion ? QString("lesion") : QString());
+  QCOMPARE(table->item(0, 8)->text().isEmpty(), !answer.bifurcation.lesion);
 
   // A click on the first diagonal, shaved off the axis at this delta_min: refused (more than 5 mm from
   // every axis node), the answer shown stays.
