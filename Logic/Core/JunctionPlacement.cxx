@@ -164,12 +164,30 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
   {
     if (axis.parent[j] < 0 || children.Count(j) < 2)
       continue;
-    // The widest child continues the parent; every other one is a side branch.
-    int main = -1;
-    double widest = -1.0;
+    // The widest child continues the parent; where two are about as wide (within 15 %), the one that
+    // goes on most nearly in the parent's direction (a side branch's axis turns off where the lumens part).
+    const double reach = 2.0 * radius[j];
+    Vec3 in = position[j];
+    for (int v = j; axis.parent[v] >= 0 && Distance(in, position[j]) < reach;)
+      v = axis.parent[v], in = position[v];
+    in = position[j] - in;
+    double widest = 0.0;
     for (const int* c = children.begin(j); c != children.end(j); ++c)
-      if (const double w = ChainWidth(*c, children, radius); w > widest)
-        widest = w, main = *c;
+      widest = std::max(widest, ChainWidth(*c, children, radius));
+    int main = -1;
+    double straightest = -2.0;
+    for (const int* c = children.begin(j); c != children.end(j); ++c)
+    {
+      if (ChainWidth(*c, children, radius) < 0.85 * widest)
+        continue;
+      int v = *c;
+      while (children.Count(v) == 1 && Distance(position[v], position[j]) < reach)
+        v = *children.begin(v);
+      const Vec3 out = position[v] - position[j];
+      const double cosine = Dot(in, out) / std::max(1e-12, Norm(in) * Norm(out));
+      if (cosine > straightest)
+        straightest = cosine, main = *c;
+    }
     for (const int* c = children.begin(j); c != children.end(j); ++c)
     {
       if (*c == main)
