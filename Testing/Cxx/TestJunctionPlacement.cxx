@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Stage `junction`: on a Y whose side branch leaves at a known angle, the branch point lies at the
-// true take-off within half a parent radius at 30 and 90 degrees, and nowhere is it further from it
-// than without the stage. Not met (README): at 60 degrees it stays 1.9 mm (1.3 parent radii) off, and
-// at 15 degrees the side branch is lost before `junction` runs.
+// true take-off within half a parent radius at 15, 30 and 90 degrees, and nowhere is it further from
+// it than without the stage. Not met (README): at 60 degrees it stays 1.9 mm (1.3 parent radii) off.
 #include "ArteryPipeline.h"
 #include "TestMeshes.h"
 #include "TreeUtils.h"
@@ -82,14 +81,14 @@ TEST_P(JunctionOnAY, BranchPointAtTheTrueTakeOff)
   {
     EXPECT_LE(error, 0.5 * kParentRadius) << degrees << " degrees";
   }
-  if (degrees == 30.0) // where the lumens part, the branch point was well downstream
+  if (degrees <= 30.0) // where the lumens part, the branch point was well downstream
   {
     EXPECT_GT(before, 2.0 * kParentRadius);
     EXPECT_TRUE(placed.moved);
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Angles, JunctionOnAY, ::testing::Values(30.0, 60.0, 90.0),
+INSTANTIATE_TEST_SUITE_P(Angles, JunctionOnAY, ::testing::Values(15.0, 30.0, 60.0, 90.0),
                          [](const ::testing::TestParamInfo<double>& info) {
                            return std::to_string(int(info.param)) + "deg";
                          });
