@@ -18,16 +18,17 @@ using namespace medialabc;
 
 namespace {
 
-std::string PhantomDir(int seed)
+std::string PhantomDir(int seed, bool varied = false)
 {
   const char* base = std::getenv("MEDIALABC_PHANTOM_DIR");
-  return std::string(base ? base : "phantoms") + "/seed" + std::to_string(seed);
+  return std::string(base ? base : "phantoms") + (varied ? "/varied-seed" : "/seed") + std::to_string(seed);
 }
 
 struct Case
 {
   int seed;
   int artery; // 0 LCA, 1 RCA
+  bool varied = false; // --anatomy varied
 };
 
 class PhantomAxis : public ::testing::TestWithParam<Case>
@@ -39,7 +40,7 @@ class PhantomAxis : public ::testing::TestWithParam<Case>
 TEST_P(PhantomAxis, MatchesTruth)
 {
   const Case c = GetParam();
-  const std::string dir = PhantomDir(c.seed);
+  const std::string dir = PhantomDir(c.seed, c.varied);
   const phantom::Truth truth = phantom::LoadTruth(dir + "/truth.json");
   const phantom::ArteryTruth& t = truth.arteries.at(c.artery);
   ArteryPipeline p(t.name, dir + "/" + t.file, ReadSurfaceMesh(dir + "/" + t.file));
@@ -61,7 +62,7 @@ TEST_P(PhantomAxis, MatchesTruth)
   int ends = 0;
   for (int v = 0; v < int(r.axis.parent.size()); ++v)
     ends += r.axis.Contains(v) && Degree(r.axis, children, v) == 1;
-  std::cout << "seed " << c.seed << " " << t.name << ": mean d/r " << s.meanOverRadius << ", p95 d/r "
+  std::cout << (c.varied ? "varied seed " : "seed ") << c.seed << " " << t.name << ": mean d/r " << s.meanOverRadius << ", p95 d/r "
             << s.p95OverRadius << " over " << s.samples << " samples; branches " << s.branchesFound << "/"
             << s.branchesTotal << "; end points " << ends << " (truth " << s.trueEndPoints << "); segments "
             << r.segments.Count() << std::endl;
@@ -83,9 +84,12 @@ TEST_P(PhantomAxis, MatchesTruth)
 }
 
 INSTANTIATE_TEST_SUITE_P(Seeds, PhantomAxis,
-                         ::testing::Values(Case{1, 0}, Case{1, 1}, Case{2, 0}, Case{2, 1}, Case{3, 0}, Case{3, 1}),
+                         ::testing::Values(Case{1, 0}, Case{1, 1}, Case{2, 0}, Case{2, 1}, Case{3, 0}, Case{3, 1},
+                                           Case{1, 0, true}, Case{1, 1, true}, Case{2, 0, true}, Case{2, 1, true},
+                                           Case{3, 0, true}, Case{3, 1, true}),
                          [](const ::testing::TestParamInfo<Case>& info) {
-                           return "seed" + std::to_string(info.param.seed) + (info.param.artery ? "_RCA" : "_LCA");
+                           return std::string(info.param.varied ? "varied_" : "") + "seed" + std::to_string(info.param.seed) +
+                                  (info.param.artery ? "_RCA" : "_LCA");
                          });
 
 namespace {

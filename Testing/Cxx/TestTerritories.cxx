@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -20,10 +21,11 @@ using namespace medialabc;
 
 namespace {
 
-std::string PhantomDir(int seed)
+/// A phantom folder by name: seedN (classic anatomy) or varied-seedN.
+std::string PhantomDir(const std::string& name)
 {
   const char* base = std::getenv("MEDIALABC_PHANTOM_DIR");
-  return std::string(base ? base : "phantoms") + "/seed" + std::to_string(seed);
+  return std::string(base ? base : "phantoms") + "/" + name;
 }
 
 /// Every true centerline point with its artery, branch and index.
@@ -63,7 +65,7 @@ bool Downstream(const phantom::ArteryTruth& t, int branch, int index, int b0, in
   }
 }
 
-class Territories : public ::testing::TestWithParam<int>
+class Territories : public ::testing::TestWithParam<std::string>
 {
 protected:
   void SetUp() override
@@ -134,7 +136,7 @@ TEST_P(Territories, LabelsAgreeWithTruth)
     if (samples.artery[ours] == samples.artery[theirs] && samples.branch[ours] == samples.branch[theirs])
       agree += lv.tetVolume[t];
   }
-  std::cout << "seed " << GetParam() << ": territory labels agree on " << 100 * agree / lv.volume
+  std::cout << GetParam() << ": territory labels agree on " << 100 * agree / lv.volume
             << " % of the LV volume" << std::endl;
   EXPECT_GE(agree / lv.volume, 0.98);
 }
@@ -166,7 +168,7 @@ TEST_P(Territories, ObstructionsMatchTruth)
     }
     const double truthVolume = both + truthOnly, oursVolume = both + oursOnly;
     const double dice = 2 * both / (truthVolume + oursVolume);
-    std::cout << "seed " << GetParam() << " " << o.branch << " at " << o.at * 100 << " %: at risk " << oursVolume
+    std::cout << GetParam() << " " << o.branch << " at " << o.at * 100 << " %: at risk " << oursVolume
               << " mm3 (" << 100 * ours.fraction << " % of LV), truth " << truthVolume << " mm3, Dice " << dice
               << std::endl;
     EXPECT_GE(dice, 0.97) << o.branch;
@@ -214,7 +216,7 @@ TEST_P(Territories, LesionsNextToTakeOffs)
             atRisk += lv.tetVolume[t];
         const double fraction = territory > 0 ? atRisk / territory : 0.0;
         ++cases, flagged += q.bifurcation.lesion;
-        std::cout << "seed " << GetParam() << " " << side.name << ": 2 mm " << (step < 0 ? "upstream" : "downstream")
+        std::cout << GetParam() << " " << side.name << ": 2 mm " << (step < 0 ? "upstream" : "downstream")
                   << " of its take-off, " << 100 * fraction << " % of its territory at risk"
                   << (q.bifurcation.lesion ? " (bifurcation lesion)" : "") << std::endl;
         if (step < 0)
@@ -223,7 +225,7 @@ TEST_P(Territories, LesionsNextToTakeOffs)
           EXPECT_LE(fraction, 0.1) << side.name << " 2 mm downstream";
       }
     }
-  std::cout << "seed " << GetParam() << ": " << flagged << " of " << cases << " obstructions flagged as bifurcation lesions"
+  std::cout << GetParam() << ": " << flagged << " of " << cases << " obstructions flagged as bifurcation lesions"
             << std::endl;
   EXPECT_GT(cases, 0);
 }
@@ -286,7 +288,7 @@ TEST_P(Territories, MassPropertiesAddUpToMeshVolumes)
 
 TEST_P(Territories, SavedResultAnswersLikeTheRun)
 {
-  const std::string out = ::testing::TempDir() + "/medialabc-roundtrip-" + std::to_string(GetParam());
+  const std::string out = ::testing::TempDir() + "/medialabc-roundtrip-" + GetParam();
   WriteOutputFolder(out, "medialabc test", [&](const std::string& d) { WriteResults(d, *heart, {}); });
   const SavedResult saved = ReadSavedResult(out);
   EXPECT_NEAR(saved.index->LVVolume(), heart->LV().volume, 1e-9 * heart->LV().volume);
@@ -342,11 +344,15 @@ TEST_P(Territories, PaperHeuristicAgainstExactAssignment)
         arteryDiffer += v;
     }
   }
-  std::cout << "seed " << GetParam() << ": paper heuristic vs exact assignment disagree on " << 100 * differ / exact.volume
+  std::cout << GetParam() << ": paper heuristic vs exact assignment disagree on " << 100 * differ / exact.volume
             << " % of the LV volume and " << 100 * arteryDiffer / arteryVolume << " % of the artery volume" << std::endl;
   // The heuristic resolves boundaries towards the Euclidean-closer segment, so it stays near the optimum.
   EXPECT_LT(differ / exact.volume, 0.2);
 }
 
-INSTANTIATE_TEST_SUITE_P(Phantoms, Territories, ::testing::Values(1, 2),
-                         [](const ::testing::TestParamInfo<int>& info) { return "seed" + std::to_string(info.param); });
+INSTANTIATE_TEST_SUITE_P(Phantoms, Territories, ::testing::Values("seed1", "seed2", "varied-seed1", "varied-seed2"),
+                         [](const ::testing::TestParamInfo<std::string>& info) {
+                           std::string name = info.param;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });

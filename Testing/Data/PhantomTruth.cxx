@@ -99,7 +99,8 @@ struct Sample {
   bool kept;
 };
 
-// A junction point and the exclusion radius around it (largest radius meeting there + 1 mm).
+// A junction point and the exclusion radius around it: 1.5 radii of the branch that starts there
+// (scored from 1.5 child radii past the true take-off, no wider).
 struct Junction {
   Point x;
   double exclusion;
@@ -109,7 +110,7 @@ std::vector<Junction> Junctions(const ArteryTruth& t) {
   std::vector<Junction> out;
   for (const Branch& b : t.branches)
     if (b.parent >= 0)
-      out.push_back({b.points[0], std::max(t.branches[b.parent].radii[b.parentPointIndex], b.radii[0]) + 1.0});
+      out.push_back({b.points[0], 1.5 * b.radii[0]});
   return out;
 }
 

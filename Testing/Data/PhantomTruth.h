@@ -54,8 +54,8 @@ struct CenterlineScore {
 };
 
 // Scores polylines `ours` (mm) against one artery: each true branch is sampled every `step` mm;
-// samples within (end radius + 1 mm) of arc length of a free end, or closer than
-// (largest radius meeting there + 1 mm) to a junction, are excluded. A branch is found if at
+// samples within (end radius + 1 mm) of arc length of a free end, or closer than 1.5 radii of
+// the branch starting there to a junction, are excluded. A branch is found if at
 // least 90 % of its kept samples (all samples if none is kept) have d/r <= 0.5.
 // With no polyline point at all, d is infinite.
 CenterlineScore ScoreCenterline(const ArteryTruth& truth, const std::vector<std::vector<Point>>& ours,
