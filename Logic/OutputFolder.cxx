@@ -15,6 +15,7 @@
 #include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -93,6 +94,56 @@ std::optional<Manifest> ReadManifest(const fs::path& dir)
   }
 }
 
+/// What a MedialABC output written before manifests existed holds: a result folder (summary.json by
+/// "medialabc ..."), a query folder (query.json beside at_risk.vtu) or a scene (Scene.mrml with the
+/// MedialABC parameter node, and its Data/). Only the files MedialABC writes there count as its own.
+std::optional<Manifest> LegacyManifest(const fs::path& dir)
+{
+  std::error_code ec;
+  auto has = [&](const char* name) { return fs::is_regular_file(fs::symlink_status(dir / name, ec)); };
+  auto generator = [&](const char* name) { // of a JSON file MedialABC wrote, or empty
+    try
+    {
+      if (fs::file_size(dir / name, ec) > (16u << 20))
+        return std::string();
+      std::ifstream in(dir / name);
+      const nlohmann::json j = nlohmann::json::parse(in);
+      return j.is_object() && j.contains("generator") && j["generator"].is_string() ? j["generator"].get<std::string>()
+                                                                                     : std::string();
+    }
+    catch (const std::exception&)
+    {
+      return std::string();
+    }
+  };
+  Manifest m;
+  if (has("summary.json") && generator("summary.json").rfind("medialabc", 0) == 0)
+  {
+    m.generator = "medialabc run (before manifests)";
+    for (const char* f : {"centerline.vtp", "arteries.vtp", "lv_territories.vtu", "lv_territories.vtp", "segments.tsv",
+                          "segments.schema.tsv", "summary.json"})
+      if (has(f))
+        m.files.push_back(f);
+    return m;
+  }
+  if (has("query.json") && has("at_risk.vtu"))
+    return Manifest{"medialabc query (before manifests)", {"at_risk.vtu", "query.json"}};
+  if (has("Scene.mrml"))
+  {
+    std::ifstream in(dir / "Scene.mrml");
+    const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (text.find("ModuleName=\"MedialABC\"") == std::string::npos)
+      return std::nullopt;
+    m.generator = "medialabc scene (before manifests)";
+    m.files.push_back("Scene.mrml");
+    for (fs::directory_iterator it(dir / "Data", ec), end; !ec && it != end; it.increment(ec))
+      if (it->is_regular_file(ec))
+        m.files.push_back("Data/" + it->path().filename().string());
+    return m;
+  }
+  return std::nullopt;
+}
+
 void WriteManifest(const fs::path& dir, const std::string& generator, const std::vector<std::string>& files)
 {
   const nlohmann::json j = {{"generator", generator}, {"files", files}};
@@ -137,7 +188,8 @@ Existing Classify(const fs::path& target, std::optional<Manifest>* manifest = nu
     return Existing::None;
   if (fs::is_empty(target, ec) && !ec)
     return Existing::Empty;
-  std::optional<Manifest> m = ReadManifest(target);
+  std::optional<Manifest> m = fs::exists(fs::symlink_status(target / kOutputManifest, ec)) ? ReadManifest(target)
+                                                                                         : LegacyManifest(target);
   if (!m)
     return Existing::Foreign;
   const std::set<std::string> own(m->files.begin(), m->files.end());

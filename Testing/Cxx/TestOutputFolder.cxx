@@ -200,3 +200,25 @@ TEST_F(OutputFolderTest, LeftoversOfDeadRunsAreCleanedUpAndAMissingResultComesBa
   EXPECT_FALSE(fs::exists(root / ("out.old-" + kDeadPid)));
   EXPECT_EQ(Slurp(root / "out" / "a.txt"), "earlier");
 }
+
+TEST_F(OutputFolderTest, ResultsWrittenBeforeManifestsAreMedialABCs)
+{
+  // A result folder of an earlier version (summary.json by medialabc, no manifest) with a user's file.
+  Put(root / "old" / "summary.json", R"j({"arteries": [], "generator": "medialabc run"})j");
+  Put(root / "old" / "lv_territories.vtu", "old");
+  Put(root / "old" / "notes.txt", "keep");
+  WriteOutputFolder((root / "old").string(), "medialabc test", Writer("1"));
+  EXPECT_FALSE(fs::exists(root / "old" / "lv_territories.vtu")); // MedialABC's, not written again
+  EXPECT_FALSE(fs::exists(root / "old" / "summary.json"));
+  EXPECT_EQ(Slurp(root / "old" / "notes.txt"), "keep");
+  EXPECT_EQ(Slurp(root / "old" / "a.txt"), "1");
+  // A scene of an earlier version: Scene.mrml with the MedialABC parameter node, and its Data/.
+  Put(root / "scene" / "Scene.mrml", "<MRML><ScriptedModule ModuleName=\"MedialABC\"/></MRML>");
+  Put(root / "scene" / "Data" / "lca.vtp", "old");
+  WriteOutputFolder((root / "scene").string(), "medialabc test", Writer("1"));
+  EXPECT_FALSE(fs::exists(root / "scene" / "Scene.mrml"));
+  EXPECT_EQ(Slurp(root / "scene" / "a.txt"), "1");
+  // A summary.json by someone else is no such folder.
+  Put(root / "theirs" / "summary.json", R"j({"generator": "their tool"})j");
+  EXPECT_THROW(RequireOutputFolder((root / "theirs").string(), {}), Error);
+}
