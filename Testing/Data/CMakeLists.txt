@@ -10,3 +10,8 @@ target_link_libraries(medialabc-phantom PRIVATE MedialABCPhantomTruth
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOGeometry)
 vtk_module_autoinit(TARGETS medialabc-phantom MODULES
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOGeometry)
+
+# The same surface at another density (CGAL isotropic remeshing or midpoint subdivision).
+add_executable(medialabc-remesh Remesh.cxx)
+target_link_libraries(medialabc-remesh PRIVATE vtkSlicerMedialABCModuleLogic)
+vtk_module_autoinit(TARGETS medialabc-remesh MODULES VTK::IOGeometry)
