@@ -128,7 +128,8 @@ std::optional<Manifest> LegacyManifest(const fs::path& dir)
   }
   if (has("query.json") && has("at_risk.vtu"))
     return Manifest{"medialabc query (before manifests)", {"at_risk.vtu", "query.json"}};
-  if (has("Scene.mrml"))
+  if (has("Scene.mrml") && fs::file_size(dir / "Scene.mrml", ec) <= (64u << 20) &&
+      !fs::is_symlink(fs::symlink_status(dir / "Data", ec)))
   {
     std::ifstream in(dir / "Scene.mrml");
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -250,6 +251,17 @@ void MakeParents(const fs::path& root, const fs::path& rel)
   }
 }
 
+/// Whether a folder on the way from `root` to `rel` is a symlink (it could lead outside the folder).
+bool ThroughSymlink(const fs::path& root, const fs::path& rel)
+{
+  std::error_code ec;
+  fs::path at = root;
+  for (const fs::path& part : rel.parent_path())
+    if (fs::is_symlink(fs::symlink_status(at /= part, ec)))
+      return true;
+  return false;
+}
+
 /// Removes `rel`'s now-empty parent folders up to (not including) `root`.
 void RemoveEmptyParents(const fs::path& root, fs::path rel)
 {
@@ -270,7 +282,8 @@ void Merge(const fs::path& tmp, const fs::path& target, const std::optional<Mani
     fs::remove(target / kOutputManifest, ec); // a half-merged folder must not look like a result
     const std::set<std::string> fresh(files.begin(), files.end());
     for (const std::string& f : old->files)
-      if (!fresh.count(f) && !fs::is_directory(fs::symlink_status(target / f, ec)) && fs::remove(target / f, ec))
+      if (!fresh.count(f) && !ThroughSymlink(target, f) && !fs::is_directory(fs::symlink_status(target / f, ec)) &&
+          fs::remove(target / f, ec))
         RemoveEmptyParents(target, f);
   }
   for (const std::string& f : files)

@@ -222,3 +222,16 @@ TEST_F(OutputFolderTest, ResultsWrittenBeforeManifestsAreMedialABCs)
   Put(root / "theirs" / "summary.json", R"j({"generator": "their tool"})j");
   EXPECT_THROW(RequireOutputFolder((root / "theirs").string(), {}), Error);
 }
+
+TEST_F(OutputFolderTest, StaleFilesAreNotRemovedThroughASymlink)
+{
+  // MedialABC's folder, its Data/ since replaced by a user's symlink to elsewhere, and a user's file
+  // beside: nothing behind the symlink may go, though the manifest names Data/old.vtp.
+  Put(root / "elsewhere" / "old.vtp", "keep");
+  Put(root / "out" / "notes.txt", "keep");
+  Put(root / "out" / kOutputManifest, R"j({"generator": "medialabc test", "files": ["Data/old.vtp"]})j");
+  fs::create_directory_symlink(root / "elsewhere", root / "out" / "Data");
+  WriteOutputFolder((root / "out").string(), "medialabc test", Writer("1", false));
+  EXPECT_EQ(Slurp(root / "elsewhere" / "old.vtp"), "keep");
+  EXPECT_EQ(Slurp(root / "out" / "a.txt"), "1");
+}
