@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// `MedialABCTerritories`: the 3D Slicer CLI module (SlicerExecutionModel) of DESIGN.md's host integration.
+// `MedialABCTerritories`: the 3D Slicer CLI module (SlicerExecutionModel) of docs/DESIGN.md's host integration.
 // Slicer runs it once with --xml to build its panel, then with `--flag value` per parameter: models as
 // LPS .vtp temporary files, points as repeated `--flag x,y,z` in RAS (coordinateSystem="ras"), and
 // --returnparameterfile for the scalar results. Progress is reported on stdout as <filter-progress>;

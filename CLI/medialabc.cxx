@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// `medialabc run | query | check`: the batch command line of DESIGN.md. Exit status 0 only on success;
+// `medialabc run | query | check`: the batch command line of docs/DESIGN.md. Exit status 0 only on success;
 // every failure is one line on stderr.
 #include "Arguments.h"
 #include "HeartPipeline.h"

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The result folder of `medialabc run` (DESIGN.md's contract): centerline.vtp, arteries.vtp,
+// The result folder of `medialabc run` (docs/DESIGN.md's contract): centerline.vtp, arteries.vtp,
 // segments.tsv + segments.schema.tsv, summary.json.
 #pragma once
 

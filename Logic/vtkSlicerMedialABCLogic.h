@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The vtkObject facade of the Medial-ABC core (DESIGN.md): vtkPolyData in; vtkPolyData,
+// The vtkObject facade of the Medial-ABC core (docs/DESIGN.md): vtkPolyData in; vtkPolyData,
 // vtkUnstructuredGrid and vtkTable out. It owns a medialabc::HeartPipeline, whose stage cache makes a
 // new delta_min re-run from `shave`, a new theta_max from `straighten`, a new root from `forward`; the
 // CDTs, graphs and LV tets are never rebuilt for a threshold.
@@ -45,7 +45,7 @@ public:
   /// -1 for an unknown name.
   static int GetAssignmentFromString(const char* name);
 
-  /// Stage names of DESIGN.md, in pipeline order (artery stages `check` .. `segment-artery`).
+  /// Stage names of docs/DESIGN.md, in pipeline order (artery stages `check` .. `segment-artery`).
   static int GetNumberOfStages();
   static const char* GetStageName(int stage);
 

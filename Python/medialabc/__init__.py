@@ -34,7 +34,7 @@ __all__ = ["MedialABCError", "Session", "vtkSlicerMedialABCLogic", "vtkMRMLMedia
            "vtkMRMLMedialABCSceneIO", "STAGES",
            "LV_STAGES"]
 
-#: The artery stages of DESIGN.md, in pipeline order.
+#: The artery stages of docs/DESIGN.md, in pipeline order.
 STAGES = tuple(vtkSlicerMedialABCLogic.GetStageName(i) for i in range(vtkSlicerMedialABCLogic.GetNumberOfStages()))
 #: The LV's stages (artery index -1).
 LV_STAGES = ("check", "cdt-lv", "segment-lv")
