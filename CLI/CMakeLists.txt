@@ -3,9 +3,14 @@ add_executable(medialabc medialabc.cxx)
 target_link_libraries(medialabc PRIVATE vtkSlicerMedialABCModuleMRML)
 
 # The 3D Slicer CLI module (SlicerExecutionModel: --xml, LPS .vtp models, RAS points, return parameters).
+# Its XML description lives in MedialABCTerritories.xml and is embedded at build time.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/MedialABCTerritories.xml)
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/MedialABCTerritories.xml _xml)
+string(CONFIGURE "${_xml}" MEDIALABC_TERRITORIES_XML @ONLY)
+configure_file(MedialABCTerritoriesXml.h.in ${CMAKE_CURRENT_BINARY_DIR}/MedialABCTerritoriesXml.h @ONLY)
 add_executable(MedialABCTerritories MedialABCTerritories.cxx)
+target_include_directories(MedialABCTerritories PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(MedialABCTerritories PRIVATE vtkSlicerMedialABCModuleLogic)
-target_compile_definitions(MedialABCTerritories PRIVATE MEDIALABC_VERSION="${PROJECT_VERSION}")
 # Slicer runs every executable of a module folder with --xml: the module gets a folder of its own.
 add_custom_command(TARGET MedialABCTerritories POST_BUILD
   COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/slicer-modules
