@@ -74,4 +74,22 @@ SurfaceMesh CapsuleUnion(const std::vector<Capsule>& capsules, double h, double 
   return FromPolyData(decimate->GetOutput(), "test capsules");
 }
 
+AdjacencyGraph GraphFromEdges(std::vector<Vec3> position, const std::vector<Edge>& edges)
+{
+  AdjacencyGraph g;
+  g.position = std::move(position);
+  const int n = g.NodeCount();
+  std::vector<std::vector<std::pair<int, double>>> links(n);
+  for (const Edge& e : edges)
+    links[e.a].push_back({e.b, e.weight}), links[e.b].push_back({e.a, e.weight});
+  g.offset.assign(1, 0);
+  for (int v = 0; v < n; ++v)
+  {
+    for (const auto& [t, w] : links[v])
+      g.target.push_back(t), g.weight.push_back(w);
+    g.offset.push_back(int(g.target.size()));
+  }
+  return g;
+}
+
 } // namespace medialabc::testing

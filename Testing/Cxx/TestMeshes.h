@@ -3,6 +3,7 @@
 // decimated like a CT-derived mesh, in a rotated frame so no edge lies on a grid axis.
 #pragma once
 
+#include "AdjacencyGraph.h"
 #include "Types.h"
 
 #include <vector>
@@ -21,5 +22,13 @@ Vec3 Rotate(const Vec3& p);
 /// Surface of the union of `capsules` (given in the unrotated frame; the mesh is rotated by Rotate),
 /// voxel `h` mm, decimated by `reduction` (0..1).
 SurfaceMesh CapsuleUnion(const std::vector<Capsule>& capsules, double h = 0.15, double reduction = 0.8);
+
+/// A hand-made graph: nodes at `position`, an undirected link per (a, b, weight) edge.
+struct Edge
+{
+  int a, b;
+  double weight;
+};
+AdjacencyGraph GraphFromEdges(std::vector<Vec3> position, const std::vector<Edge>& edges);
 
 } // namespace medialabc::testing
