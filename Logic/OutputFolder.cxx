@@ -94,6 +94,24 @@ std::optional<Manifest> ReadManifest(const fs::path& dir)
   }
 }
 
+/// Whether `file` is the JSON answer `medialabc query` writes (its "result", "obstructions", "union").
+bool IsQueryAnswer(const fs::path& file)
+{
+  std::error_code ec;
+  if (fs::file_size(file, ec) > (16u << 20) || ec)
+    return false;
+  try
+  {
+    std::ifstream in(file);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    return j.is_object() && j.contains("result") && j.contains("obstructions") && j.contains("union");
+  }
+  catch (const std::exception&)
+  {
+    return false;
+  }
+}
+
 /// What a MedialABC output written before manifests existed holds: a result folder (summary.json by
 /// "medialabc ..."), a query folder (query.json beside at_risk.vtu) or a scene (Scene.mrml with the
 /// MedialABC parameter node, and its Data/). Only the files MedialABC writes there count as its own.
@@ -126,7 +144,7 @@ std::optional<Manifest> LegacyManifest(const fs::path& dir)
         m.files.push_back(f);
     return m;
   }
-  if (has("query.json") && has("at_risk.vtu"))
+  if (has("query.json") && has("at_risk.vtu") && IsQueryAnswer(dir / "query.json"))
     return Manifest{"medialabc query (before manifests)", {"at_risk.vtu", "query.json"}};
   if (has("Scene.mrml") && fs::file_size(dir / "Scene.mrml", ec) <= (64u << 20) &&
       !fs::is_symlink(fs::symlink_status(dir / "Data", ec)))
@@ -234,23 +252,6 @@ bool Exchange(const fs::path& a, const fs::path& b)
   return ::renameat2(AT_FDCWD, a.c_str(), AT_FDCWD, b.c_str(), RENAME_EXCHANGE) == 0;
 }
 
-/// Creates the folders of `rel` under `root`, refusing to go through a symlink (which could lead
-/// outside the output folder).
-void MakeParents(const fs::path& root, const fs::path& rel)
-{
-  fs::path at = root;
-  for (const fs::path& part : rel.parent_path())
-  {
-    at /= part;
-    std::error_code ec;
-    const fs::file_status s = fs::symlink_status(at, ec);
-    if (fs::is_symlink(s) || (fs::exists(s) && !fs::is_directory(s)))
-      throw Error(at.string() + ": is not a folder, where MedialABC writes into one");
-    if (!fs::exists(s) && !fs::create_directory(at, ec) && ec)
-      throw Error(at.string() + ": cannot be created (" + ec.message() + ")");
-  }
-}
-
 /// Whether a folder on the way from `root` to `rel` is a symlink (it could lead outside the folder).
 bool ThroughSymlink(const fs::path& root, const fs::path& rel)
 {
@@ -260,6 +261,18 @@ bool ThroughSymlink(const fs::path& root, const fs::path& rel)
     if (fs::is_symlink(fs::symlink_status(at /= part, ec)))
       return true;
   return false;
+}
+
+/// Creates the folders of `rel` under `root`, refusing to go through a symlink (which could lead
+/// outside the output folder).
+void MakeParents(const fs::path& root, const fs::path& rel)
+{
+  if (ThroughSymlink(root, rel))
+    throw Error((root / rel).string() + ": lies behind a symlink, where MedialABC writes into a folder");
+  std::error_code ec;
+  fs::create_directories((root / rel).parent_path(), ec);
+  if (ec)
+    throw Error((root / rel).parent_path().string() + ": cannot be created (" + ec.message() + ")");
 }
 
 /// Removes `rel`'s now-empty parent folders up to (not including) `root`.
@@ -313,8 +326,9 @@ void RequireOutputFolder(const std::string& dir, const OutputPolicy& policy)
   const fs::file_status status = fs::status(target, ec);
   if (fs::exists(status) && !fs::is_directory(status))
     throw Error(dir + ": exists and is not a folder (a file or a device cannot be an output folder)");
-  for (const std::string& input : policy.inputs) // the file itself may be a symlink to elsewhere
-    if (!input.empty() && (Within(Resolve(input), target) ||
+  // Inputs that are files (a mesh given as data carries only a name); the file may be a symlink.
+  for (const std::string& input : policy.inputs)
+    if (!input.empty() && fs::exists(fs::symlink_status(input, ec)) && (Within(Resolve(input), target) ||
                            Within(Resolve(fs::absolute(input).parent_path().string()) / fs::path(input).filename(), target)))
       throw Error(dir + ": holds the input " + input + " (an input's folder is never an output folder)");
   for (const std::string& other : policy.apart)

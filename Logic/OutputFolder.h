@@ -15,7 +15,8 @@ struct OutputPolicy
   /// Write MedialABC's files into an existing folder that is not a MedialABC output, keeping its
   /// other files (only files of the names MedialABC writes are replaced).
   bool force = false;
-  /// Files the run reads: a folder holding one (directly or deeper) is never an output.
+  /// Files the run reads: a folder holding one (directly or deeper) is never an output. Names that
+  /// are no file (a mesh given as data) are ignored.
   std::vector<std::string> inputs;
   /// Folders that may be neither the output nor inside it nor around it: the run's other outputs, a
   /// scene folder it reads.

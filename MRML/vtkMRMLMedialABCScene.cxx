@@ -818,10 +818,11 @@ void vtkMRMLMedialABCScene::ReadReplacing(const std::string& path)
   const std::string dir = fs::path(file).parent_path().string();
   // Bounded before expat and VTK's element tree see it (deep nesting overflows the stack, a huge
   // attribute takes quadratic time; ReadText takes at most 64 MB). Slicer's scenes take a few 100 kB.
-  RequireXmlShape(ReadText(file), file);
+  const std::string text = ReadText(file);
+  RequireXmlShape(text, file);
   const QuietVtkWarnings quiet;
   vtkSmartPointer<vtkXMLDataElement> root;
-  root.TakeReference(vtkXMLUtilities::ReadElementFromFile(file.c_str()));
+  root.TakeReference(vtkXMLUtilities::ReadElementFromString(text.c_str()));
   if (!root || std::string(root->GetName()) != "MRML")
     throw Error(file + ": not a MRML scene file");
 

@@ -171,22 +171,23 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
     for (int v = j; axis.parent[v] >= 0 && Distance(in, position[j]) < reach;)
       v = axis.parent[v], in = position[v];
     in = position[j] - in;
-    double widest = 0.0;
+    std::vector<double> width;
     for (const int* c = children.begin(j); c != children.end(j); ++c)
-      widest = std::max(widest, ChainWidth(*c, children, radius));
+      width.push_back(ChainWidth(*c, children, radius));
+    const double widest = *std::max_element(width.begin(), width.end());
     int main = -1;
     double straightest = -2.0;
-    for (const int* c = children.begin(j); c != children.end(j); ++c)
+    for (int k = 0; k < children.Count(j); ++k)
     {
-      if (ChainWidth(*c, children, radius) < 0.85 * widest)
+      if (width[k] < 0.85 * widest)
         continue;
-      int v = *c;
+      int v = children.begin(j)[k];
       while (children.Count(v) == 1 && Distance(position[v], position[j]) < reach)
         v = *children.begin(v);
-      const Vec3 out = position[v] - position[j];
-      const double cosine = Dot(in, out) / std::max(1e-12, Norm(in) * Norm(out));
+      const Vec3 ahead = position[v] - position[j];
+      const double cosine = Dot(in, ahead) / std::max(1e-12, Norm(in) * Norm(ahead));
       if (cosine > straightest)
-        straightest = cosine, main = *c;
+        straightest = cosine, main = children.begin(j)[k];
     }
     for (const int* c = children.begin(j); c != children.end(j); ++c)
     {
@@ -224,8 +225,8 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
         u = -1.0 * u; // point back, toward the parent
       const Approach meet = RayToPath(centre, u, parent, position);
       const int attach = parent[meet.index];
-      if (!(meet.distance <= radius[attach]) || !tree.Contains(attach))
-        continue; // the continuation misses the parent's lumen: keep the branch as it is
+      if (!(meet.distance <= radius[attach]) || !tree.Contains(attach) || !tree.Contains(side[part]))
+        continue; // the continuation misses the parent's lumen (or an earlier move took the nodes): keep it
       // Nodes on the straight line from the take-off to the parting, spaced as the side's nodes are.
       const Vec3 from = meet.point, to = position[side[part]];
       const double length = Distance(from, to);

@@ -39,7 +39,8 @@ struct PlacedJunctions
 };
 
 /// For every branch point of `axis` (a node with a parent and two or more children): the child chain
-/// whose radius downstream is largest continues the parent; each other child chain is a side branch.
+/// whose first nodes are widest continues the parent (among those within 15 % of the widest, the one
+/// that goes on most nearly in the parent's direction); each other child chain is a side branch.
 /// Its parting is its first node where a ball of the side branch's radius (the median of its nodes'
 /// wall distances over `sideRadiusReachMm`) is clear of the parent's inscribed ball; a line fitted (least squares) to its nodes over the next
 /// `fitRadii` radii is followed back to its closest approach to the parent's axis, the take-off. The

@@ -48,8 +48,6 @@ _LIMIT_MM = 1e5  # the core's bound on coordinates (kCoordinateLimitMm)
 
 
 def _iterable(value):
-    if value is None:
-        return True
     try:
         iter(value)
     except TypeError:
@@ -77,7 +75,7 @@ def _points(points, what="obstruction"):
     """A vtkPoints from an iterable of (x, y, z), or the vtkPoints itself."""
     if isinstance(points, vtkPoints):
         return points
-    if points is None or not _iterable(points):
+    if not _iterable(points):
         raise MedialABCError("%s points must be a list of (x, y, z), got %s" % (what, _short(points)))
     out = vtkPoints()
     out.SetDataTypeToDouble()
@@ -106,9 +104,11 @@ class Session:
     def add_artery(self, surface, name=None, roots=()):
         """An artery from a mesh file path or a vtkPolyData (LPS mm); returns its index. `roots` (an
         iterable of (x, y, z), or None for none) is checked before the artery is added."""
+        if roots is None:
+            roots = ()
         if not _iterable(roots):
             raise MedialABCError("roots must be a list of (x, y, z) points, got %s" % _short(roots))
-        roots = [_point(r, "root") for r in (roots if roots is not None else ())]
+        roots = [_point(r, "root") for r in roots]
         if isinstance(surface, str):
             index = self.logic.AddArteryFromFile(surface)
         else:

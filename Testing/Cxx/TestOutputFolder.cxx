@@ -157,6 +157,8 @@ TEST_F(OutputFolderTest, FilesDevicesInputsAndOverlapsAreNeverOutputs)
     EXPECT_THROW(RequireOutputFolder(out.string(), {true, {(root / "in" / "deep" / "lca.stl").string()}, {}}), Error)
       << out;
   EXPECT_NO_THROW(RequireOutputFolder((root / "in" / "result").string(), {false, {(root / "in" / "deep" / "lca.stl").string()}, {}}));
+  // A mesh given as data has a name, not a file: it protects nothing.
+  EXPECT_NO_THROW(RequireOutputFolder((root / "fresh").string(), {false, {(root / "fresh" / "LCA").string()}, {}}));
   // the same, inside and around another output; `..` and `.` do not hide it
   const std::string scene = (root / "scene").string();
   for (const fs::path& out : {root / "scene", root / "scene" / "out", root, root / "in" / ".." / "scene" / "."})
