@@ -6,7 +6,8 @@ Every true branch is sampled at its centerline points and scored by the distance
 over the true radius, from 1.5 child radii past its true take-off (no wider exclusion; the parent's
 points within 1.5 child radii of a take-off and the free ends' caps are left out). Prints one line
 per branch (take-off angle, mean, p95, max d/r, the fraction within 0.5 r: a branch is found at
->= 0.9) and one per artery.
+>= 0.9) and one per artery, with its end points: ours, the truth's, and ours farther than 3 mm from
+every true end (spurious).
 
     /usr/bin/python3 scripts/bifurcation_accuracy.py --build build --seeds 1-10 [--work DIR] [-- RUN OPTIONS]
 
@@ -64,6 +65,21 @@ def take_off_angle(artery, branch):
     return float(np.degrees(np.arccos(np.dot(tp, tc) / np.linalg.norm(tp) / np.linalg.norm(tc))))
 
 
+def ends(artery, lines):
+    """(our end points, true end points, ours farther than 3 mm from every true one)."""
+    start = np.array(artery["branches"][0]["points"][0])
+    points = [tuple(np.round(p, 6)) for line in lines for p in (line[0], line[-1])]
+    count = {}
+    for p in points:
+        count[p] = count.get(p, 0) + 1
+    ours = [np.array(p) for p, n in count.items() if n == 1 and np.linalg.norm(np.array(p) - start) > 3.0]
+    tips = [np.array(b["points"][-1]) for b in artery["branches"]
+            if not any(c["parent"] == b["id"] and c["parent_point_index"] == len(b["points"]) - 1
+                       for c in artery["branches"])]
+    spurious = sum(1 for p in ours if min(np.linalg.norm(p - t) for t in tips) > 3.0)
+    return len(ours), len(tips), spurious
+
+
 def score(artery, lines):
     out, every = [], []
     for b in artery["branches"]:
@@ -119,7 +135,9 @@ def main():
                 print("seed %d %s %-5s angle %5s r0 %.2f  mean %.3f p95 %.3f max %.3f found %.2f%s" % (
                     seed, artery["name"], name, "-" if angle is None else "%.0f" % angle, r0, m, p, mx, found,
                     "" if found >= 0.9 else "  NOT FOUND"))
-            print("seed %d %s all: mean d/r %.3f, p95 d/r %.3f" % (seed, artery["name"], mean, p95))
+            n, truth_n, spurious = ends(artery, lines[i])
+            print("seed %d %s all: mean d/r %.3f, p95 d/r %.3f, ends %d (truth %d, spurious %d)" % (
+                seed, artery["name"], mean, p95, n, truth_n, spurious))
 
 
 if __name__ == "__main__":

@@ -13,15 +13,6 @@
 namespace medialabc {
 namespace {
 
-/// `first` and the nodes below it while each has exactly one child: up to a branch point or a leaf.
-std::vector<int> ChainFrom(int first, const Children& children)
-{
-  std::vector<int> chain{first};
-  while (children.Count(chain.back()) == 1)
-    chain.push_back(*children.begin(chain.back()));
-  return chain;
-}
-
 /// Mean radius of the first few nodes down the chain that starts at `first`: how wide its branch is.
 double ChainWidth(int first, const Children& children, const std::vector<double>& radius)
 {
@@ -30,6 +21,76 @@ double ChainWidth(int first, const Children& children, const std::vector<double>
   for (int v = first; n < 8 && children.Count(v) == 1; ++n)
     v = *children.begin(v), sum += radius[v];
   return sum / double(n);
+}
+
+/// The length of the unbranched end that starts at `first` (infinite where it branches).
+double EndLength(int first, const Children& children, const std::vector<Vec3>& position)
+{
+  double length = 0.0;
+  for (int v = first; children.Count(v) > 0; v = *children.begin(v))
+  {
+    if (children.Count(v) > 1)
+      return std::numeric_limits<double>::infinity();
+    length += Distance(position[v], position[*children.begin(v)]);
+  }
+  return length;
+}
+
+/// The side branch's axis from `first` down, up to `reach` mm, a leaf or a branch point; through a
+/// branch point where all but one of its branches are short unbranched ends (shorter than `shortEnd`
+/// mm: grooves of the merged lumen hanging from the side branch near its parent are no reason to stop).
+std::vector<int> SidePath(int first, const Children& children, const std::vector<Vec3>& position, double reach,
+                          double shortEnd)
+{
+  std::vector<int> path{first};
+  for (double arc = 0.0; arc < reach && children.Count(path.back()) > 0;)
+  {
+    int next = *children.begin(path.back());
+    if (children.Count(path.back()) > 1)
+    {
+      int longer = 0;
+      for (const int* c = children.begin(path.back()); c != children.end(path.back()); ++c)
+        if (EndLength(*c, children, position) >= shortEnd)
+          next = *c, ++longer;
+      if (longer != 1)
+        break;
+    }
+    arc += Distance(position[path.back()], position[next]);
+    path.push_back(next);
+  }
+  return path;
+}
+
+/// Removes `first` and everything below it that is still in the tree.
+void RemoveSubtree(int first, const Children& children, Tree& tree)
+{
+  std::vector<int> stack{first};
+  while (!stack.empty())
+  {
+    const int v = stack.back();
+    stack.pop_back();
+    for (const int* c = children.begin(v); c != children.end(v); ++c)
+      if (tree.parent[*c] == v)
+        stack.push_back(*c);
+    tree.parent[v] = Tree::kAbsent;
+  }
+}
+
+/// The leaf of the subtree below `first` when it is one unbranched chain, else -1.
+int ChainLeaf(int first, const Children& children, const Tree& tree)
+{
+  for (int v = first;;)
+  {
+    int next = -1, count = 0;
+    for (const int* c = children.begin(v); c != children.end(v); ++c)
+      if (tree.parent[*c] == v)
+        next = *c, ++count;
+    if (count == 0)
+      return v;
+    if (count > 1)
+      return -1;
+    v = next;
+  }
 }
 
 /// The median radius of a chain's nodes within `reach` mm of its start: the branch's own width.
@@ -193,7 +254,7 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
     {
       if (*c == main)
         continue;
-      const std::vector<int> side = ChainFrom(*c, children);
+      const std::vector<int> side = SidePath(*c, children, position, options.sideReachMm, options.shortEndMm);
       const std::vector<int> parent = ParentPath(j, *c, axis, children, position, radius, options.parentReachMm);
       if (parent.size() < 3)
         continue;
@@ -223,12 +284,15 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
       auto [centre, u] = FitLine(fit);
       if (Dot(u, fit.back() - fit.front()) > 0.0)
         u = -1.0 * u; // point back, toward the parent
+      const Vec3 to = position[side[part]];
       const Approach meet = RayToPath(centre, u, parent, position);
       const int attach = parent[meet.index];
-      if (!(meet.distance <= radius[attach]) || !tree.Contains(attach) || !tree.Contains(side[part]))
-        continue; // the continuation misses the parent's lumen (or an earlier move took the nodes): keep it
+      if (!(meet.distance <= radius[attach]))
+        continue; // the continuation misses the parent's lumen: keep the branch as it is
+      if (!tree.Contains(attach) || !tree.Contains(side[part]))
+        continue; // an earlier move took the nodes
       // Nodes on the straight line from the take-off to the parting, spaced as the side's nodes are.
-      const Vec3 from = meet.point, to = position[side[part]];
+      const Vec3 from = meet.point;
       const double length = Distance(from, to);
       const double spacing = std::max(0.05, link / double(fit.size() - 1));
       const int steps = int(length / spacing);
@@ -248,6 +312,14 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
       }
       if (!ok || surface.Crosses(previous, to))
         continue;
+      // What else hung from the side branch's first part hangs from the nearest node of the new route or
+      // the parent's axis: a groove of the merged lumen (an unbranched end inside the lumen of one of
+      // those) goes, anything else is re-hung.
+      std::vector<int> hanging;
+      for (std::size_t k = 0; k < part; ++k)
+        for (const int* h = children.begin(side[k]); h != children.end(side[k]); ++h)
+          if (*h != side[k + 1] && tree.parent[*h] == side[k])
+            hanging.push_back(*h);
       for (std::size_t k = 0; k < part; ++k)
         tree.parent[side[k]] = Tree::kAbsent;
       int up = attach;
@@ -259,8 +331,44 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
         up = route[k];
       }
       tree.parent[side[part]] = up;
+      std::vector<int> onRoute = route; // the new route and the parent's axis (what is still in the tree)
+      onRoute.push_back(side[part]);
+      for (int q : parent)
+        if (tree.Contains(q))
+          onRoute.push_back(q);
+      for (const int h : hanging)
+      {
+        auto nearest = [&](const Vec3& p) {
+          return *std::min_element(onRoute.begin(), onRoute.end(), [&](int a, int b) {
+            return Distance(p, out.position[a]) < Distance(p, out.position[b]);
+          });
+        };
+        const int leaf = ChainLeaf(h, children, tree);
+        if (leaf >= 0)
+          if (const int n = nearest(out.position[leaf]); Distance(out.position[leaf], out.position[n]) < out.radius[n])
+          {
+            RemoveSubtree(h, children, tree);
+            continue;
+          }
+        const int n = nearest(out.position[h]);
+        if (surface.Crosses(out.position[h], out.position[n]))
+          RemoveSubtree(h, children, tree);
+        else
+          tree.parent[h] = n;
+      }
       out.moves.push_back({j, attach, side[part], from});
     }
+  }
+  if (!out.moves.empty())
+  {
+    // A subtree removed above may have held a node a move re-hung something from: what no longer
+    // reaches a root goes too.
+    std::vector<char> reached(tree.parent.size(), 0);
+    for (int v : TopDownOrder(tree, BuildChildren(tree)))
+      reached[v] = 1;
+    for (std::size_t v = 0; v < tree.parent.size(); ++v)
+      if (tree.Contains(int(v)) && !reached[v])
+        tree.parent[v] = Tree::kAbsent;
   }
   return out;
 }

@@ -19,6 +19,8 @@ struct JunctionOptions
   double fitRadii = 3.0;       // the side branch's axis is fitted over this many of its radii past the parting
   double minFitMm = 2.0;       // ... and over at least this length
   double sideRadiusReachMm = 10.0; // a side branch's radius: the median over this length of its chain
+  double sideReachMm = 25.0;       // how far down a side branch its parting (and the fit) is looked for
+  double shortEndMm = 6.0;         // ... passing branch points whose other branches are ends shorter than this
 };
 
 /// One side branch whose start was moved.

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Stage `prune`: a terminal branch that stays within 3 wall distances of its junction is a spur and
-// goes; a real side branch, and the parent, stay.
+// Stage `prune`: a terminal branch that stays within 3 wall distances of its junction, or whose leaf
+// lies inside the lumen of the axis near its junction, is a spur and goes; a real side branch, and the
+// parent, stay.
 #include "MeshCheck.h"
 #include "SpurPruning.h"
 #include "TestMeshes.h"
@@ -46,6 +47,46 @@ TEST(PruneSpurs, ASpurGoesASideBranchStays)
   EXPECT_TRUE(pruned.Contains(sideEnd));
   EXPECT_TRUE(pruned.Contains(parentEnd));
   EXPECT_EQ(pruned.Size(), tree.Size() - 2);
-  // With a factor too small to call anything a spur, nothing goes.
-  EXPECT_EQ(PruneSpurs(tree, position, query, 0.1).Size(), tree.Size());
+  // With a factor too small to call anything a spur by its length, the spur still goes: its leaf lies
+  // inside the parent's lumen (the ball of the parent's node next to its junction).
+  EXPECT_EQ(PruneSpurs(tree, position, query, 0.1).Size(), tree.Size() - 2);
+}
+
+TEST(PruneSpurs, AnEndInsideItsParentsLumenGoes)
+{
+  // A wide parent along x (radius 3, 0..30 mm); from x = 20 an end runs back up the parent, 1.5 mm off
+  // its axis, to x = 9: 11 mm from its junction (more than 3 wall distances), but its leaf lies in the
+  // ball of the parent's node at x = 9 — the groove of a merged side branch followed backwards.
+  MeshDiagnostics d;
+  const SurfaceMesh surface = CleanMesh(CapsuleUnion({{{0, 0, 0}, {30, 0, 0}, 3.0}}), d);
+  const SurfaceQuery query(surface);
+  Tree tree;
+  std::vector<Vec3> position;
+  auto add = [&](const Vec3& p, int parent) {
+    position.push_back(Rotate(p));
+    tree.parent.push_back(parent);
+    return int(position.size()) - 1;
+  };
+  int v = add({0, 0, 0}, Tree::kRoot), at20 = -1;
+  for (int k = 1; k <= 60; ++k)
+  {
+    v = add({0.5 * k, 0, 0}, v);
+    at20 = k == 40 ? v : at20;
+  }
+  const int parentEnd = v;
+  const int firstBack = int(position.size());
+  int back = at20;
+  for (int k = 1; k <= 22; ++k)
+    back = add({20 - 0.5 * k, std::min(1.5, 0.1 * k), 0}, back);
+  const Tree pruned = PruneSpurs(tree, position, query, 3.0);
+  EXPECT_FALSE(pruned.Contains(back));
+  EXPECT_TRUE(pruned.Contains(parentEnd));
+  EXPECT_EQ(pruned.Size(), tree.Size() - 22);
+  // A side branch (radius 1) that runs back to end 3.5 mm off the axis, outside the parent's lumen, is a
+  // vessel's end and stays.
+  for (int k = 0; k < 22; ++k)
+    position[firstBack + k] = Rotate({20 - 0.5 * (k + 1), 3.5 * (k + 1) / 22.0, 0});
+  MeshDiagnostics d2;
+  const SurfaceMesh wider = CleanMesh(CapsuleUnion({{{0, 0, 0}, {30, 0, 0}, 3.0}, {{20, 0, 0}, {9, 3.5, 0}, 1.0}}), d2);
+  EXPECT_EQ(PruneSpurs(tree, position, SurfaceQuery(wider), 3.0).Size(), tree.Size());
 }
