@@ -36,8 +36,20 @@ target_compile_definitions(MedialABCCore PRIVATE TETLIBRARY)
 target_link_libraries(MedialABCCore PUBLIC CGAL::CGAL Eigen3::Eigen Threads::Threads PRIVATE ${TETGEN_LIBRARY})
 set_target_properties(MedialABCCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The VTK-facing logic: mesh reading, result files, the vtkObject facade.
+# The VTK-facing logic: mesh reading (MedialABCIO, one reader per format in IO/), result files, the vtkObject facade.
 add_library(vtkSlicerMedialABCModuleLogic STATIC
+  IO/Frame.cxx
+  IO/FromPolyData.cxx
+  IO/LegacyVtkReader.cxx
+  IO/NumberStream.cxx
+  IO/ObjReader.cxx
+  IO/OffReader.cxx
+  IO/PlyReader.cxx
+  IO/QuietVtkWarnings.cxx
+  IO/ReaderSupport.cxx
+  IO/StlReader.cxx
+  IO/VtpReader.cxx
+  IO/XmlGuard.cxx
   InputLimits.cxx
   MedialABCIO.cxx
   OutputFolder.cxx

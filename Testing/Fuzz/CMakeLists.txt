@@ -28,8 +28,10 @@ find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 # The readers and what they call; the scene reader needs the result writer, hence the whole core.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${ROOT}/Logic/Core/*.cxx)
+file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${ROOT}/Logic/IO/*.cxx) # one reader per mesh format and their helpers
 add_library(FuzzLogic STATIC
   ${CORE_SOURCES}
+  ${IO_SOURCES}
   ${ROOT}/Logic/InputLimits.cxx
   ${ROOT}/Logic/MedialABCIO.cxx
   ${ROOT}/Logic/ResultReader.cxx

@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "IO/XmlGuard.h"
+
+#include "IO/ReaderSupport.h"
+#include "Types.h"
+
+#include <vtkXMLReader.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <new>
+#include <vector>
+
+namespace medialabc {
+namespace {
+
+/// Throws Error naming `path` if the VTK XML header `xml` (of a file `bytes` long) claims more points,
+/// cells or values than the file can hold (VTK's XML readers allocate them before reading any data).
+void RequireXmlCountsFit(const std::string& xml, std::uintmax_t bytes, const std::string& path)
+{
+  // zlib, LZ4 and LZMA expand at most ~1032 times; plain data needs at least a byte per value.
+  const double capacity = double(bytes) * (xml.find("compressor=\"") != std::string::npos ? 1032.0 : 1.0);
+  double largest = 0, components = 1;
+  for (std::size_t at = xml.find("NumberOf"); at != std::string::npos; at = xml.find("NumberOf", at + 1))
+  {
+    const std::size_t quote = xml.find("=\"", at);
+    if (quote == std::string::npos || quote > at + 40)
+      continue;
+    const double v = std::strtod(xml.c_str() + quote + 2, nullptr);
+    if (xml.compare(at, 18, "NumberOfComponents") == 0)
+      components = std::max(components, v);
+    else
+      largest = std::max(largest, v);
+  }
+  if (!(largest * components <= capacity))
+    throw Error(path + ": VTK XML header claims more points, cells or values than the file can hold");
+}
+
+/// Throws Error naming `path` if a <PointData> or <CellData> block of the VTK XML header `xml` holds
+/// two arrays of one name: ambiguous, and VTK's XML readers crash on such cell data.
+void RequireXmlUniqueArrayNames(const std::string& xml, const std::string& path)
+{
+  for (const std::string tag : {"PointData", "CellData"})
+    for (std::size_t at = xml.find("<" + tag); at != std::string::npos; at = xml.find("<" + tag, at + 1))
+    {
+      const std::size_t end = std::min(xml.find("</" + tag + ">", at), xml.size());
+      std::vector<std::string> names;
+      for (std::size_t d = xml.find("<DataArray", at); d < end; d = xml.find("<DataArray", d + 1))
+      {
+        const std::size_t close = xml.find('>', d), name = xml.find(" Name=\"", d);
+        if (name >= close)
+          continue;
+        const std::size_t from = name + 7, to = xml.find('"', from);
+        names.push_back(xml.substr(from, to - from));
+      }
+      std::sort(names.begin(), names.end());
+      if (const auto twice = std::adjacent_find(names.begin(), names.end()); twice != names.end())
+      {
+        std::string shown = twice->substr(0, 40); // on the one error line: printable, short
+        for (char& c : shown)
+          c = std::isprint(static_cast<unsigned char>(c)) ? c : '?';
+        throw Error(path + ": VTK XML <" + tag + "> holds two arrays named '" + shown + "'");
+      }
+    }
+}
+
+} // namespace
+
+/// Throws Error naming `path` if the XML `text` nests more than `maxDepth` elements (VTK's XML element
+/// tree recurses, so a deep file overflows the stack) or holds a tag, with its attributes, longer than
+/// `maxTag` bytes (expat rescans a token on every buffer refill: a huge attribute takes quadratic time).
+/// Comments, CDATA, declarations and quoted values are skipped as XML defines them.
+void RequireXmlShape(const std::string& text, const std::string& path, int maxDepth, std::size_t maxTag)
+{
+  int depth = 0;
+  for (std::size_t i = text.find('<'); i != std::string::npos && i + 1 < text.size(); i = text.find('<', i))
+  {
+    const char next = text[i + 1];
+    const char* close = text.compare(i, 4, "<!--") == 0 ? "-->" : text.compare(i, 9, "<![CDATA[") == 0 ? "]]>" : ">";
+    if (next == '!' || next == '?' || next == '/')
+    {
+      depth -= next == '/';
+      i = text.find(close, i + 1);
+      continue;
+    }
+    std::size_t j = i + 1;
+    for (char quote = 0; j < text.size() && (quote || text[j] != '>'); ++j)
+      if (quote ? text[j] == quote : (text[j] == '"' || text[j] == '\''))
+        quote = quote ? 0 : text[j];
+    if (j - i > maxTag)
+      throw Error(path + ": an XML element's tag and attributes take more than " + std::to_string(maxTag >> 20) +
+                  " MB (a corrupt or hostile file)");
+    if (text[j - 1] != '/' && ++depth > maxDepth)
+      throw Error(path + ": XML elements nested more than " + std::to_string(maxDepth) +
+                  " deep (a corrupt or hostile file)");
+    i = j;
+  }
+}
+
+void ReadXmlFile(vtkXMLReader* reader, const std::string& path, const std::string& what)
+{
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw Error(path + ": no such file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error(path + ": is not a regular file (a folder, FIFO or device), not a " + what + " file");
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  const std::string text = ec ? std::string() : io::ReadPrefix(path, bytes);
+  const std::string xml = text.substr(0, text.find("<AppendedData")); // raw appended bytes are no XML
+  RequireXmlShape(xml, path, kMaxXmlDepth, kMaxXmlTag);
+  RequireXmlCountsFit(xml, bytes, path);
+  RequireXmlUniqueArrayNames(xml, path);
+  reader->SetFileName(path.c_str());
+  try
+  {
+    reader->Update();
+  }
+  catch (const std::bad_alloc&)
+  {
+    throw Error(path + ": not a readable " + what + " (its data claims more memory than there is: corrupt?)");
+  }
+  if (reader->GetErrorCode() != 0)
+    throw Error(path + ": not a readable " + what);
+}
+
+} // namespace medialabc

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// What VTK's XML parser trusts, checked before it sees a file: VTK XML data files and MRML scenes.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+class vtkXMLReader;
+
+namespace medialabc {
+
+/// Runs the VTK XML `reader` on `path` after checks of what VTK's XML readers trust: the nesting and
+/// tag lengths (RequireXmlShape), counts in the header that the file can hold (VTK allocates them before reading any data) and one array per name
+/// in point and cell data (VTK crashes on two in cell data). Throws Error naming `path` ("not a
+/// readable `what`") when VTK reports an error, and also when VTK runs out of memory on a length that
+/// the file's binary data claims (VTK allocates cell arrays by their last offset before it can check it).
+void ReadXmlFile(vtkXMLReader* reader, const std::string& path, const std::string& what);
+
+/// Bounds on the XML MedialABC reads (VTK files and scenes nest a few elements, with short tags).
+constexpr int kMaxXmlDepth = 64;
+constexpr std::size_t kMaxXmlTag = std::size_t(1) << 20;
+
+/// Throws Error naming `path` if `text` nests more than `maxDepth` XML elements or holds a start tag
+/// (with its attributes) longer than `maxTag` bytes: checked before VTK's parser sees the file.
+void RequireXmlShape(const std::string& text, const std::string& path, int maxDepth = kMaxXmlDepth,
+                     std::size_t maxTag = kMaxXmlTag);
+
+} // namespace medialabc
