@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// medialabc-phantom: writes the synthetic heart phantom of the MedialABCPhantom library (LV shell + LCA and
+// RCA trees, truth.json) to a folder, and with --verify checks what it wrote.
+#include "PhantomGenerator.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace {
+
+namespace ph = medialabc::phantom;
+
+struct Options {
+  std::string out;
+  bool verify = false;
+  ph::PhantomOptions phantom;
+};
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+const char* kUsage =
+    "usage: medialabc-phantom --out DIR [--seed N] [--artery-faces N] [--lv-faces N] [--loop]\n"
+    "                         [--holes N] [--noise SIGMA_MM] [--anatomy classic|varied] [--verify] [--help]\n"
+    "Writes DIR/lca.stl, DIR/rca.stl, DIR/lv.stl and DIR/truth.json (mm, LPS); same seed, same bytes.\n"
+    "  --seed N          random seed (default 1)\n"
+    "  --artery-faces N  faces per artery mesh, 2000..200000 (default 12000)\n"
+    "  --lv-faces N      faces of the LV mesh, 2000..1000000 (default 70000)\n"
+    "  --loop            join two LCA diagonals by a thin vessel (LCA genus 1)\n"
+    "  --holes N         cut N holes (~1-2 mm) into the LCA surface, 0..8\n"
+    "  --noise SIGMA     displace artery vertices along their normals by U[-SIGMA, SIGMA] mm, 0..0.1\n"
+    "  --anatomy A       classic (default): side branches leave at 42-68 degrees; varied: at 15-70 degrees\n"
+    "                    on either side, some in pairs 2.5-5 mm apart, radii by Murray's law +-20 %\n"
+    "  --verify          re-read the outputs and check topology/geometry; exit 1 on failure\n";
+
+// Short text of a number for error messages.
+std::string Format(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", x);
+  return text;
+}
+
+// Parses a number occupying the whole argument within [lo, hi].
+double ParseNumber(const std::string& opt, const std::string& text, double lo, double hi, bool integer) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || !(v >= lo && v <= hi) || (integer && v != std::floor(v)))
+    throw UsageError(opt + " expects " + (integer ? "an integer" : "a number") + " in [" + Format(lo) + ", " +
+                     Format(hi) + "], got '" + text + "'");
+  return v;
+}
+
+// Parses argv; returns nothing when --help was printed.
+std::optional<Options> ParseOptions(int argc, char** argv) {
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError(a + " needs a value");
+      return argv[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return std::nullopt;
+    }
+    if (a == "--out") o.out = value();
+    else if (a == "--seed") o.phantom.seed = static_cast<unsigned>(ParseNumber(a, value(), 0, 4294967295.0, true));
+    else if (a == "--artery-faces") o.phantom.arteryFaces = static_cast<int>(ParseNumber(a, value(), 2000, 200000, true));
+    else if (a == "--lv-faces") o.phantom.lvFaces = static_cast<int>(ParseNumber(a, value(), 2000, 1000000, true));
+    else if (a == "--holes") o.phantom.holes = static_cast<int>(ParseNumber(a, value(), 0, 8, true));
+    else if (a == "--noise") o.phantom.noiseMm = ParseNumber(a, value(), 0.0, 0.1, false);
+    else if (a == "--loop") o.phantom.loop = true;
+    else if (a == "--anatomy") {
+      const std::string v = value();
+      if (v != "classic" && v != "varied") throw UsageError("--anatomy must be classic or varied, got '" + v + "'");
+      o.phantom.anatomy = v == "varied" ? ph::Anatomy::Varied : ph::Anatomy::Classic;
+    }
+    else if (a == "--verify") o.verify = true;
+    else throw UsageError("unknown option '" + a + "'");
+  }
+  if (o.out.empty()) throw UsageError("--out DIR is required");
+  return o;
+}
+
+// Wall-clock seconds elapsed since `since`.
+double Seconds(std::chrono::steady_clock::time_point since) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+void PrintLine(const std::string& line) {
+  std::fputs(line.c_str(), stdout);
+  std::fputc('\n', stdout);
+}
+
+// Generates (and with --verify checks) the phantom; returns the exit status.
+int Run(const Options& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  std::filesystem::create_directories(o.out);
+  const ph::Phantom phantom = ph::GeneratePhantom(o.phantom, PrintLine);
+  ph::WritePhantom(phantom, o.out);
+  std::printf("generated %s in %.2f s\n", o.out.c_str(), Seconds(t0));
+  if (!o.verify) return 0;
+  const bool ok = ph::VerifyPhantom(phantom, o.out, PrintLine);
+  std::printf("verify: %s (%.2f s total)\n", ok ? "all checks passed" : "FAILED", Seconds(t0));
+  return ok ? 0 : 1;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+  std::optional<Options> options;
+  try {
+    options = ParseOptions(argc, argv);
+  } catch (const UsageError& e) {
+    std::cerr << "medialabc-phantom: error: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  if (!options) return 0;
+  try {
+    return Run(*options);
+  } catch (const std::exception& e) {
+    std::cerr << "medialabc-phantom: error: " << e.what() << '\n';
+    return 1;
+  }
+}
