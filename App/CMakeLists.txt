@@ -8,20 +8,19 @@ set(CMAKE_AUTOMOC ON)
 
 # The window as a library, so that the GUI tests drive the same code as the executable.
 add_library(MedialABCWorkbenchLib STATIC
-  qMedialABCModuleInterface.h
   qMedialABCMainWindow.cxx
   qMedialABCMainWindow.h
   qMedialABCSceneView.cxx
   qMedialABCSceneView.h
 )
 target_include_directories(MedialABCWorkbenchLib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(MedialABCWorkbenchLib PUBLIC vtkSlicerMedialABCModuleMRML Qt5::Widgets Qt5::OpenGL VTK::GUISupportQt
-  VTK::RenderingOpenGL2 VTK::InteractionStyle)
+target_link_libraries(MedialABCWorkbenchLib PUBLIC MedialABCHostInterface vtkSlicerMedialABCModuleMRML Qt5::Widgets Qt5::OpenGL VTK::GUISupportQt
+  VTK::RenderingOpenGL2 VTK::InteractionStyle PRIVATE MedialABCPhantom)
 vtk_module_autoinit(TARGETS MedialABCWorkbenchLib MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::GUISupportQt)
 
 add_executable(MedialABCWorkbench Main.cxx)
 target_link_libraries(MedialABCWorkbench PRIVATE MedialABCWorkbenchLib)
-add_dependencies(MedialABCWorkbench qSlicerMedialABCModule medialabc-phantom)
+add_dependencies(MedialABCWorkbench qSlicerMedialABCModule)
 
 if(MEDIALABC_BUILD_TESTING)
   add_subdirectory(${PROJECT_SOURCE_DIR}/Testing/GUI ${CMAKE_BINARY_DIR}/Testing/GUI)

@@ -3,6 +3,7 @@
 
 #include "MedialABCIO.h"
 #include "OutputFolder.h"
+#include "PhantomGenerator.h"
 #include "ResultWriter.h"
 #include "qMedialABCSceneView.h"
 #include "vtkMRMLMedialABCNodeAdapters.h"
@@ -33,7 +34,6 @@
 #include <QPainter>
 #include <QPdfWriter>
 #include <QPluginLoader>
-#include <QProcess>
 #include <QScrollArea>
 #include <QStatusBar>
 #include <QTabWidget>
@@ -304,17 +304,14 @@ bool qMedialABCMainWindow::openDemo(const QString& cacheDir, QString* error)
   const QDir dir(cacheDir);
   if (!QFileInfo::exists(dir.filePath("truth.json")))
   {
-    const QString phantom = QDir(QCoreApplication::applicationDirPath()).filePath("medialabc-phantom");
-    if (!QFileInfo(phantom).isExecutable())
+    this->statusBar()->showMessage("Making the sample case (phantom seed 1)...");
+    try
     {
-      *error = phantom + ": the sample generator is not there (build the medialabc-phantom target)";
-      return false;
+      phantom::WritePhantom(phantom::GeneratePhantom(phantom::PhantomOptions{}), cacheDir.toStdString());
     }
-    QProcess p;
-    p.start(phantom, {"--seed", "1", "--out", cacheDir});
-    if (!p.waitForFinished(300000) || p.exitStatus() != QProcess::NormalExit || p.exitCode() != 0)
+    catch (const std::exception& e)
     {
-      *error = phantom + " failed: " + QString::fromLocal8Bit(p.readAllStandardError()).trimmed();
+      *error = QString("cannot make the sample case in %1: %2").arg(cacheDir, e.what());
       return false;
     }
   }
@@ -327,7 +324,7 @@ bool qMedialABCMainWindow::openDemo(const QString& cacheDir, QString* error)
     return false;
   }
   for (qMedialABCModuleInterface* m : this->Modules)
-    if (!m->openSampleCase(cacheDir, error))
+    if (!m->openCase(cacheDir, error))
       return false;
   return true;
 }

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The workbench window: a 3D view (QVTKOpenGLNativeWidget, trackball camera, surface picking), the
 // module dock filled by the plugins of the modules folder, File > Open mesh / Open scene / Save scene
-// / Export report, and a status bar. It is the qMedialABCHost the modules see.
+// / Export report, and a status bar. It is the qMedialABCHostInterface the modules see.
 #pragma once
 
-#include "qMedialABCModuleInterface.h"
+#include "qMedialABCHostInterface.h"
+#include "vtkMRMLMedialABCScene.h"
 
 #include <vtkSmartPointer.h>
 
@@ -22,7 +23,7 @@ class qMedialABCSceneView;
 class vtkCellPicker;
 class vtkGenericOpenGLRenderWindow;
 
-class qMedialABCMainWindow : public QMainWindow, public qMedialABCHost
+class qMedialABCMainWindow : public QMainWindow, public qMedialABCHostInterface
 {
   Q_OBJECT
 public:
@@ -45,8 +46,8 @@ public:
   /// BASE.png (the view), BASE.tsv (the modules' tables), BASE.pdf (both).
   bool exportReport(const QString& basePath, QString* error = nullptr);
 
-  /// The sample case (phantom seed 1) in `cacheDir`, made with medialabc-phantom beside the executable
-  /// when absent, loaded and handed to the modules. False with the reason in `error`.
+  /// The sample case (phantom seed 1) in `cacheDir`, made with the phantom library when absent, loaded
+  /// and handed to the modules. False with the reason in `error`.
   bool openDemo(const QString& cacheDir, QString* error);
   /// Waits (processing events) until no module is busy; false after `timeoutMs`.
   bool waitForModules(int timeoutMs);
@@ -57,7 +58,7 @@ public:
 
   QVTKOpenGLNativeWidget* view() const { return this->View; }
 
-  // qMedialABCHost
+  // qMedialABCHostInterface; the scene is MedialABC's MRML scene container.
   vtkMRMLMedialABCScene* scene() override;
   void sceneModified() override;
   vtkActor* actorForNode(const std::string& nodeID) override;

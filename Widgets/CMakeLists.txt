@@ -15,7 +15,8 @@ add_library(qSlicerMedialABCModuleWidgets STATIC
   qSlicerMedialABCPlotWidgets.h
 )
 # The host's module interface (header only).
-target_include_directories(qSlicerMedialABCModuleWidgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/App)
+target_include_directories(qSlicerMedialABCModuleWidgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(qSlicerMedialABCModuleWidgets PUBLIC MedialABCHostInterface)
 target_link_libraries(qSlicerMedialABCModuleWidgets PUBLIC vtkSlicerMedialABCModuleMRML Qt5::Widgets VTK::FiltersGeneral
   VTK::FiltersGeometry VTK::RenderingCore)
 set_target_properties(qSlicerMedialABCModuleWidgets PROPERTIES POSITION_INDEPENDENT_CODE ON)

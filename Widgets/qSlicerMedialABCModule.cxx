@@ -3,9 +3,14 @@
 
 #include "qSlicerMedialABCModuleWidget.h"
 
-QWidget* qSlicerMedialABCModule::createPanel(qMedialABCHost* host, QWidget* parent)
+#include <QLabel>
+
+QWidget* qSlicerMedialABCModule::createPanel(qMedialABCHostInterface* host, QWidget* parent)
 {
-  this->Panel = new qSlicerMedialABCModuleWidget(host, parent);
+  if (!vtkMRMLMedialABCScene::SafeDownCast(host->scene()))
+    return new QLabel("MedialABC needs a host whose scene is a vtkMRMLMedialABCScene", parent);
+  this->Host = std::make_unique<qMedialABCHost>(host);
+  this->Panel = new qSlicerMedialABCModuleWidget(this->Host.get(), parent);
   return this->Panel;
 }
 
@@ -27,7 +32,7 @@ void qSlicerMedialABCModule::sceneAboutToBeSaved()
     this->Panel->updateMRMLFromGUI();
 }
 
-bool qSlicerMedialABCModule::openSampleCase(const QString& dir, QString* error)
+bool qSlicerMedialABCModule::openCase(const QString& dir, QString* error)
 {
   if (!this->Panel)
   {

@@ -2,12 +2,40 @@
 // The MedialABC loadable module: the plugin the workbench finds in its modules folder.
 #pragma once
 
-#include "qMedialABCModuleInterface.h"
+#include "qMedialABCHostInterface.h"
+#include "vtkMRMLMedialABCScene.h"
 
 #include <QObject>
 #include <QPointer>
 
+#include <memory>
+
 class qSlicerMedialABCModuleWidget;
+
+/// The host as the MedialABC panel sees it: the host interface, with the host's scene taken as
+/// MedialABC's MRML scene.
+class qMedialABCHost
+{
+public:
+  explicit qMedialABCHost(qMedialABCHostInterface* host)
+    : Host(host)
+  {
+  }
+
+  /// Never nullptr: the module makes no panel for a host whose scene is of another class.
+  vtkMRMLMedialABCScene* scene() { return vtkMRMLMedialABCScene::SafeDownCast(this->Host->scene()); }
+  void sceneModified() { this->Host->sceneModified(); }
+  vtkActor* actorForNode(const std::string& nodeID) { return this->Host->actorForNode(nodeID); }
+  vtkRenderer* renderer() { return this->Host->renderer(); }
+  void render() { this->Host->render(); }
+  void resetView() { this->Host->resetView(); }
+  void showStatusMessage(const QString& message) { this->Host->showStatusMessage(message); }
+  using PickHandler = qMedialABCHostInterface::PickHandler;
+  void setPickHandler(PickHandler handler) { this->Host->setPickHandler(std::move(handler)); }
+
+private:
+  qMedialABCHostInterface* Host;
+};
 
 class qSlicerMedialABCModule : public QObject, public qMedialABCModuleInterface
 {
@@ -16,15 +44,18 @@ class qSlicerMedialABCModule : public QObject, public qMedialABCModuleInterface
   Q_INTERFACES(qMedialABCModuleInterface)
 public:
   QString title() const override { return "MedialABC"; }
-  QWidget* createPanel(qMedialABCHost* host, QWidget* parent) override;
+  /// A message in place of the panel when the host's scene is not a vtkMRMLMedialABCScene.
+  QWidget* createPanel(qMedialABCHostInterface* host, QWidget* parent) override;
   void sceneChanged() override;
   void sceneReplaced() override;
   void sceneAboutToBeSaved() override;
-  bool openSampleCase(const QString& dir, QString* error) override;
+  /// The sample case folder (lca.stl, rca.stl, lv.stl, truth.json): roots from truth.json, then the run.
+  bool openCase(const QString& dir, QString* error) override;
   bool isBusy() const override;
   QString lastError() const override;
   QString reportTables() const override;
 
 private:
+  std::unique_ptr<qMedialABCHost> Host;
   QPointer<qSlicerMedialABCModuleWidget> Panel;
 };

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "qSlicerMedialABCModuleWidget.h"
 
-#include "qMedialABCModuleInterface.h"
+#include "qSlicerMedialABCModule.h"
 #include "qSlicerMedialABCPipelineRunner.h"
 #include "qSlicerMedialABCPlotWidgets.h"
 #include "vtkMRMLMedialABCNodeAdapters.h"

@@ -36,7 +36,7 @@ foreach(seed 1 2 3)
   set_tests_properties(phantom.make.varied-seed${seed} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")
 endforeach()
 add_executable(MedialABCPhantomTests TestPhantom.cxx)
-target_link_libraries(MedialABCPhantomTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantomTruth GTest::gtest_main)
+target_link_libraries(MedialABCPhantomTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantom GTest::gtest_main)
 gtest_discover_tests(MedialABCPhantomTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
 
@@ -64,13 +64,13 @@ set_tests_properties(fuzz.regressions PROPERTIES LABELS "cli")
 
 # Territories and queries on the phantoms.
 add_executable(MedialABCTerritoryTests TestTerritories.cxx)
-target_link_libraries(MedialABCTerritoryTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantomTruth GTest::gtest_main)
+target_link_libraries(MedialABCTerritoryTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantom GTest::gtest_main)
 gtest_discover_tests(MedialABCTerritoryTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
 
 # The MRML layer: parameter node round trip, the Slicer scene folder on the phantom.
 add_executable(MedialABCMRMLTests TestMRML.cxx)
-target_link_libraries(MedialABCMRMLTests PRIVATE vtkSlicerMedialABCModuleMRML MedialABCPhantomTruth GTest::gtest_main)
+target_link_libraries(MedialABCMRMLTests PRIVATE vtkSlicerMedialABCModuleMRML MedialABCPhantom GTest::gtest_main)
 gtest_discover_tests(MedialABCMRMLTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "mrml" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
 
@@ -87,6 +87,6 @@ set_tests_properties(mrml.scene.slicer_formats PROPERTIES FIXTURES_REQUIRED mrml
 
 # The vtkObject facade against the core, its stage cache and its bad-input contract.
 add_executable(MedialABCLogicFacadeTests TestLogicFacade.cxx)
-target_link_libraries(MedialABCLogicFacadeTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantomTruth GTest::gtest_main)
+target_link_libraries(MedialABCLogicFacadeTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantom GTest::gtest_main)
 gtest_discover_tests(MedialABCLogicFacadeTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")

@@ -36,9 +36,9 @@ add_library(FuzzLogic STATIC
   ${ROOT}/Logic/ResultWriter.cxx
   ${ROOT}/MRML/vtkMRMLMedialABCParameterNode.cxx
   ${ROOT}/MRML/vtkMRMLMedialABCScene.cxx
-  ${ROOT}/Testing/Data/PhantomTruth.cxx
+  ${ROOT}/Phantom/PhantomTruth.cxx
 )
-target_include_directories(FuzzLogic PUBLIC ${ROOT}/Logic ${ROOT}/Logic/Core ${ROOT}/MRML ${ROOT}/Testing/Data)
+target_include_directories(FuzzLogic PUBLIC ${ROOT}/Logic ${ROOT}/Logic/Core ${ROOT}/MRML ${ROOT}/Phantom)
 target_include_directories(FuzzLogic SYSTEM PRIVATE ${TETGEN_INCLUDE_DIR})
 target_compile_definitions(FuzzLogic PRIVATE TETLIBRARY)
 target_link_libraries(FuzzLogic PUBLIC CGAL::CGAL Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
