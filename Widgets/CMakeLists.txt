@@ -5,14 +5,41 @@ find_package(Qt5 REQUIRED COMPONENTS Widgets)
 find_package(VTK REQUIRED COMPONENTS FiltersGeneral FiltersGeometry RenderingCore)
 
 set(CMAKE_AUTOMOC ON)
+# The panel's layout is in Qt Designer files (Resources/UI, one per section), its icon in a .qrc.
+set(CMAKE_AUTOUIC ON)
+set(CMAKE_AUTOUIC_SEARCH_PATHS ${CMAKE_CURRENT_SOURCE_DIR}/Resources/UI)
+set(CMAKE_AUTORCC ON)
 
 add_library(qSlicerMedialABCModuleWidgets STATIC
+  qSlicerMedialABCCollapsibleSection.cxx
+  qSlicerMedialABCCollapsibleSection.h
+  qSlicerMedialABCDemoCase.cxx
+  qSlicerMedialABCDemoCase.h
+  qSlicerMedialABCInputsWidget.cxx
+  qSlicerMedialABCInputsWidget.h
   qSlicerMedialABCModuleWidget.cxx
   qSlicerMedialABCModuleWidget.h
+  qSlicerMedialABCObstructionsWidget.cxx
+  qSlicerMedialABCObstructionsWidget.h
   qSlicerMedialABCPipelineRunner.cxx
   qSlicerMedialABCPipelineRunner.h
   qSlicerMedialABCPlotWidgets.cxx
   qSlicerMedialABCPlotWidgets.h
+  qSlicerMedialABCSceneNodes.cxx
+  qSlicerMedialABCSceneNodes.h
+  qSlicerMedialABCSegmentTreeWidget.cxx
+  qSlicerMedialABCSegmentTreeWidget.h
+  qSlicerMedialABCThresholdsWidget.cxx
+  qSlicerMedialABCThresholdsWidget.h
+  qSlicerMedialABCViewWidget.cxx
+  qSlicerMedialABCViewWidget.h
+  Resources/UI/qSlicerMedialABCInputsWidget.ui
+  Resources/UI/qSlicerMedialABCModuleWidget.ui
+  Resources/UI/qSlicerMedialABCObstructionsWidget.ui
+  Resources/UI/qSlicerMedialABCSegmentTreeWidget.ui
+  Resources/UI/qSlicerMedialABCThresholdsWidget.ui
+  Resources/UI/qSlicerMedialABCViewWidget.ui
+  Resources/qSlicerMedialABCModule.qrc
 )
 # The host's module interface (header only).
 target_include_directories(qSlicerMedialABCModuleWidgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/App)

@@ -1,0 +1,55 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The panel's Thresholds section: delta_min (automatic, or a value on a log-scale slider over the
+// arteries' delta_i) and theta_max (a percentile of the fitted angle law, or degrees), with the plots of
+// Appendices A and B for one artery.
+#pragma once
+
+#include "qSlicerMedialABCCollapsibleSection.h"
+
+#include "ArteryPipeline.h"
+
+#include <QStringList>
+
+#include <memory>
+
+namespace Ui {
+class qSlicerMedialABCThresholdsWidget;
+}
+
+class qSlicerMedialABCThresholdsWidget : public qSlicerMedialABCCollapsibleSection
+{
+  Q_OBJECT
+public:
+  explicit qSlicerMedialABCThresholdsWidget(QWidget* parent = nullptr);
+  ~qSlicerMedialABCThresholdsWidget() override;
+
+  /// Shows the thresholds without signalling; theta_max's range and unit follow its mode.
+  void setThresholds(bool deltaMinAuto, double deltaMin, bool thetaMaxPercentile, double thetaMax);
+  bool deltaMinAuto() const;
+  double deltaMin() const;
+  bool thetaMaxPercentile() const;
+  double thetaMax() const;
+
+  /// The arteries the plots can show; the index shown is kept where it still exists.
+  void setPlotArteries(const QStringList& names);
+  int plotArtery() const;
+  QString plotArteryName(int artery) const;
+  /// The delta_i range (mm) the delta_min slider spans, log scale.
+  void setDeltaRange(double lo, double hi);
+  void setPlots(const medialabc::ArteryResult& result);
+  void clearPlots();
+
+signals:
+  /// The user changed a threshold or theta_max's mode.
+  void thresholdsChanged();
+  void plotArteryChanged();
+
+private:
+  void onDeltaSliderMoved(int value);
+  void onThetaSliderMoved(int value);
+  double sliderToDelta(int value) const;
+  int deltaToSlider(double delta) const;
+
+  std::unique_ptr<Ui::qSlicerMedialABCThresholdsWidget> UI;
+  double DeltaRange[2] = {1e-3, 10.0};
+};
