@@ -127,6 +127,11 @@ void qSlicerMedialABCInputsWidget::setMessage(const QString& text)
   this->UI->ProgressLabel->setText(text);
 }
 
+void qSlicerMedialABCInputsWidget::clearMessage()
+{
+  this->UI->ProgressLabel->clear();
+}
+
 void qSlicerMedialABCInputsWidget::clearStages()
 {
   this->UI->StageTree->clear();

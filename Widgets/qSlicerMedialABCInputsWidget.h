@@ -45,6 +45,8 @@ public:
   void setRunControls(bool canApply, bool canCancel);
   void setProgress(int step, int steps, const QString& what);
   void setMessage(const QString& text);
+  /// No message, and no line kept for it (an empty text would keep one).
+  void clearMessage();
 
   void clearStages();
   /// One group of stage rows (an artery, the LV) with their total time; `greyCached` greys the times

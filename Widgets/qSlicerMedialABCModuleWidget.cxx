@@ -246,7 +246,7 @@ void qSlicerMedialABCModuleWidget::sceneReplaced()
   this->RunTimer->stop();
   this->Runner->reset();
   this->LastRunError.clear();
-  this->UI->ObstructionsSection->setMessage(QString());
+  this->UI->ObstructionsSection->clearMessage();
   this->updateStageTree();
 }
 
@@ -306,7 +306,7 @@ void qSlicerMedialABCModuleWidget::onRunFinished(bool success, const QString& er
   }
   else
   {
-    inputs->setMessage(QString());
+    inputs->clearMessage();
     this->publishResults();
   }
   this->updateStageTree();

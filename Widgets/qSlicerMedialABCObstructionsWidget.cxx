@@ -73,6 +73,11 @@ void qSlicerMedialABCObstructionsWidget::setMessage(const QString& text)
   this->UI->ObstructionMessage->setText(text);
 }
 
+void qSlicerMedialABCObstructionsWidget::clearMessage()
+{
+  this->UI->ObstructionMessage->clear();
+}
+
 void qSlicerMedialABCObstructionsWidget::setPlaceChecked(bool checked)
 {
   const QSignalBlocker block(this->UI->PlaceObstructionButton);

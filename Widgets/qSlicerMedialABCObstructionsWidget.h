@@ -33,6 +33,8 @@ public:
   /// The number in a cell; false when it is not one.
   bool cellValue(int row, int column, double* value) const;
   void setMessage(const QString& text);
+  /// No message, and no line kept for it (an empty text would keep one).
+  void clearMessage();
   void setPlaceChecked(bool checked);
   void setMoveChecked(bool checked);
 
