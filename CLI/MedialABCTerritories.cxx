@@ -232,17 +232,12 @@ std::string SchemaPathFor(const std::string& tsv)
 vtkSmartPointer<vtkPolyData> AtRiskPolyData(const HeartPipeline& heart, const AtRisk& risk)
 {
   vtkSmartPointer<vtkPolyData> poly = LVSurfacePolyData(heart);
-  const LVResult& lv = heart.LV();
-  const TerritoryIndex& index = heart.Index();
-  const std::vector<char> below = index.AtRiskNodes(risk);
+  const std::vector<int> marked = heart.Index().MarkAtRisk(risk, heart.LVFaceNodes());
   vtkNew<vtkIntArray> flag;
   flag->SetName("AtRisk");
-  flag->SetNumberOfValues(vtkIdType(lv.surface.triangles.size()));
-  for (std::size_t f = 0; f < lv.surface.triangles.size(); ++f)
-  {
-    const int tet = lv.faceTet[f];
-    flag->SetValue(vtkIdType(f), tet >= 0 && below[lv.tetNode[tet]] ? 1 : 0);
-  }
+  flag->SetNumberOfValues(vtkIdType(marked.size()));
+  for (std::size_t f = 0; f < marked.size(); ++f)
+    flag->SetValue(vtkIdType(f), marked[f]);
   poly->GetCellData()->AddArray(flag);
   poly->GetCellData()->SetActiveScalars("AtRisk");
   return poly;
@@ -340,14 +335,11 @@ int Run(const Arguments& a)
   BifurcationLesion lesion; // of the first obstruction point that is one
   if (!a.obstructions.empty())
   {
-    std::vector<AtRisk> single;
-    for (const Vec3& p : a.obstructions)
-    {
-      single.push_back(heart.Index().Query(p));
-      if (!lesion.lesion && single.back().bifurcation.lesion)
-        lesion = single.back().bifurcation;
-    }
-    risk = heart.Index().Union(single);
+    const AtRiskSummary summary = heart.Index().QueryAll(a.obstructions);
+    for (const AtRisk& single : summary.single)
+      if (!lesion.lesion && single.bifurcation.lesion)
+        lesion = single.bifurcation;
+    risk = summary.all;
   }
   Progress(0.9);
 

@@ -462,18 +462,18 @@ int Query(const std::vector<std::string>& args)
     RequireOutputFolder(out, policy);
   const SavedResult saved = ReadSavedResult(result);
   const TerritoryIndex& index = *saved.index;
-  std::vector<AtRisk> single;
+  const AtRiskSummary summary = index.QueryAll(points);
   nlohmann::json list = nlohmann::json::array();
-  for (const Vec3& p : points)
+  for (std::size_t k = 0; k < points.size(); ++k)
   {
-    single.push_back(index.Query(p));
-    nlohmann::json j = AtRiskJson(single.back(), index.Forest());
-    j["point"] = {p[0], p[1], p[2]};
-    j["distance_mm"] = single.back().distanceMm;
-    j["bifurcation"] = BifurcationJson(single.back().bifurcation, index);
+    const AtRisk& single = summary.single[k];
+    nlohmann::json j = AtRiskJson(single, index.Forest());
+    j["point"] = {points[k][0], points[k][1], points[k][2]};
+    j["distance_mm"] = single.distanceMm;
+    j["bifurcation"] = BifurcationJson(single.bifurcation, index);
     list.push_back(j);
   }
-  const AtRisk all = index.Union(single);
+  const AtRisk& all = summary.all;
   const nlohmann::json answer = {{"result", result},
                                  {"lv_volume_mm3", index.LVVolume()},
                                  {"obstructions", list},
@@ -482,10 +482,10 @@ int Query(const std::vector<std::string>& args)
     WriteOutputFolder(out, "medialabc query", [&](const std::string& dir) {
       vtkNew<vtkIntArray> risk;
       risk->SetName("AtRisk");
-      risk->SetNumberOfValues(vtkIdType(saved.tetNode.size()));
-      const std::vector<char> below = index.AtRiskNodes(all);
-      for (std::size_t t = 0; t < saved.tetNode.size(); ++t)
-        risk->SetValue(vtkIdType(t), below[saved.tetNode[t]]);
+      const std::vector<int> marked = index.MarkAtRisk(all, saved.tetNode);
+      risk->SetNumberOfValues(vtkIdType(marked.size()));
+      for (std::size_t t = 0; t < marked.size(); ++t)
+        risk->SetValue(vtkIdType(t), marked[t]);
       vtkNew<vtkUnstructuredGrid> grid;
       grid->ShallowCopy(saved.lvTets);
       grid->GetCellData()->AddArray(risk);

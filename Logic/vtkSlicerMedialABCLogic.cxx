@@ -20,6 +20,7 @@
 #include <vtkTable.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -73,9 +74,13 @@ struct vtkSlicerMedialABCLogic::Internals
   };
   HeartPipeline heart;
   std::vector<ArteryInput> arteries;
-  std::vector<int> noTerritory;
+  ArteryParameters common;    // every artery's, without its roots and split points
+  HeartParameters heartParameters;
   nlohmann::json frames = nlohmann::json::object(); // input -> the frame it was read in
   bool hasResults = false;
+  ProgressFunction progress;
+  std::atomic<bool> cancelRequested{false};
+  bool cancelled = false; // the last Update()
 
   // Outputs, built on first request after an Update().
   vtkSmartPointer<vtkPolyData> centerline, arterySurfaces, lvSurface, atRiskSurface;
@@ -102,17 +107,6 @@ struct vtkSlicerMedialABCLogic::Internals
     atRiskSurface = nullptr;
     atRiskTets = nullptr;
   }
-  /// Per LV tet: 1 when at risk in the last query.
-  std::vector<int> AtRiskPerTet() const
-  {
-    const LVResult& lv = heart.LV();
-    const TerritoryIndex& index = heart.Index();
-    const std::vector<char> below = index.AtRiskNodes(all);
-    std::vector<int> risk(lv.tetNode.size(), 0);
-    for (std::size_t t = 0; t < risk.size(); ++t)
-      risk[t] = below[lv.tetNode[t]];
-    return risk;
-  }
 };
 
 vtkStandardNewMacro(vtkSlicerMedialABCLogic);
@@ -132,17 +126,18 @@ void vtkSlicerMedialABCLogic::PrintSelf(ostream& os, vtkIndent indent)
     os << indent.GetNextIndent() << a.name << ": " << a.roots.size() << " root(s), " << a.splits.size()
        << " split point(s)\n";
   os << indent << "LVSurface: " << (this->Internal->heart.HasLV() ? this->Internal->heart.LVFile() : "(none)") << "\n";
-  os << indent << "DeltaMin: " << (this->DeltaMinAuto ? std::string("auto") : Number(this->DeltaMin) + " mm") << "\n";
+  const ArteryParameters& p = this->Internal->common;
+  os << indent << "DeltaMin: " << (p.deltaMin ? Number(*p.deltaMin) + " mm" : std::string("auto")) << "\n";
   os << indent << "ThetaMax: "
-     << (this->ThetaMaxIsPercentile ? Number(this->ThetaMaxPercentile) + " percentile"
-                                    : Number(this->ThetaMaxDegrees) + " degrees")
+     << (p.thetaMaxDegrees ? Number(*p.thetaMaxDegrees) + " degrees" : Number(p.thetaMaxPercentile) + " percentile")
      << "\n";
-  os << indent << "Assignment: " << GetAssignmentAsString(this->Assignment) << "\n";
-  os << indent << "Prune: " << this->Prune << "\n";
-  os << indent << "Recenter: " << this->Recenter << "\n";
-  os << indent << "Repair: " << this->Repair << "\n";
+  os << indent << "Assignment: " << GetAssignmentAsString(int(p.assignment)) << "\n";
+  os << indent << "Prune: " << p.prune << "\n";
+  os << indent << "Recenter: " << p.recenter << "\n";
+  os << indent << "PlaceJunctions: " << p.placeJunctions << "\n";
+  os << indent << "Repair: " << p.repair << "\n";
   os << indent << "NoTerritorySegments:";
-  for (int s : this->Internal->noTerritory)
+  for (int s : this->Internal->heartParameters.noTerritorySegments)
     os << " " << s;
   os << "\n";
   os << indent << "HasResults: " << this->Internal->hasResults << "\n";
@@ -151,15 +146,7 @@ void vtkSlicerMedialABCLogic::PrintSelf(ostream& os, vtkIndent indent)
 
 const char* vtkSlicerMedialABCLogic::GetAssignmentAsString(int assignment)
 {
-  switch (assignment)
-  {
-    case AssignmentNearest:
-      return "nearest";
-    case AssignmentPaper:
-      return "paper";
-    default:
-      return "";
-  }
+  return assignment >= 0 && assignment < Assignment_Last ? AssignmentAsString(medialabc::Assignment(assignment)) : "";
 }
 
 int vtkSlicerMedialABCLogic::GetAssignmentFromString(const char* name)
@@ -211,6 +198,24 @@ int vtkSlicerMedialABCLogic::AddArteryFromFile(const char* path)
   });
   this->Modified();
   return index;
+}
+
+int vtkSlicerMedialABCLogic::AddArtery(SurfaceMesh mesh, const std::string& file, const std::string& frame)
+{
+  Internals& in = *this->Internal;
+  const int index = int(in.arteries.size());
+  in.heart.AddArtery("artery" + std::to_string(index), file, std::move(mesh));
+  in.arteries.push_back({file, {}, {}});
+  in.frames[file] = frame;
+  this->Modified();
+  return index;
+}
+
+void vtkSlicerMedialABCLogic::SetLVSurface(SurfaceMesh mesh, const std::string& file, const std::string& frame)
+{
+  this->Internal->heart.SetLV(file, std::move(mesh));
+  this->Internal->frames[file] = frame;
+  this->Modified();
 }
 
 int vtkSlicerMedialABCLogic::GetNumberOfArteries() { return int(this->Internal->arteries.size()); }
@@ -310,107 +315,203 @@ bool vtkSlicerMedialABCLogic::HasLVSurface() { return this->Internal->heart.HasL
 
 void vtkSlicerMedialABCLogic::SetDeltaMin(double mm)
 {
-  if (!this->DeltaMinAuto && this->DeltaMin == mm)
+  if (this->Internal->common.deltaMin == mm)
     return;
-  this->DeltaMinAuto = false;
-  this->DeltaMin = mm;
+  this->Internal->common.deltaMin = mm;
   this->Modified();
 }
 
 void vtkSlicerMedialABCLogic::SetDeltaMinAuto()
 {
-  if (this->DeltaMinAuto)
+  if (!this->Internal->common.deltaMin)
     return;
-  this->DeltaMinAuto = true;
+  this->Internal->common.deltaMin.reset();
   this->Modified();
 }
 
+bool vtkSlicerMedialABCLogic::GetDeltaMinAuto() { return !this->Internal->common.deltaMin; }
+
+double vtkSlicerMedialABCLogic::GetDeltaMin() { return this->Internal->common.deltaMin.value_or(0.0); }
+
 void vtkSlicerMedialABCLogic::SetThetaMaxPercentile(double percentile)
 {
-  if (this->ThetaMaxIsPercentile && this->ThetaMaxPercentile == percentile)
+  ArteryParameters& p = this->Internal->common;
+  if (!p.thetaMaxDegrees && p.thetaMaxPercentile == percentile)
     return;
-  this->ThetaMaxIsPercentile = true;
-  this->ThetaMaxPercentile = percentile;
+  p.thetaMaxDegrees.reset();
+  p.thetaMaxPercentile = percentile;
   this->Modified();
 }
 
 void vtkSlicerMedialABCLogic::SetThetaMaxDegrees(double degrees)
 {
-  if (!this->ThetaMaxIsPercentile && this->ThetaMaxDegrees == degrees)
+  if (this->Internal->common.thetaMaxDegrees == degrees)
     return;
-  this->ThetaMaxIsPercentile = false;
-  this->ThetaMaxDegrees = degrees;
+  this->Internal->common.thetaMaxDegrees = degrees;
   this->Modified();
 }
 
+bool vtkSlicerMedialABCLogic::GetThetaMaxIsPercentile() { return !this->Internal->common.thetaMaxDegrees; }
+
+double vtkSlicerMedialABCLogic::GetThetaMaxPercentile() { return this->Internal->common.thetaMaxPercentile; }
+
+double vtkSlicerMedialABCLogic::GetThetaMaxDegrees() { return this->Internal->common.thetaMaxDegrees.value_or(0.0); }
+
+void vtkSlicerMedialABCLogic::SetAssignment(int assignment)
+{
+  if (int(this->Internal->common.assignment) == assignment)
+    return;
+  this->Internal->common.assignment = medialabc::Assignment(assignment); // checked by Update()
+  this->Modified();
+}
+
+int vtkSlicerMedialABCLogic::GetAssignment() { return int(this->Internal->common.assignment); }
+
+namespace {
+
+/// Sets `field` and tells whether it changed.
+bool Changed(bool& field, bool value)
+{
+  const bool changed = field != value;
+  field = value;
+  return changed;
+}
+
+} // namespace
+
+void vtkSlicerMedialABCLogic::SetPrune(bool prune)
+{
+  if (Changed(this->Internal->common.prune, prune))
+    this->Modified();
+}
+
+bool vtkSlicerMedialABCLogic::GetPrune() { return this->Internal->common.prune; }
+
+void vtkSlicerMedialABCLogic::SetRecenter(bool recenter)
+{
+  if (Changed(this->Internal->common.recenter, recenter))
+    this->Modified();
+}
+
+bool vtkSlicerMedialABCLogic::GetRecenter() { return this->Internal->common.recenter; }
+
+void vtkSlicerMedialABCLogic::SetPlaceJunctions(bool place)
+{
+  if (Changed(this->Internal->common.placeJunctions, place))
+    this->Modified();
+}
+
+bool vtkSlicerMedialABCLogic::GetPlaceJunctions() { return this->Internal->common.placeJunctions; }
+
+void vtkSlicerMedialABCLogic::SetRepair(bool repair)
+{
+  ArteryParameters& p = this->Internal->common;
+  if (Changed(p.repair, repair))
+    this->Modified();
+  this->Internal->heartParameters.repairLV = repair;
+}
+
+bool vtkSlicerMedialABCLogic::GetRepair() { return this->Internal->common.repair; }
+
 void vtkSlicerMedialABCLogic::AddNoTerritorySegment(int segmentId)
 {
-  this->Internal->noTerritory.push_back(segmentId);
+  this->Internal->heartParameters.noTerritorySegments.push_back(segmentId);
   this->Modified();
 }
 
 void vtkSlicerMedialABCLogic::RemoveAllNoTerritorySegments()
 {
-  this->Internal->noTerritory.clear();
+  this->Internal->heartParameters.noTerritorySegments.clear();
   this->Modified();
 }
 
-int vtkSlicerMedialABCLogic::GetNumberOfNoTerritorySegments() { return int(this->Internal->noTerritory.size()); }
+int vtkSlicerMedialABCLogic::GetNumberOfNoTerritorySegments()
+{
+  return int(this->Internal->heartParameters.noTerritorySegments.size());
+}
 
 int vtkSlicerMedialABCLogic::GetNoTerritorySegment(int index)
 {
   if (index < 0 || index >= this->GetNumberOfNoTerritorySegments())
     return -1;
-  return this->Internal->noTerritory[index];
+  return this->Internal->heartParameters.noTerritorySegments[index];
+}
+
+void vtkSlicerMedialABCLogic::SetParameters(const ArteryParameters& common, const HeartParameters& heart)
+{
+  Internals& in = *this->Internal;
+  in.common = common;
+  in.common.rootPoints.clear();
+  in.common.splitPoints.clear();
+  in.heartParameters = heart;
+  in.heartParameters.lvAssignment = common.assignment;
+  in.heartParameters.repairLV = common.repair;
+  this->Modified();
+}
+
+void vtkSlicerMedialABCLogic::SetProgressFunction(ProgressFunction progress)
+{
+  this->Internal->progress = std::move(progress);
 }
 
 // Running ----------------------------------------------------------------------------------------------
+
+void vtkSlicerMedialABCLogic::Cancel() { this->Internal->cancelRequested = true; }
+
+bool vtkSlicerMedialABCLogic::GetLastUpdateCancelled() { return this->Internal->cancelled; }
 
 bool vtkSlicerMedialABCLogic::Update()
 {
   Internals& in = *this->Internal;
   in.hasResults = false;
+  in.cancelled = false;
+  in.cancelRequested = false;
   in.ClearOutputs();
-  return in.hasResults = Guarded(this->LastErrorMessage, [&] {
+  in.hasResults = Guarded(this->LastErrorMessage, [&] {
     if (in.arteries.empty())
       throw Error("no artery surface given");
-    if (!this->DeltaMinAuto && !(this->DeltaMin >= 0 && std::isfinite(this->DeltaMin)))
-      throw Error("delta_min must be auto or a length >= 0 mm, got " + Number(this->DeltaMin));
-    if (this->ThetaMaxIsPercentile && !(this->ThetaMaxPercentile > 0 && this->ThetaMaxPercentile < 100))
+    const ArteryParameters& common = in.common;
+    if (common.deltaMin && !(*common.deltaMin >= 0 && std::isfinite(*common.deltaMin)))
+      throw Error("delta_min must be auto or a length >= 0 mm, got " + Number(*common.deltaMin));
+    if (!common.thetaMaxDegrees && !(common.thetaMaxPercentile > 0 && common.thetaMaxPercentile < 100))
       throw Error("the theta_max percentile must lie strictly between 0 and 100, got " +
-                  Number(this->ThetaMaxPercentile));
-    if (!this->ThetaMaxIsPercentile && !(this->ThetaMaxDegrees > 0 && this->ThetaMaxDegrees <= 180))
-      throw Error("theta_max must lie in (0, 180] degrees, got " + Number(this->ThetaMaxDegrees));
-    if (this->Assignment < 0 || this->Assignment >= Assignment_Last)
-      throw Error("the assignment must be nearest or paper, got " + std::to_string(this->Assignment));
-    if (!in.noTerritory.empty() && !in.heart.HasLV())
+                  Number(common.thetaMaxPercentile));
+    if (common.thetaMaxDegrees && !(*common.thetaMaxDegrees > 0 && *common.thetaMaxDegrees <= 180))
+      throw Error("theta_max must lie in (0, 180] degrees, got " + Number(*common.thetaMaxDegrees));
+    if (int(common.assignment) < 0 || int(common.assignment) >= Assignment_Last)
+      throw Error("the assignment must be nearest or paper, got " + std::to_string(int(common.assignment)));
+    if (!in.heartParameters.noTerritorySegments.empty() && !in.heart.HasLV())
       throw Error("segments without territory need an LV surface");
-    const medialabc::Assignment assignment = this->Assignment == AssignmentPaper ? Assignment::Paper : Assignment::Nearest;
     for (std::size_t a = 0; a < in.arteries.size(); ++a)
     {
       if (in.arteries[a].roots.empty())
         throw Error(in.arteries[a].name + ": no root point given for this artery");
-      ArteryParameters p;
+      ArteryParameters p = common;
       p.rootPoints = in.arteries[a].roots;
       p.splitPoints = in.arteries[a].splits;
-      if (!this->DeltaMinAuto)
-        p.deltaMin = this->DeltaMin;
-      p.thetaMaxPercentile = this->ThetaMaxIsPercentile ? this->ThetaMaxPercentile : 95.0;
-      if (!this->ThetaMaxIsPercentile)
-        p.thetaMaxDegrees = this->ThetaMaxDegrees;
-      p.prune = this->Prune;
-      p.recenter = this->Recenter;
-      p.assignment = assignment;
-      p.repair = this->Repair;
       in.heart.Artery(int(a)).SetParameters(p);
     }
-    HeartParameters hp;
-    hp.lvAssignment = assignment;
-    hp.noTerritorySegments = in.noTerritory;
-    hp.repairLV = this->Repair;
+    HeartParameters hp = in.heartParameters;
+    hp.lvAssignment = common.assignment;
+    hp.repairLV = common.repair;
     in.heart.SetParameters(hp);
-    in.heart.Update();
+    try
+    {
+      in.heart.Update([&in](int artery, const char* stage) {
+        if (in.cancelRequested)
+          return false;
+        if (in.progress)
+          in.progress(artery, stage);
+        return true;
+      });
+    }
+    catch (const medialabc::Cancelled&)
+    {
+      in.cancelled = true;
+      throw;
+    }
   });
+  return in.hasResults;
 }
 
 bool vtkSlicerMedialABCLogic::HasResults() { return this->Internal->hasResults; }
@@ -707,15 +808,12 @@ bool vtkSlicerMedialABCLogic::QueryAtRisk(vtkPoints* obstructions)
       throw Error("obstruction queries need an LV surface");
     if (!obstructions || obstructions->GetNumberOfPoints() == 0)
       throw Error("no obstruction point given");
-    std::vector<AtRisk> single;
+    std::vector<Vec3> points(std::size_t(obstructions->GetNumberOfPoints()));
     for (vtkIdType i = 0; i < obstructions->GetNumberOfPoints(); ++i)
-    {
-      Vec3 p;
-      obstructions->GetPoint(i, p.data());
-      single.push_back(in.heart.Index().Query(p));
-    }
-    in.all = in.heart.Index().Union(single);
-    in.single = std::move(single);
+      obstructions->GetPoint(i, points[i].data());
+    AtRiskSummary summary = in.heart.Index().QueryAll(points);
+    in.all = std::move(summary.all);
+    in.single = std::move(summary.single);
   });
 }
 
@@ -804,13 +902,12 @@ vtkPolyData* vtkSlicerMedialABCLogic::GetAtRiskSurface()
       return nullptr;
     if (!in.atRiskSurface)
     {
-      const std::vector<int> risk = in.AtRiskPerTet();
-      const LVResult& lv = in.heart.LV();
+      const std::vector<int> risk = in.heart.Index().MarkAtRisk(in.all, in.heart.LVFaceNodes());
       in.atRiskSurface = LVSurfacePolyData(in.heart);
       auto atRisk = NamedArray<vtkIntArray>("AtRisk");
-      atRisk->SetNumberOfValues(vtkIdType(lv.faceTet.size()));
-      for (std::size_t f = 0; f < lv.faceTet.size(); ++f)
-        atRisk->SetValue(vtkIdType(f), lv.faceTet[f] < 0 ? 0 : risk[lv.faceTet[f]]);
+      atRisk->SetNumberOfValues(vtkIdType(risk.size()));
+      for (std::size_t f = 0; f < risk.size(); ++f)
+        atRisk->SetValue(vtkIdType(f), risk[f]);
       in.atRiskSurface->GetCellData()->AddArray(atRisk);
       in.atRiskSurface->GetCellData()->SetActiveScalars("AtRisk");
     }
@@ -826,7 +923,7 @@ vtkUnstructuredGrid* vtkSlicerMedialABCLogic::GetAtRiskTets()
       return nullptr;
     if (!in.atRiskTets)
     {
-      const std::vector<int> risk = in.AtRiskPerTet();
+      const std::vector<int> risk = in.heart.Index().MarkAtRisk(in.all, in.heart.LV().tetNode);
       in.atRiskTets = LVTetGrid(in.heart, &risk);
     }
     return in.atRiskTets;

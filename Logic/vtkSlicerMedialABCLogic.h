@@ -11,8 +11,11 @@
 // the logic (valid until the next Update()).
 #pragma once
 
+#include "Types.h"
+
 #include <vtkObject.h>
 
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -25,6 +28,9 @@ class vtkUnstructuredGrid;
 #ifndef __VTK_WRAP__
 namespace medialabc {
 class HeartPipeline;
+struct ArteryParameters;
+struct HeartParameters;
+struct SurfaceMesh;
 }
 #endif
 
@@ -35,10 +41,11 @@ public:
   vtkTypeMacro(vtkSlicerMedialABCLogic, vtkObject);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  /// The core's medialabc::Assignment, the one definition of the assignment methods (as the parameter node's).
   enum AssignmentType
   {
-    AssignmentNearest = 0, // exact nearest axis node (default)
-    AssignmentPaper,       // the paper's seed-propagate-resolve heuristic (§5.2, §5.3)
+    AssignmentNearest = int(medialabc::Assignment::Nearest), // exact nearest axis node (default)
+    AssignmentPaper = int(medialabc::Assignment::Paper), // the paper's seed-propagate-resolve heuristic (§5.2, §5.3)
     Assignment_Last
   };
   static const char* GetAssignmentAsString(int assignment);
@@ -73,33 +80,40 @@ public:
   bool HasLVSurface();
 
   // Parameters, common to all arteries (as on the command line) --------------------------------------
+  // Held as the core's medialabc::ArteryParameters and HeartParameters, the one parameter type; the
+  // parameter node (vtkMRMLMedialABCParameterNode) is their MRML form (see the node adapters).
   /// delta_min in mm (>= 0), or the default: the mean of the delta_i (Appendix A).
   void SetDeltaMin(double mm);
   void SetDeltaMinAuto();
-  vtkGetMacro(DeltaMinAuto, bool);
-  vtkGetMacro(DeltaMin, double);
+  bool GetDeltaMinAuto();
+  /// 0 when automatic.
+  double GetDeltaMin();
   /// theta_max as a percentile (0, 100) of the log-normal fit of the nodal angles (default 95), or in
   /// degrees (0, 180].
   void SetThetaMaxPercentile(double percentile);
   void SetThetaMaxDegrees(double degrees);
-  vtkGetMacro(ThetaMaxIsPercentile, bool);
-  vtkGetMacro(ThetaMaxPercentile, double);
-  vtkGetMacro(ThetaMaxDegrees, double);
+  bool GetThetaMaxIsPercentile();
+  double GetThetaMaxPercentile();
+  /// 0 when theta_max is a percentile.
+  double GetThetaMaxDegrees();
   /// AssignmentNearest or AssignmentPaper, for `segment-artery` and `segment-lv`.
-  vtkSetMacro(Assignment, int);
-  vtkGetMacro(Assignment, int);
+  void SetAssignment(int assignment);
+  int GetAssignment();
   void SetAssignmentFromString(const char* name) { this->SetAssignment(GetAssignmentFromString(name)); }
-  const char* GetAssignmentAsString() { return GetAssignmentAsString(this->Assignment); }
-  /// The extra stages `prune` and `recenter` (on by default).
-  vtkSetMacro(Prune, bool);
-  vtkGetMacro(Prune, bool);
+  const char* GetAssignmentAsString() { return GetAssignmentAsString(this->GetAssignment()); }
+  /// The extra stages `prune`, `recenter` and `junction` (on by default).
+  void SetPrune(bool prune);
+  bool GetPrune();
   vtkBooleanMacro(Prune, bool);
-  vtkSetMacro(Recenter, bool);
-  vtkGetMacro(Recenter, bool);
+  void SetRecenter(bool recenter);
+  bool GetRecenter();
   vtkBooleanMacro(Recenter, bool);
+  void SetPlaceJunctions(bool place);
+  bool GetPlaceJunctions();
+  vtkBooleanMacro(PlaceJunctions, bool);
   /// `check` repairs what it can, and says so in the diagnostics (`--repair`).
-  vtkSetMacro(Repair, bool);
-  vtkGetMacro(Repair, bool);
+  void SetRepair(bool repair);
+  bool GetRepair();
   vtkBooleanMacro(Repair, bool);
   /// A global SegmentId whose nodes supply no myocardium (`--no-territory`); needs an LV.
   void AddNoTerritorySegment(int segmentId);
@@ -111,6 +125,11 @@ public:
   /// Runs the stale stages. False on bad input, with one line in GetLastErrorMessage(); the previous
   /// outputs are then gone (nothing half-computed is presented as a result).
   bool Update();
+  /// Asks the Update() running on another thread to stop before its next stage: it then returns false
+  /// with GetLastUpdateCancelled() true. What ran is kept, so the next Update() goes on from there.
+  void Cancel();
+  /// Whether the last Update() was stopped by Cancel().
+  bool GetLastUpdateCancelled();
   /// Empty after a success.
   const char* GetLastErrorMessage() { return this->LastErrorMessage.c_str(); }
   /// Whether the last Update() succeeded (its outputs are available).
@@ -204,7 +223,21 @@ public:
   static bool ComputeMedialAxis(vtkPolyData* artery, vtkPoints* roots, vtkPolyData* centerline);
 
 #ifndef __VTK_WRAP__
-  /// The pipeline behind the facade, for the C++ layers above Logic (MRML node adapters); not wrapped.
+  // For the C++ callers above Logic (both command lines, the workbench's runner); not wrapped. --------------
+  /// An artery mesh already read (LPS mm); `file` names it in messages and summary.json, `frame` ("LPS",
+  /// "RAS") is the frame it was read in. Returns the artery's index.
+  int AddArtery(medialabc::SurfaceMesh mesh, const std::string& file, const std::string& frame);
+  /// The LV mesh already read (LPS mm), as AddArtery.
+  void SetLVSurface(medialabc::SurfaceMesh mesh, const std::string& file, const std::string& frame);
+  /// Every parameter from the core's types: thresholds, assignment, prune / recenter / junction / repair
+  /// from `common` (its root and split points are ignored: AddRootPoint, AddSplitPoint), the no-territory
+  /// segments from `heart`.
+  void SetParameters(const medialabc::ArteryParameters& common, const medialabc::HeartParameters& heart);
+  /// Called by Update() before each stage, with the artery's index (-1: the LV) and the stage's name
+  /// (docs/DESIGN.md), possibly from several of the pipeline's threads at once; may be empty.
+  using ProgressFunction = std::function<void(int artery, const char* stage)>;
+  void SetProgressFunction(ProgressFunction progress);
+  /// The pipeline behind the facade, for reading its results (the writers, the scene code, the widgets).
   const medialabc::HeartPipeline& GetPipeline() const;
 #endif
 
@@ -212,15 +245,6 @@ protected:
   vtkSlicerMedialABCLogic();
   ~vtkSlicerMedialABCLogic() override;
 
-  bool DeltaMinAuto = true;
-  double DeltaMin = 0.0;
-  bool ThetaMaxIsPercentile = true;
-  double ThetaMaxPercentile = 95.0;
-  double ThetaMaxDegrees = 0.0;
-  int Assignment = AssignmentNearest;
-  bool Prune = true;
-  bool Recenter = true;
-  bool Repair = false;
   std::string LastErrorMessage;
 
 private:

@@ -13,8 +13,6 @@
 #include <vtkStringArray.h>
 #include <vtkTable.h>
 
-#include <map>
-
 namespace medialabc {
 namespace {
 
@@ -142,7 +140,7 @@ void SetParameterNode(Node* node, const ArteryParameters& artery, const HeartPar
   node->SetThetaMaxPercentile(artery.thetaMaxPercentile);
   if (artery.thetaMaxDegrees)
     node->SetThetaMaxDegrees(*artery.thetaMaxDegrees);
-  node->SetAssignment(artery.assignment == Assignment::Paper ? Node::AssignmentPaper : Node::AssignmentNearest);
+  node->SetAssignment(int(artery.assignment));
   node->SetPrune(artery.prune);
   node->SetRecenter(artery.recenter);
   node->SetRepair(artery.repair || heart.repairLV);
@@ -157,7 +155,7 @@ ArteryParameters GetArteryParameters(Node* node)
   p.thetaMaxPercentile = node->GetThetaMaxPercentile();
   if (node->GetThetaMaxMode() == Node::ThetaMaxModeDegrees)
     p.thetaMaxDegrees = node->GetThetaMaxDegrees();
-  p.assignment = node->GetAssignment() == Node::AssignmentPaper ? Assignment::Paper : Assignment::Nearest;
+  p.assignment = Assignment(node->GetAssignment());
   p.prune = node->GetPrune();
   p.recenter = node->GetRecenter();
   p.repair = node->GetRepair();
@@ -167,7 +165,7 @@ ArteryParameters GetArteryParameters(Node* node)
 HeartParameters GetHeartParameters(Node* node)
 {
   HeartParameters h;
-  h.lvAssignment = node->GetAssignment() == Node::AssignmentPaper ? Assignment::Paper : Assignment::Nearest;
+  h.lvAssignment = Assignment(node->GetAssignment());
   h.noTerritorySegments = node->GetNoTerritorySegments();
   h.repairLV = node->GetRepair();
   return h;
@@ -343,30 +341,16 @@ void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, c
 
   // Stage `query`: each obstruction, then their union, drawn as in Fig. 20.
   const TerritoryIndex& index = heart.Index();
-  std::vector<AtRisk> single;
-  for (const Vec3& p : obstructions)
-    single.push_back(index.Query(p));
-  const AtRisk all = index.Union(single);
-  const std::vector<char> nodeAtRisk = index.AtRiskNodes(all);
-  auto below = [&](int g) { return nodeAtRisk[g] != 0; };
-  const LVResult& lv = heart.LV();
-  std::vector<int> lvRisk(lv.surface.triangles.size(), 0);
-  for (std::size_t f = 0; f < lvRisk.size(); ++f)
-    lvRisk[f] = lv.faceTet[f] >= 0 && below(lv.tetNode[lv.faceTet[f]]);
+  const AtRiskSummary summary = index.QueryAll(obstructions);
+  const std::vector<AtRisk>& single = summary.single;
+  const AtRisk& all = summary.all;
   const AxisForest& forest = heart.Forest();
-  std::vector<std::map<int, int>> globalNode(arteries.size()); // per artery: local node -> global node
-  for (int g = 0; g < forest.NodeCount(); ++g)
-    globalNode[forest.artery[g]][forest.localNode[g]] = g;
+  const std::vector<int> lvRisk = index.MarkAtRisk(all, heart.LVFaceNodes());
   std::vector<int> arteryRisk;
-  for (std::size_t a = 0; a < arteries.size(); ++a)
+  for (int a = 0; a < heart.ArteryCount(); ++a)
   {
-    const ArteryResult& r = arteries[a]->Result();
-    for (std::size_t f = 0; f < r.surface.triangles.size(); ++f)
-    {
-      const int tet = r.faceTet[f];
-      const auto it = tet < 0 ? globalNode[a].end() : globalNode[a].find(r.tetNode[tet]);
-      arteryRisk.push_back(it != globalNode[a].end() && below(it->second));
-    }
+    const std::vector<int> marked = index.MarkAtRisk(all, heart.ArteryFaceNodes(a));
+    arteryRisk.insert(arteryRisk.end(), marked.begin(), marked.end());
   }
   vtkSmartPointer<vtkPolyData> myocardium = LVSurfacePolyData(heart);
   AddAtRisk(myocardium, lvRisk, segments, segments + 2);

@@ -9,6 +9,8 @@
 // so Slicer 5 loads it as an ordinary vtkMRMLScriptedModuleNode with its references intact.
 #pragma once
 
+#include "Types.h"
+
 #include <vtkObject.h>
 
 #include <map>
@@ -52,10 +54,11 @@ public:
     ThetaMaxModeDegrees,        // ThetaMaxDegrees as is
     ThetaMaxMode_Last
   };
+  /// The core's medialabc::Assignment, the one definition of the assignment methods.
   enum AssignmentType
   {
-    AssignmentNearest = 0, // exact nearest axis node
-    AssignmentPaper,       // the paper's seed-propagate-resolve heuristic
+    AssignmentNearest = int(medialabc::Assignment::Nearest), // exact nearest axis node
+    AssignmentPaper = int(medialabc::Assignment::Paper),     // the paper's seed-propagate-resolve heuristic
     Assignment_Last
   };
   /// "Auto"/"Value", "Percentile"/"Degrees", "Nearest"/"Paper"; nullptr for an invalid value.

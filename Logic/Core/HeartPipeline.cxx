@@ -273,4 +273,31 @@ void HeartPipeline::Update(const ProgressCallback& progress)
   }
 }
 
+std::vector<int> HeartPipeline::LVFaceNodes() const
+{
+  std::vector<int> node(lv_.faceTet.size(), -1);
+  for (std::size_t f = 0; f < node.size(); ++f)
+    if (lv_.faceTet[f] >= 0)
+      node[f] = lv_.tetNode[lv_.faceTet[f]];
+  return node;
+}
+
+std::vector<int> HeartPipeline::ArteryFaceNodes(int a) const
+{
+  const ArteryResult& r = arteries_[a]->Result();
+  std::vector<int> global(r.axis.parent.size(), -1); // local node -> global node
+  for (int g = 0; g < forest_.NodeCount(); ++g)
+    if (forest_.artery[g] == a)
+      global[forest_.localNode[g]] = g;
+  std::vector<int> node(r.faceTet.size(), -1);
+  for (std::size_t f = 0; f < node.size(); ++f)
+  {
+    const int tet = r.faceTet[f];
+    const int local = tet < 0 ? -1 : r.tetNode[tet];
+    if (local >= 0 && local < int(global.size()))
+      node[f] = global[local];
+  }
+  return node;
+}
+
 } // namespace medialabc

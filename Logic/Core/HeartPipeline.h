@@ -64,6 +64,10 @@ public:
   const AxisForest& Forest() const { return forest_; }
   /// Only with an LV.
   const TerritoryIndex& Index() const { return *index_; }
+  /// Per LV surface triangle: the global node its tet is assigned to (-1: none), for TerritoryIndex::MarkAtRisk.
+  std::vector<int> LVFaceNodes() const;
+  /// Per surface triangle of artery a: the global node its tet is assigned to (-1: none, or not on the axis).
+  std::vector<int> ArteryFaceNodes(int a) const;
   /// LV stages: `check`, `cdt-lv`, `segment-lv`.
   const StageRecord& LVRecord(const std::string& stage) const;
 

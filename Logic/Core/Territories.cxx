@@ -143,4 +143,22 @@ std::vector<char> TerritoryIndex::AtRiskNodes(const AtRisk& risk) const
   return below;
 }
 
+AtRiskSummary TerritoryIndex::QueryAll(const std::vector<Vec3>& points, double maxDistance) const
+{
+  AtRiskSummary s;
+  for (const Vec3& p : points)
+    s.single.push_back(Query(p, maxDistance));
+  s.all = Union(s.single);
+  return s;
+}
+
+std::vector<int> TerritoryIndex::MarkAtRisk(const AtRisk& risk, const std::vector<int>& cellNode) const
+{
+  const std::vector<char> below = AtRiskNodes(risk);
+  std::vector<int> marked(cellNode.size(), 0);
+  for (std::size_t c = 0; c < cellNode.size(); ++c)
+    marked[c] = cellNode[c] >= 0 && below[cellNode[c]] ? 1 : 0;
+  return marked;
+}
+
 } // namespace medialabc

@@ -36,6 +36,13 @@ struct AtRisk
   BifurcationLesion bifurcation;       // single queries: the branch points next to it
 };
 
+/// Stage `query` over several obstruction points: what every caller reports.
+struct AtRiskSummary
+{
+  std::vector<AtRisk> single; // per point, in the order given
+  AtRisk all;                 // their union
+};
+
 class TerritoryIndex
 {
 public:
@@ -51,6 +58,11 @@ public:
   AtRisk Query(const Vec3& p, double maxDistance = 5.0) const;
   /// The union of several obstructions' subtrees.
   AtRisk Union(const std::vector<AtRisk>& single) const;
+  /// Query of every point, then their Union. Throws as Query does, on the first point too far away.
+  AtRiskSummary QueryAll(const std::vector<Vec3>& points, double maxDistance = 5.0) const;
+  /// The marking of cells at risk: per cell (LV tet, LV or artery surface triangle) whose territory is
+  /// global node `cellNode[c]` (-1: none), 1 when that node is at or below one of `risk`'s nodes, else 0.
+  std::vector<int> MarkAtRisk(const AtRisk& risk, const std::vector<int>& cellNode) const;
   /// Whether node n lies in the subtree of node root (root included). O(1).
   bool Below(int root, int n) const { return enter_[root] <= enter_[n] && enter_[n] < leave_[root]; }
   /// Per forest node: 1 when it is one of `risk`'s nodes or lies below one. O(nodes x obstructions), so that

@@ -8,4 +8,5 @@ vtk_module_link(MedialABC::LogicWrapping INTERFACE vtkSlicerMedialABCModuleLogic
 # INTERFACE target only has when set explicitly.
 set_property(TARGET LogicWrapping PROPERTY INCLUDE_DIRECTORIES
   ${PROJECT_SOURCE_DIR}/Logic
+  ${PROJECT_SOURCE_DIR}/Logic/Core
   $<TARGET_PROPERTY:VTK::CommonCore,INTERFACE_INCLUDE_DIRECTORIES>)

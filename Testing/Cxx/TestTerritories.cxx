@@ -266,6 +266,38 @@ TEST_P(Territories, QueryInvariants)
   EXPECT_THROW(index.Query({500, 500, 500}), Error);
 }
 
+TEST_P(Territories, MarkedCellsAreTheVolumeAtRisk)
+{
+  // The one marking of cells at risk: the LV tets it marks add up to the answer's volume, the LV
+  // faces it marks are those of marked tets, and artery faces are marked only in the obstructed artery.
+  const TerritoryIndex& index = heart->Index();
+  const LVResult& lv = heart->LV();
+  const phantom::Branch& lad = Named(0, "LAD");
+  const AtRiskSummary s = index.QueryAll({lad.points[lad.points.size() / 3], lad.points[2 * lad.points.size() / 3]});
+  ASSERT_EQ(s.single.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.all.volumeMm3, index.Union(s.single).volumeMm3);
+  const std::vector<int> tets = index.MarkAtRisk(s.all, lv.tetNode);
+  double marked = 0;
+  for (std::size_t t = 0; t < tets.size(); ++t)
+    marked += tets[t] ? lv.tetVolume[t] : 0.0;
+  EXPECT_NEAR(marked, s.all.volumeMm3, 1e-9 * lv.volume);
+  EXPECT_GT(marked, 0.0);
+  const std::vector<int> faces = index.MarkAtRisk(s.all, heart->LVFaceNodes());
+  ASSERT_EQ(faces.size(), lv.faceTet.size());
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    EXPECT_EQ(faces[f], lv.faceTet[f] >= 0 ? tets[lv.faceTet[f]] : 0) << "face " << f;
+  for (int a = 0; a < heart->ArteryCount(); ++a)
+  {
+    const std::vector<int> vessel = index.MarkAtRisk(s.all, heart->ArteryFaceNodes(a));
+    const long long count = std::count(vessel.begin(), vessel.end(), 1);
+    if (a == 0)
+      EXPECT_GT(count, 0);
+    else
+      EXPECT_EQ(count, 0) << truth.arteries[a].name;
+  }
+  EXPECT_THROW(index.QueryAll({lad.points[0], {500, 500, 500}}), Error);
+}
+
 TEST_P(Territories, MassPropertiesAddUpToMeshVolumes)
 {
   const LVResult& lv = heart->LV();
