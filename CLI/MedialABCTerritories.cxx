@@ -10,6 +10,7 @@
 #include "InputLimits.h"
 #include "MedialABCIO.h"
 #include "ResultWriter.h"
+#include "vtkSlicerMedialABCLogic.h"
 
 #include <vtkCellData.h>
 #include <vtkIntArray.h>
@@ -27,6 +28,7 @@
 #include <functional>
 #include <iostream>
 #include <limits>
+#include <mutex>
 #include <sstream>
 #include <utility>
 
@@ -285,33 +287,45 @@ int Run(const Arguments& a)
     (void)RequireReadable(f);
   RequireMemory(inputs);
 
-  ArteryParameters common;
-  if (a.deltaMin > 0)
-    common.deltaMin = a.deltaMin;
-  common.thetaMaxPercentile = a.thetaMaxPercentile;
-  common.assignment = a.assignment;
-  common.repair = a.repair;
-  HeartParameters heartParameters;
-  heartParameters.lvAssignment = a.assignment;
-  heartParameters.repairLV = a.repair;
-
-  HeartPipeline heart;
+  vtkNew<vtkSlicerMedialABCLogic> logic;
+  auto require = [&](bool ok) {
+    if (!ok)
+      throw Error(logic->GetLastErrorMessage());
+  };
   for (int k = 0; k < 2; ++k)
     if (!a.artery[k].empty())
     {
-      ArteryParameters p = common;
-      p.rootPoints = a.roots[k];
       // Slicer's temporary model files carry SPACE=LPS; a file tagged RAS is turned, an untagged one taken as LPS.
-      SurfaceMesh mesh = ReadSurfaceMeshLPS(a.artery[k], Frame::LPS);
-      heart.AddArtery("artery" + std::to_string(heart.ArteryCount()), a.artery[k], std::move(mesh)).SetParameters(p);
+      Frame frame = Frame::LPS;
+      SurfaceMesh mesh = ReadSurfaceMeshLPS(a.artery[k], Frame::LPS, &frame);
+      const int artery = logic->AddArtery(std::move(mesh), a.artery[k], FrameName(frame));
+      for (const Vec3& r : a.roots[k])
+        require(logic->AddRootPoint(artery, r[0], r[1], r[2]));
     }
   if (!a.lv.empty())
-    heart.SetLV(a.lv, ReadSurfaceMeshLPS(a.lv, Frame::LPS));
-  heart.SetParameters(heartParameters);
+  {
+    Frame frame = Frame::LPS;
+    SurfaceMesh mesh = ReadSurfaceMeshLPS(a.lv, Frame::LPS, &frame);
+    logic->SetLVSurface(std::move(mesh), a.lv, FrameName(frame));
+  }
+  if (a.deltaMin > 0)
+    logic->SetDeltaMin(a.deltaMin);
+  logic->SetThetaMaxPercentile(a.thetaMaxPercentile);
+  logic->SetAssignment(int(a.assignment));
+  logic->SetRepair(a.repair);
   Progress(0.1);
 
-  heart.Update();
+  // Each stage's start moves the bar from 0.1 to 0.85; the pipeline's threads report one at a time.
+  const int steps = logic->GetNumberOfArteries() * vtkSlicerMedialABCLogic::GetNumberOfStages() + (a.lv.empty() ? 0 : 3);
+  std::mutex progressMutex;
+  int started = 0;
+  logic->SetProgressFunction([&](int, const char*) {
+    std::lock_guard<std::mutex> lock(progressMutex);
+    Progress(0.1 + 0.75 * std::min(1.0, double(started++) / steps));
+  });
+  require(logic->Update());
   Progress(0.85);
+  const HeartPipeline& heart = logic->GetPipeline();
   for (int k = 0; k < heart.ArteryCount(); ++k)
   {
     const ArteryResult& r = heart.Artery(k).Result();

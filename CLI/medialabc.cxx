@@ -10,21 +10,28 @@
 #include "ResultWriter.h"
 #include "vtkMRMLMedialABCNodeAdapters.h"
 #include "vtkMRMLMedialABCScene.h"
+#include "vtkSlicerMedialABCLogic.h"
 
 #include <vtkCellData.h>
 #include <vtkIntArray.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <unistd.h>
+
 #include <chrono>
 #include <cmath>
+#include <condition_variable>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <cstdlib>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <set>
 #include <sstream>
+#include <thread>
 
 using namespace medialabc;
 
@@ -35,10 +42,11 @@ const char* kUsage =
   "  medialabc run --artery A.stl --root X,Y,Z [--root ...] [--artery B.stl --root ...] [--lv LV.stl] --out DIR\n"
   "                [--delta-min auto|MM] [--theta-max-percentile P | --theta-max DEG] [--no-prune] [--no-recenter]\n"
   "                [--assignment nearest|paper] [--no-territory SEGMENT_ID ...] [--repair] [--scale S|SX,SY,SZ] [--ras]\n"
-  "                [--no-junction] [--obstruction X,Y,Z ...] [--scene SCENEDIR] [--force]   (--out or --scene or both)\n"
+  "                [--no-junction] [--obstruction X,Y,Z ...] [--scene SCENEDIR] [--force] [--quiet]\n"
+  "                (--out or --scene or both)\n"
   "  medialabc run --from-scene SCENEDIR [--delta-min ...] [--theta-max-percentile P | --theta-max DEG]\n"
   "                [--assignment ...] [--no-territory ID ...] [--no-prune] [--no-recenter] [--repair]\n"
-  "                [--obstruction X,Y,Z ...] [--ras] [--scene NEWDIR] [--out DIR] [--force]\n"
+  "                [--obstruction X,Y,Z ...] [--ras] [--scene NEWDIR] [--out DIR] [--force] [--quiet]\n"
   "      --scene writes a 3D Slicer scene folder (SCENEDIR/Scene.mrml + Data/: the input models, roots,\n"
   "      obstructions, parameters and every result). --from-scene re-opens one: its input models, roots,\n"
   "      parameters and obstructions, the options given replacing the scene's (--obstruction replaces the\n"
@@ -48,6 +56,8 @@ const char* kUsage =
   "      An output folder that exists must be empty or one MedialABC wrote (it is then replaced); --force\n"
   "      writes MedialABC's files into any other folder and leaves its other files alone. A file, a device,\n"
   "      an input's folder or the scene read is never an output, and --out and --scene must be apart.\n"
+  "      On a terminal, the stage in progress and the elapsed time are shown on stderr; --quiet hides them\n"
+  "      (nothing is shown when stderr is not a terminal).\n"
   "  medialabc query --result DIR --obstruction X,Y,Z [--obstruction ...] [--out QDIR] [--ras] [--force]\n"
   "  medialabc check MESH [--repair] [--scale S|SX,SY,SZ]\n";
 
@@ -88,6 +98,77 @@ void PrintNotes(const std::string& file, const MeshDiagnostics& d)
   for (const std::string& w : d.warnings)
     std::cerr << "medialabc: warning: " << file << ": " << w << "\n";
 }
+
+/// `run` on a terminal: one stderr line with the stage in progress and the elapsed seconds, redrawn in
+/// place (`\r`) a few times a second, ended by a newline. Does nothing when off.
+class ProgressLine
+{
+public:
+  ProgressLine(bool on, std::chrono::steady_clock::time_point start)
+    : on_(on), start_(start)
+  {
+    if (on_)
+      ticker_ = std::thread([this] {
+        std::unique_lock<std::mutex> lock(mutex_);
+        while (!done_)
+        {
+          Draw();
+          wake_.wait_for(lock, std::chrono::milliseconds(250));
+        }
+      });
+  }
+  ~ProgressLine() { Finish(nullptr); } // a failure: its message goes on a line of its own
+
+  /// What is going on now; may be called from several threads.
+  void Show(const std::string& what)
+  {
+    if (!on_)
+      return;
+    std::lock_guard<std::mutex> lock(mutex_);
+    what_ = what;
+    Draw();
+  }
+
+  /// The line once more, saying `last` (unless null), then a newline; before anything else is printed.
+  void Finish(const char* last = "done")
+  {
+    if (!on_)
+      return;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_all();
+    ticker_.join();
+    if (last)
+    {
+      what_ = last;
+      Draw();
+    }
+    std::cerr << std::endl;
+    on_ = false;
+  }
+
+private:
+  void Draw() // with mutex_ held
+  {
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.1f s",
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
+    const std::string line = "medialabc: " + what_ + ", " + seconds;
+    std::cerr << '\r' << line << std::string(width_ > line.size() ? width_ - line.size() : 0, ' ') << std::flush;
+    width_ = line.size();
+  }
+
+  bool on_;
+  std::chrono::steady_clock::time_point start_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::thread ticker_;
+  bool done_ = false;
+  std::string what_ = "starting";
+  std::size_t width_ = 0;
+};
 
 int Check(const std::vector<std::string>& args)
 {
@@ -145,7 +226,7 @@ int Run(const std::vector<std::string>& args)
   std::string sceneDir, fromScene;
   std::vector<Vec3> obstructions; // like --root: in the first artery file's frame and units
   std::set<std::string> given;    // options given, which --from-scene lets replace the scene's
-  bool force = false;
+  bool force = false, quiet = false;
   for (std::size_t i = 0; i < args.size(); ++i)
   {
     const std::string& a = args[i];
@@ -221,6 +302,8 @@ int Run(const std::vector<std::string>& args)
       obstructions.push_back(ParsePoint(value(), a));
     else if (a == "--force")
       force = true;
+    else if (a == "--quiet")
+      quiet = true;
     else
       throw UsageError("unknown option '" + a + "'");
   }
@@ -261,11 +344,22 @@ int Run(const std::vector<std::string>& args)
     RequireOutputFolder(sceneDir, scenePolicy);
 
   const auto start = std::chrono::steady_clock::now();
-  HeartPipeline heart;
+  ProgressLine progressLine(!quiet && isatty(STDERR_FILENO), start);
+  vtkNew<vtkSlicerMedialABCLogic> logic;
+  auto require = [&](bool ok) {
+    if (!ok)
+      throw Error(logic->GetLastErrorMessage());
+  };
+  auto addArtery = [&](SurfaceMesh mesh, const std::string& file, const std::string& frame, const std::vector<Vec3>& roots) {
+    const int k = logic->AddArtery(std::move(mesh), file, frame);
+    for (const Vec3& r : roots)
+      require(logic->AddRootPoint(k, r[0], r[1], r[2]));
+  };
   nlohmann::json frames;
   RunInputs inputs; // what --scene stores: the meshes and points as the pipeline gets them (LPS, mm)
   if (!fromScene.empty())
   {
+    progressLine.Show("reading " + fromScene);
     vtkNew<vtkMRMLMedialABCScene> saved;
     saved->Read(fromScene);
     inputs = GetSceneInputs(saved);
@@ -293,40 +387,50 @@ int Run(const std::vector<std::string>& args)
     }
     if (!inputs.hasLV && !inputs.heart.noTerritorySegments.empty())
       throw UsageError("--no-territory needs an LV, and the scene has none");
-    SetPipelineInputs(heart, inputs);
+    for (const RunInputs::Artery& a : inputs.arteries)
+      addArtery(a.mesh, a.file, "LPS", a.roots);
+    if (inputs.hasLV)
+      logic->SetLVSurface(inputs.lv, inputs.lvFile, "LPS");
   }
   for (std::size_t k = 0; k < arteries.size(); ++k)
   {
+    progressLine.Show("reading " + arteries[k].file);
     Frame frame = untagged;
     SurfaceMesh mesh = Scaled(ReadSurfaceMeshLPS(arteries[k].file, untagged, &frame), scale);
     frames[arteries[k].file] = FrameName(frame);
-    ArteryParameters p = common;
+    std::vector<Vec3> roots;
     for (const Vec3& root : arteries[k].roots) // given in the artery file's own frame
-      p.rootPoints.push_back(Scaled(frame == Frame::RAS ? FlipRasLps(root) : root, scale));
+      roots.push_back(Scaled(frame == Frame::RAS ? FlipRasLps(root) : root, scale));
     if (k == 0)
       for (const Vec3& o : obstructions)
         inputs.obstructions.push_back(Scaled(frame == Frame::RAS ? FlipRasLps(o) : o, scale));
     if (!sceneDir.empty())
-      inputs.arteries.push_back({std::filesystem::path(arteries[k].file).stem().string(), arteries[k].file, mesh, p.rootPoints});
-    heart.AddArtery("artery" + std::to_string(k), arteries[k].file, std::move(mesh)).SetParameters(p);
+      inputs.arteries.push_back({std::filesystem::path(arteries[k].file).stem().string(), arteries[k].file, mesh, roots});
+    addArtery(std::move(mesh), arteries[k].file, FrameName(frame), roots);
   }
   if (!lvFile.empty())
   {
+    progressLine.Show("reading " + lvFile);
     Frame frame = untagged;
     SurfaceMesh mesh = Scaled(ReadSurfaceMeshLPS(lvFile, untagged, &frame), scale);
     if (!sceneDir.empty())
       inputs.hasLV = true, inputs.lvName = std::filesystem::path(lvFile).stem().string(), inputs.lvFile = lvFile, inputs.lv = mesh;
-    heart.SetLV(lvFile, std::move(mesh));
+    logic->SetLVSurface(std::move(mesh), lvFile, FrameName(frame));
     frames[lvFile] = FrameName(frame);
   }
   else if (!heartParameters.noTerritorySegments.empty() && fromScene.empty())
     throw UsageError("--no-territory needs --lv");
   if (fromScene.empty())
-  {
-    heart.SetParameters(heartParameters);
     inputs.common = common, inputs.heart = heartParameters;
-  }
-  heart.Update();
+  logic->SetParameters(inputs.common, inputs.heart);
+  std::vector<std::string> names; // per artery, for the progress line
+  for (int a = 0; a < logic->GetNumberOfArteries(); ++a)
+    names.push_back(logic->GetArteryName(a));
+  const std::string lvName = fromScene.empty() ? lvFile : inputs.lvFile;
+  logic->SetProgressFunction([&](int a, const char* stage) { progressLine.Show((a < 0 ? lvName : names[a]) + ": " + stage); });
+  require(logic->Update());
+  progressLine.Finish();
+  const HeartPipeline& heart = logic->GetPipeline();
   for (int a = 0; a < heart.ArteryCount(); ++a)
   {
     const ArteryResult& r = heart.Artery(a).Result();

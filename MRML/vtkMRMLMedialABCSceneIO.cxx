@@ -83,29 +83,13 @@ bool vtkMRMLMedialABCSceneIO::Load(const char* dir, vtkSlicerMedialABCLogic* log
     };
     for (const RunInputs::Artery& a : inputs.arteries)
     {
-      const int k = logic->AddArtery(ModelFromSurface(a.mesh, a.name).polyData, a.name.c_str());
-      check(k >= 0);
+      const int k = logic->AddArtery(a.mesh, a.name, "LPS");
       for (const Vec3& r : a.roots)
         check(logic->AddRootPoint(k, r[0], r[1], r[2]));
     }
     if (inputs.hasLV)
-      check(logic->SetLVSurface(ModelFromSurface(inputs.lv, inputs.lvName).polyData, inputs.lvName.c_str()));
-    const ArteryParameters& p = inputs.common;
-    if (p.deltaMin)
-      logic->SetDeltaMin(*p.deltaMin);
-    else
-      logic->SetDeltaMinAuto();
-    if (p.thetaMaxDegrees)
-      logic->SetThetaMaxDegrees(*p.thetaMaxDegrees);
-    else
-      logic->SetThetaMaxPercentile(p.thetaMaxPercentile);
-    logic->SetAssignmentFromString(AssignmentAsString(p.assignment));
-    logic->SetPrune(p.prune);
-    logic->SetRecenter(p.recenter);
-    logic->SetRepair(p.repair);
-    logic->RemoveAllNoTerritorySegments();
-    for (int s : inputs.heart.noTerritorySegments)
-      logic->AddNoTerritorySegment(s);
+      logic->SetLVSurface(inputs.lv, inputs.lvName, "LPS");
+    logic->SetParameters(inputs.common, inputs.heart);
     if (obstructions)
     {
       obstructions->Reset();

@@ -5,8 +5,8 @@
 #include <QThread>
 
 #include <atomic>
-
 #include <limits>
+#include <memory>
 
 using namespace medialabc;
 
@@ -29,6 +29,7 @@ qSlicerMedialABCPipelineRunner::~qSlicerMedialABCPipelineRunner()
   if (this->Thread)
   {
     this->CancelRequested = true;
+    this->Logic->Cancel();
     this->Thread->wait();
     delete this->Thread;
   }
@@ -36,7 +37,7 @@ qSlicerMedialABCPipelineRunner::~qSlicerMedialABCPipelineRunner()
 
 bool qSlicerMedialABCPipelineRunner::sameMeshes(const RunInputs& inputs) const
 {
-  if (!this->Heart || inputs.arteries.size() != this->ArteryMeshes.size() || inputs.hasLV != this->HasLV)
+  if (!this->Logic || inputs.arteries.size() != this->ArteryMeshes.size() || inputs.hasLV != this->HasLV)
     return false;
   for (std::size_t a = 0; a < inputs.arteries.size(); ++a)
     if (!Equal(inputs.arteries[a].mesh, this->ArteryMeshes[a]))
@@ -50,59 +51,63 @@ bool qSlicerMedialABCPipelineRunner::start(const RunInputs& inputs, const std::v
     return false;
   if (!this->sameMeshes(inputs))
   {
-    this->Heart = std::make_unique<HeartPipeline>();
-    SetPipelineInputs(*this->Heart, inputs);
+    this->Logic = vtkSmartPointer<vtkSlicerMedialABCLogic>::New();
+    for (const RunInputs::Artery& a : inputs.arteries)
+      this->Logic->AddArtery(a.mesh, a.file, "LPS");
+    if (inputs.hasLV)
+      this->Logic->SetLVSurface(inputs.lv, inputs.lvFile, "LPS");
     this->ArteryMeshes.clear();
     for (const RunInputs::Artery& a : inputs.arteries)
       this->ArteryMeshes.push_back(a.mesh);
     this->HasLV = inputs.hasLV;
     this->LVMesh = inputs.hasLV ? inputs.lv : SurfaceMesh{};
   }
-  for (int a = 0; a < this->Heart->ArteryCount(); ++a)
+  vtkSlicerMedialABCLogic* logic = this->Logic;
+  for (int a = 0; a < logic->GetNumberOfArteries(); ++a)
   {
-    ArteryParameters p = inputs.common;
-    p.rootPoints = inputs.arteries[a].roots;
-    p.splitPoints = a < int(splitPoints.size()) ? splitPoints[a] : std::vector<Vec3>{};
-    this->Heart->Artery(a).SetParameters(p);
+    logic->RemoveAllRootPoints(a);
+    for (const Vec3& r : inputs.arteries[a].roots)
+      logic->AddRootPoint(a, r[0], r[1], r[2]);
+    logic->RemoveAllSplitPoints(a);
+    if (a < int(splitPoints.size()))
+      for (const Vec3& s : splitPoints[a])
+        logic->AddSplitPoint(a, s[0], s[1], s[2]);
   }
-  this->Heart->SetParameters(inputs.heart);
+  logic->SetParameters(inputs.common, inputs.heart);
 
   this->Results = false;
   this->Error.clear();
   this->Cancelled = false;
   this->CancelRequested = false;
-  HeartPipeline* heart = this->Heart.get();
-  // One HeartPipeline::Update (the LV's check and cdt-lv on a second thread beside the arteries); its
-  // progress callback reports each stage before it runs and stops the run there when Cancel was asked.
-  const int steps = heart->ArteryCount() * kStageCount + (heart->HasLV() ? 3 : 0);
-  this->Records.assign(heart->ArteryCount(), std::vector<StageRecord>(kStageCount));
-  this->Thread = QThread::create([this, heart, steps] {
-    std::atomic<int> started{0};
-    auto progress = [this, heart, steps, &started](int a, const char* stage) {
-      if (this->CancelRequested)
-        return false;
-      const int step = started++;
-      const QString what = (a < 0 ? QString("the LV") : QString::fromStdString(heart->Artery(a).File())) + ": " + stage;
-      QMetaObject::invokeMethod(this, [this, step, steps, what] { emit this->progress(step, steps, what); });
-      return true;
-    };
-    try
+  // One Update of the logic (the LV's check and cdt-lv on a second thread beside the arteries); its
+  // progress function reports each stage before it runs; cancel() stops the run there.
+  const int steps = logic->GetNumberOfArteries() * kStageCount + (logic->HasLVSurface() ? 3 : 0);
+  this->Records.assign(logic->GetNumberOfArteries(), std::vector<StageRecord>(kStageCount));
+  std::vector<QString> names;
+  for (int a = 0; a < logic->GetNumberOfArteries(); ++a)
+    names.push_back(QString::fromStdString(logic->GetArteryName(a)));
+  auto started = std::make_shared<std::atomic<int>>(0);
+  logic->SetProgressFunction([this, logic, names, steps, started](int a, const char* stage) {
+    if (this->CancelRequested) // asked for before the thread had reached Update()
+      logic->Cancel();
+    const int step = (*started)++;
+    const QString what = (a < 0 ? QString("the LV") : names[a]) + ": " + stage;
+    QMetaObject::invokeMethod(this, [this, step, steps, what] { emit this->progress(step, steps, what); });
+  });
+  this->Thread = QThread::create([this, logic] {
+    if (logic->Update())
     {
-      heart->Update(progress);
       this->Cancelled = this->CancelRequested.load(); // asked for after the last stage had started
       this->Results = !this->Cancelled;
     }
-    catch (const medialabc::Cancelled&)
-    {
+    else if (logic->GetLastUpdateCancelled() || this->CancelRequested)
       this->Cancelled = true;
-    }
-    catch (const std::exception& e)
-    {
-      this->Error = QString::fromStdString(e.what());
-    }
-    for (int a = 0; a < heart->ArteryCount(); ++a)
+    else
+      this->Error = QString::fromStdString(logic->GetLastErrorMessage());
+    const HeartPipeline& heart = logic->GetPipeline();
+    for (int a = 0; a < heart.ArteryCount(); ++a)
       for (int s = 0; s < kStageCount; ++s)
-        this->Records[a][s] = heart->Artery(a).Record(Stage(s));
+        this->Records[a][s] = heart.Artery(a).Record(Stage(s));
   });
   connect(this->Thread, &QThread::finished, this, &qSlicerMedialABCPipelineRunner::onThreadFinished);
   this->Thread->start();
@@ -112,6 +117,8 @@ bool qSlicerMedialABCPipelineRunner::start(const RunInputs& inputs, const std::v
 void qSlicerMedialABCPipelineRunner::cancel()
 {
   this->CancelRequested = true;
+  if (this->Logic)
+    this->Logic->Cancel();
 }
 
 void qSlicerMedialABCPipelineRunner::reset()
@@ -119,11 +126,11 @@ void qSlicerMedialABCPipelineRunner::reset()
   this->Results = false;
   if (this->Thread)
   {
-    this->CancelRequested = true;
+    this->cancel();
     this->Discard = true; // the pipeline goes when the thread is done with it
     return;
   }
-  this->Heart.reset();
+  this->Logic = nullptr;
   this->ArteryMeshes.clear();
   this->HasLV = false;
   this->LVMesh = SurfaceMesh{};
@@ -143,7 +150,7 @@ void qSlicerMedialABCPipelineRunner::onThreadFinished()
     this->reset();
   }
   if (!this->Error.isEmpty())
-    this->Heart.reset(); // the stage cache of a pipeline that threw is not to be trusted
+    this->Logic = nullptr; // the stage cache of a pipeline that threw is not to be trusted
   emit this->progress(1, 1, QString());
   emit this->finished(this->Results, this->Error, this->Cancelled);
 }
@@ -154,9 +161,10 @@ int qSlicerMedialABCPipelineRunner::nearestArtery(const Vec3& p) const
     return -1;
   int best = -1;
   double bestDistance = std::numeric_limits<double>::infinity();
-  for (int a = 0; a < this->Heart->ArteryCount(); ++a)
+  const HeartPipeline& heart = this->Logic->GetPipeline();
+  for (int a = 0; a < heart.ArteryCount(); ++a)
   {
-    const double d = this->Heart->Artery(a).Surface().WallDistance(p);
+    const double d = heart.Artery(a).Surface().WallDistance(p);
     if (d < bestDistance)
       bestDistance = d, best = a;
   }

@@ -1,15 +1,18 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Runs the Medial-ABC pipeline (medialabc::HeartPipeline) off the GUI thread for the module panel.
-// It holds the pipeline between runs, so its stage cache makes a threshold change re-run only the
-// stages after it; new input meshes start a new pipeline. One run at a time; the pipeline may be read
-// only while no run is going on (isBusy() false), and only from the GUI thread.
+// Runs the module logic (vtkSlicerMedialABCLogic::Update) off the GUI thread for the module panel.
+// It holds the logic between runs, so its stage cache makes a threshold change re-run only the stages
+// after it; new input meshes start a new logic. One run at a time; the logic and its pipeline may be
+// read only while no run is going on (isBusy() false), and only from the GUI thread.
 #pragma once
 
 #include "HeartPipeline.h"
 #include "vtkMRMLMedialABCNodeAdapters.h"
+#include "vtkSlicerMedialABCLogic.h"
 
 #include <QObject>
 #include <QString>
+
+#include <vtkSmartPointer.h>
 
 #include <atomic>
 #include <memory>
@@ -34,13 +37,18 @@ public:
   bool hasResults() const { return this->Results && !this->isBusy(); }
   /// Whether the pipeline has computed the axes once (a cancelled re-run included), so that a parameter
   /// change re-runs only the stale stages.
-  bool hasComputed() const { return !this->isBusy() && this->Heart && this->Heart->Forest().NodeCount() > 0; }
+  bool hasComputed() const
+  {
+    return !this->isBusy() && this->Logic && this->Logic->GetPipeline().Forest().NodeCount() > 0;
+  }
   /// Drops the pipeline and its results (the scene was replaced); a run going on is cancelled and its
   /// result discarded when it ends (finished(false, "", true)).
   void reset();
   /// Whether the run going on is one reset() discards.
   bool isDiscarding() const { return this->Discard; }
-  const medialabc::HeartPipeline& pipeline() const { return *this->Heart; }
+  vtkSlicerMedialABCLogic* logic() const { return this->Logic; }
+  /// The logic's pipeline, for reading results.
+  const medialabc::HeartPipeline& pipeline() const { return this->Logic->GetPipeline(); }
   /// The artery whose wall is nearest to p, -1 before the pipeline has computed the axes.
   int nearestArtery(const medialabc::Vec3& p) const;
   /// Per artery, what each stage did in the last run.
@@ -55,8 +63,8 @@ private:
   bool sameMeshes(const medialabc::RunInputs& inputs) const;
   void onThreadFinished();
 
-  std::unique_ptr<medialabc::HeartPipeline> Heart;
-  std::vector<medialabc::SurfaceMesh> ArteryMeshes; // of the pipeline, to tell new inputs from a re-run
+  vtkSmartPointer<vtkSlicerMedialABCLogic> Logic;
+  std::vector<medialabc::SurfaceMesh> ArteryMeshes; // of the logic, to tell new inputs from a re-run
   bool HasLV = false;
   medialabc::SurfaceMesh LVMesh;
   QThread* Thread = nullptr;

@@ -252,5 +252,18 @@ expect_error obstruction-lv  "needs --lv"           -- run --artery "$lca" --roo
 expect_error obstruction-far "mm from every artery" -- run --artery "$lca" --root "$root" --lv "$lv" --obstruction 500,500,500 --scene "$work/out"
 expect_error obstruction-no-scene "needs --scene"   -- run --artery "$lca" --root "$root" --obstruction "$lad" --out "$work/out"
 
+# the progress line: on a terminal, stage and elapsed seconds redrawn with \r and ended by a newline;
+# nothing extra on stderr when it is not a terminal, nor on a terminal with --quiet
+if "$bin" run --artery "$lca" --root "$root" --out "$work/quiet" >/dev/null 2>"$work/stderr" && [ ! -s "$work/stderr" ] &&
+   "$bin" run --artery "$lca" --root "$root" --out "$work/quiet" --quiet >/dev/null 2>"$work/stderr" && [ ! -s "$work/stderr" ]
+then ok; else bad "run without a terminal printed on stderr: $(cat "$work/stderr")"; fi
+if command -v script >/dev/null; then # script(1) gives the run a terminal and relays what it prints there
+  tty_run() { script -qec "'$bin' run --artery '$lca' --root '$root' --out '$work/tty' --force $* >/dev/null" /dev/null </dev/null; }
+  if tty_run >"$work/tty-stderr" && grep -q $'\r''medialabc: .*: cdt, [0-9.]* s' "$work/tty-stderr" &&
+     [ "$(tail -c 1 "$work/tty-stderr" | od -An -c | tr -d ' ')" = '\n' ]
+  then ok; else bad "run on a terminal shows no progress line: $(od -c "$work/tty-stderr" | head -3)"; fi
+  if tty_run --quiet >"$work/tty-stderr" && [ ! -s "$work/tty-stderr" ]
+  then ok; else bad "run --quiet on a terminal printed: $(od -c "$work/tty-stderr" | head -3)"; fi
+fi
 echo "$pass passed, $fail failed"
 [ $fail -eq 0 ]

@@ -24,9 +24,11 @@
 #include <vtkTable.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
+#include <mutex>
 
 using namespace medialabc;
 
@@ -322,6 +324,42 @@ TEST_F(LogicFacade, ThresholdChangesRunOnlyTheLaterStages)
     for (int s = 0; s < vtkSlicerMedialABCLogic::GetNumberOfStages(); ++s)
       EXPECT_FALSE(l->GetStageRecomputed(a, vtkSlicerMedialABCLogic::GetStageName(s)));
   EXPECT_EQ(l->GetStageMilliseconds(0, "no-such-stage"), -1.0);
+}
+
+TEST_F(LogicFacade, UpdateReportsEachStageAndCancelResumes)
+{
+  // The entry point every caller uses: Update() names each stage before it runs, Cancel() stops it
+  // there, and the next Update() goes on to the same result as an uninterrupted run.
+  vtkNew<vtkSlicerMedialABCLogic> l;
+  for (const phantom::ArteryTruth& a : truth.arteries)
+  {
+    const int k = l->AddArteryFromFile((dir + "/" + a.file).c_str());
+    l->AddRootPoint(k, a.rootClick[0], a.rootClick[1], a.rootClick[2]);
+  }
+  l->SetLVSurfaceFromFile((dir + "/" + truth.lv.file).c_str());
+  std::mutex mutex;
+  std::vector<std::pair<int, std::string>> heard;
+  vtkSlicerMedialABCLogic* self = l;
+  l->SetProgressFunction([&](int artery, const char* stage) {
+    std::lock_guard<std::mutex> lock(mutex);
+    heard.emplace_back(artery, stage);
+    if (artery == 0 && std::string(stage) == "shave")
+      self->Cancel();
+  });
+  EXPECT_FALSE(l->Update());
+  EXPECT_TRUE(l->GetLastUpdateCancelled());
+  EXPECT_FALSE(l->HasResults());
+  EXPECT_EQ(l->GetCenterline(), nullptr);
+  for (const char* stage : {"check", "cdt", "graph", "forward", "backward", "outrageous", "shave"})
+    EXPECT_NE(std::find(heard.begin(), heard.end(), std::make_pair(0, std::string(stage))), heard.end()) << stage;
+
+  heard.clear();
+  l->SetProgressFunction({});
+  ASSERT_TRUE(l->Update()) << l->GetLastErrorMessage();
+  EXPECT_FALSE(l->GetLastUpdateCancelled());
+  EXPECT_TRUE(heard.empty());
+  EXPECT_FALSE(l->GetStageRecomputed(0, "cdt")); // kept from the cancelled run
+  ExpectSameAsCore(l);
 }
 
 TEST_F(LogicFacade, BadInputReturnsFalseWithTheCoreMessage)
