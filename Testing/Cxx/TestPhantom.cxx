@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The medial axis of the phantom arteries against their ground truth (Testing/Data). The phantom
+// The medial axis of the phantom arteries against their ground truth (Phantom/). The phantom
 // folders are made by the CTest fixture `phantoms` (medialabc-phantom --seed N --out DIR).
 #include "ArteryPipeline.h"
 #include "MedialABCIO.h"
