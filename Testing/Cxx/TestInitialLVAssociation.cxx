@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The paper's initial LV association (§5.3): each axis node finds its closest LV surface vertex
+// through the rings of the Delaunay triangulation of both, then the tet at that vertex whose centre
+// of mass is nearest: the seeds that `segment-lv` grows from.
+#include "LVSegmentation.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace medialabc;
+
+namespace {
+
+/// A strip of 20 tets along x, tet k on points k..k+3 (point i at (i, i mod 2, (i / 2) mod 2)); the
+/// centre of mass of tet k is (k + 1.5, 0.5, 0.5).
+TetMesh Strip()
+{
+  TetMesh m;
+  for (int i = 0; i < 23; ++i)
+    m.points.push_back({double(i), double(i % 2), double((i / 2) % 2)});
+  for (int k = 0; k < 20; ++k)
+  {
+    m.tets.push_back({{k, k + 1, k + 2, k + 3}});
+    m.neighbors.push_back({{k + 1 < 20 ? k + 1 : -1, -1, -1, k - 1}});
+  }
+  return m;
+}
+
+} // namespace
+
+TEST(InitialLVAssociation, EachNodeSeedsTheNearestTetAtItsClosestSurfaceVertex)
+{
+  const TetMesh strip = Strip();
+  std::vector<int> surface(strip.points.size());
+  for (std::size_t i = 0; i < surface.size(); ++i)
+    surface[i] = int(i);
+  const std::vector<Vec3> nodes{
+      {10.3, -0.2, 1.2},  // 0.41 mm from point 10 (10, 0, 1); of its tets 7-10 tet 9's centre (10.5, 0.5, 0.5) is nearest (1.01 mm)
+      {19.6, -0.3, -0.3}, // 0.58 mm from point 20 (20, 0, 0); of its tets 17-19, tet 18 (19.5, 0.5, 0.5), 1.14 mm
+      {0.0, -5.0, 0.0},   // 5 mm off the strip's end: point 0 (point 2 is 5.48 mm away), whose only tet is 0
+  };
+  std::vector<std::pair<int, int>> seeds = InitialLVAssociation(strip, surface, nodes);
+  std::sort(seeds.begin(), seeds.end(), [](const auto& a, const auto& b) { return a.second < b.second; });
+  ASSERT_EQ(seeds.size(), 3u);
+  EXPECT_EQ(seeds[0], std::make_pair(9, 0));
+  EXPECT_EQ(seeds[1], std::make_pair(18, 1));
+  EXPECT_EQ(seeds[2], std::make_pair(0, 2));
+  // Only surface vertices count: without points 7-13 the first node's closest is point 14 (14, 0, 1),
+  // 3.71 mm (point 6 is 4.31 mm away), and of its tets 11-14 tet 11's centre (12.5, 0.5, 0.5) is nearest.
+  std::vector<int> without;
+  for (int v : surface)
+    if (v < 7 || v > 13)
+      without.push_back(v);
+  const std::vector<std::pair<int, int>> moved = InitialLVAssociation(strip, without, {nodes[0]});
+  ASSERT_EQ(moved.size(), 1u);
+  EXPECT_EQ(moved[0], std::make_pair(11, 0));
+}
