@@ -62,6 +62,7 @@ Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const Surfa
       for (int v = leaf; v != j; v = out.parent[v])
         onChain[v] = 1;
       const double extent = Distance(position[leaf], position[j]);
+      const double near = 3.0 * wallDistance(j); // no ball near the junction is wider: nodes farther are not measured
       bool inside = false;
       std::vector<std::pair<int, double>> stack{{j, 0.0}}; // (node, arc from j)
       std::vector<int> seen{j};
@@ -70,7 +71,7 @@ Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const Surfa
       {
         const auto [v, arc] = stack.back();
         stack.pop_back();
-        if (v != j && Distance(position[leaf], position[v]) < wallDistance(v))
+        if (const double d = Distance(position[leaf], position[v]); v != j && d < near && d < wallDistance(v))
           inside = true;
         auto visit = [&](int u) {
           if (u >= 0 && !onChain[u])
