@@ -1,5 +1,12 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
-add_executable(medialabc medialabc.cxx)
+add_executable(medialabc medialabc.cxx
+  CheckCommand.cxx
+  Commands.h
+  MeshOptions.cxx
+  MeshOptions.h
+  QueryCommand.cxx
+  RunCommand.cxx
+)
 target_link_libraries(medialabc PRIVATE vtkSlicerMedialABCModuleMRML)
 
 # The 3D Slicer CLI module (SlicerExecutionModel: --xml, LPS .vtp models, RAS points, return parameters).

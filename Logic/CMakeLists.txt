@@ -56,6 +56,9 @@ add_library(vtkSlicerMedialABCModuleLogic STATIC
   ResultReader.cxx
   ResultWriter.cxx
   vtkSlicerMedialABCLogic.cxx
+  vtkSlicerMedialABCLogicInternals.h
+  vtkSlicerMedialABCLogicQuery.cxx
+  vtkSlicerMedialABCLogicResults.cxx
 )
 target_include_directories(vtkSlicerMedialABCModuleLogic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vtkSlicerMedialABCModuleLogic PUBLIC MedialABCCore ${VTK_LIBRARIES} nlohmann_json::nlohmann_json)

@@ -19,6 +19,7 @@ add_library(qSlicerMedialABCModuleWidgets STATIC
   qSlicerMedialABCInputsWidget.h
   qSlicerMedialABCModuleWidget.cxx
   qSlicerMedialABCModuleWidget.h
+  qSlicerMedialABCModuleWidgetPicking.cxx
   qSlicerMedialABCObstructionsWidget.cxx
   qSlicerMedialABCObstructionsWidget.h
   qSlicerMedialABCPipelineRunner.cxx

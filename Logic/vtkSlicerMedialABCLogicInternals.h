@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The state behind vtkSlicerMedialABCLogic, shared by the .cxx files its methods live in
+// (vtkSlicerMedialABCLogic.cxx: inputs, parameters, Update, writing; ...Results.cxx: the results as
+// VTK data and numbers; ...Query.cxx: obstruction queries). Private to the logic: not installed.
+#pragma once
+
+#include "vtkSlicerMedialABCLogic.h"
+
+#include "HeartPipeline.h"
+
+#include <nlohmann/json.hpp>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
+#include <vtkTable.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+struct vtkSlicerMedialABCLogic::Internals
+{
+  struct ArteryInput
+  {
+    std::string name; // as given: the file named in messages
+    std::vector<medialabc::Vec3> roots, splits;
+  };
+  medialabc::HeartPipeline heart;
+  std::vector<ArteryInput> arteries;
+  medialabc::ArteryParameters common; // every artery's, without its roots and split points
+  medialabc::HeartParameters heartParameters;
+  nlohmann::json frames = nlohmann::json::object(); // input -> the frame it was read in
+  bool hasResults = false;
+  ProgressFunction progress;
+  std::atomic<bool> cancelRequested{false};
+  bool cancelled = false; // the last Update()
+
+  // Outputs, built on first request after an Update().
+  vtkSmartPointer<vtkPolyData> centerline, arterySurfaces, lvSurface, atRiskSurface;
+  vtkSmartPointer<vtkUnstructuredGrid> lvTets, atRiskTets;
+  vtkSmartPointer<vtkTable> segmentTable;
+
+  // The last query.
+  bool hasQuery = false;
+  std::vector<medialabc::AtRisk> single;
+  medialabc::AtRisk all;
+
+  void ClearOutputs()
+  {
+    centerline = arterySurfaces = lvSurface = atRiskSurface = nullptr;
+    lvTets = atRiskTets = nullptr;
+    segmentTable = nullptr;
+    ClearQuery();
+  }
+  void ClearQuery()
+  {
+    hasQuery = false;
+    single.clear();
+    all = medialabc::AtRisk();
+    atRiskSurface = nullptr;
+    atRiskTets = nullptr;
+  }
+};
