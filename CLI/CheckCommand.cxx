@@ -4,36 +4,16 @@
 #include "MeshOptions.h"
 
 #include "Arguments.h"
-#include "HeartPipeline.h"
 #include "InputLimits.h"
 #include "MedialABCIO.h"
-#include "OutputFolder.h"
-#include "ResultReader.h"
+#include "MeshCheck.h"
 #include "ResultWriter.h"
-#include "vtkMRMLMedialABCNodeAdapters.h"
-#include "vtkMRMLMedialABCScene.h"
-#include "vtkSlicerMedialABCLogic.h"
 
-#include <vtkCellData.h>
-#include <vtkIntArray.h>
-#include <vtkUnstructuredGrid.h>
+#include <nlohmann/json.hpp>
 
-#include <unistd.h>
-
-#include <chrono>
-#include <cmath>
-#include <condition_variable>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
-#include <cstdlib>
 #include <iostream>
-#include <memory>
-#include <mutex>
-#include <set>
-#include <sstream>
-#include <thread>
+#include <string>
+#include <vector>
 
 using namespace medialabc;
 

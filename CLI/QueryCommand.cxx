@@ -1,39 +1,25 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // `medialabc query --result DIR --obstruction X,Y,Z ...`: the myocardium at risk from a saved result.
 #include "Commands.h"
-#include "MeshOptions.h"
 
 #include "Arguments.h"
-#include "HeartPipeline.h"
-#include "InputLimits.h"
+#include "BifurcationLesion.h"
 #include "MedialABCIO.h"
 #include "OutputFolder.h"
 #include "ResultReader.h"
 #include "ResultWriter.h"
-#include "vtkMRMLMedialABCNodeAdapters.h"
-#include "vtkMRMLMedialABCScene.h"
-#include "vtkSlicerMedialABCLogic.h"
+#include "Territories.h"
 
+#include <nlohmann/json.hpp>
 #include <vtkCellData.h>
 #include <vtkIntArray.h>
+#include <vtkNew.h>
 #include <vtkUnstructuredGrid.h>
 
-#include <unistd.h>
-
-#include <chrono>
-#include <cmath>
-#include <condition_variable>
-#include <cstdio>
-#include <cstring>
-#include <filesystem>
 #include <fstream>
-#include <cstdlib>
 #include <iostream>
-#include <memory>
-#include <mutex>
-#include <set>
-#include <sstream>
-#include <thread>
+#include <string>
+#include <vector>
 
 using namespace medialabc;
 
