@@ -69,7 +69,8 @@ Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const Surfa
       onChain[j] = 1;
       while (!stack.empty() && !inside)
       {
-        const auto [v, arc] = stack.back();
+        const int v = stack.back().first;
+        const double arc = stack.back().second;
         stack.pop_back();
         if (const double d = Distance(position[leaf], position[v]); v != j && d < near && d < wallDistance(v))
           inside = true;
