@@ -36,6 +36,19 @@ target_compile_definitions(MedialABCCore PRIVATE TETLIBRARY)
 target_link_libraries(MedialABCCore PUBLIC CGAL::CGAL Eigen3::Eigen Threads::Threads PRIVATE ${TETGEN_LIBRARY})
 set_target_properties(MedialABCCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
+# The IO helpers below both the logic and the MRML layer: the XML guards VTK's XML readers run behind
+# (XmlGuard, with ReaderSupport's ReadPrefix), QuietVtkWarnings and the SPACE-tagged XML writers
+# (TaggedWriter). Callers outside Logic/ include them by name from Logic/IO.
+add_library(MedialABCIOBase STATIC
+  IO/QuietVtkWarnings.cxx
+  IO/ReaderSupport.cxx
+  IO/TaggedWriter.cxx
+  IO/XmlGuard.cxx
+)
+target_include_directories(MedialABCIOBase PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/IO PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(MedialABCIOBase PUBLIC MedialABCCore ${VTK_LIBRARIES})
+set_target_properties(MedialABCIOBase PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
 # The VTK-facing logic: mesh reading (MedialABCIO, one reader per format in IO/), result files, the vtkObject facade.
 add_library(vtkSlicerMedialABCModuleLogic STATIC
   IO/Frame.cxx
@@ -45,11 +58,8 @@ add_library(vtkSlicerMedialABCModuleLogic STATIC
   IO/ObjReader.cxx
   IO/OffReader.cxx
   IO/PlyReader.cxx
-  IO/QuietVtkWarnings.cxx
-  IO/ReaderSupport.cxx
   IO/StlReader.cxx
   IO/VtpReader.cxx
-  IO/XmlGuard.cxx
   InputLimits.cxx
   MedialABCIO.cxx
   OutputFolder.cxx
@@ -58,5 +68,5 @@ add_library(vtkSlicerMedialABCModuleLogic STATIC
   vtkSlicerMedialABCLogic.cxx
 )
 target_include_directories(vtkSlicerMedialABCModuleLogic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vtkSlicerMedialABCModuleLogic PUBLIC MedialABCCore ${VTK_LIBRARIES} nlohmann_json::nlohmann_json)
+target_link_libraries(vtkSlicerMedialABCModuleLogic PUBLIC MedialABCIOBase MedialABCCore ${VTK_LIBRARIES} nlohmann_json::nlohmann_json)
 set_target_properties(vtkSlicerMedialABCModuleLogic PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -5,6 +5,7 @@
 
 #include "ArteryPipeline.h"
 #include "HeartPipeline.h"
+#include "IO/TaggedWriter.h" // WritePolyData, WriteUnstructuredGrid
 
 #include <nlohmann/json.hpp>
 #include <vtkSmartPointer.h>
@@ -51,12 +52,6 @@ nlohmann::json DiagnosticsJson(const MeshDiagnostics& diagnostics);
 
 /// summary.json's artery part: diagnostics, roots, stage sizes and times, thresholds.
 nlohmann::json ArterySummary(const ArteryPipeline& artery);
-
-/// Writes an XML PolyData file with the SPACE field-data tag; throws Error on failure.
-void WritePolyData(vtkPolyData* polyData, const std::string& path, const std::string& space = "LPS");
-
-/// Writes an XML UnstructuredGrid file with the SPACE field-data tag; throws Error on failure.
-void WriteUnstructuredGrid(vtkUnstructuredGrid* grid, const std::string& path, const std::string& space = "LPS");
 
 /// A column of segments.tsv: name, type (int | double), unit, description, as its schema states them.
 struct SegmentColumn

@@ -8,5 +8,5 @@ add_library(vtkSlicerMedialABCModuleMRML STATIC
   vtkMRMLMedialABCNodeAdapters.cxx
 )
 target_include_directories(vtkSlicerMedialABCModuleMRML PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vtkSlicerMedialABCModuleMRML PUBLIC vtkSlicerMedialABCModuleLogic)
+target_link_libraries(vtkSlicerMedialABCModuleMRML PUBLIC MedialABCIOBase vtkSlicerMedialABCModuleLogic)
 set_target_properties(vtkSlicerMedialABCModuleMRML PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "vtkMRMLMedialABCScene.h"
 
-#include "MedialABCIO.h"
-#include "ResultWriter.h"
+#include "QuietVtkWarnings.h"
+#include "TaggedWriter.h"
+#include "XmlGuard.h"
 
 #include <nlohmann/json.hpp>
 #include <vtkAbstractArray.h>

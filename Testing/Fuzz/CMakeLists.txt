@@ -40,7 +40,7 @@ add_library(FuzzLogic STATIC
   ${ROOT}/MRML/vtkMRMLMedialABCScene.cxx
   ${ROOT}/Phantom/PhantomTruth.cxx
 )
-target_include_directories(FuzzLogic PUBLIC ${ROOT}/Logic ${ROOT}/Logic/Core ${ROOT}/MRML ${ROOT}/Phantom)
+target_include_directories(FuzzLogic PUBLIC ${ROOT}/Logic ${ROOT}/Logic/IO ${ROOT}/Logic/Core ${ROOT}/MRML ${ROOT}/Phantom)
 target_include_directories(FuzzLogic SYSTEM PRIVATE ${TETGEN_INCLUDE_DIR})
 target_compile_definitions(FuzzLogic PRIVATE TETLIBRARY)
 target_link_libraries(FuzzLogic PUBLIC CGAL::CGAL Eigen3::Eigen Threads::Threads nlohmann_json::nlohmann_json
