@@ -14,7 +14,7 @@ add_library(MedialABCWorkbenchLib STATIC
   qMedialABCSceneView.h
 )
 target_include_directories(MedialABCWorkbenchLib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(MedialABCWorkbenchLib PUBLIC MedialABCHostInterface vtkSlicerMedialABCModuleMRML Qt5::Widgets Qt5::OpenGL VTK::GUISupportQt
+target_link_libraries(MedialABCWorkbenchLib PUBLIC MedialABCHostInterface vtkSlicerMedialABCModuleLogic vtkSlicerMedialABCModuleMRML Qt5::Widgets Qt5::OpenGL VTK::GUISupportQt
   VTK::RenderingOpenGL2 VTK::InteractionStyle PRIVATE MedialABCPhantom)
 vtk_module_autoinit(TARGETS MedialABCWorkbenchLib MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::GUISupportQt)
 

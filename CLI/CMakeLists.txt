@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 add_executable(medialabc medialabc.cxx)
-target_link_libraries(medialabc PRIVATE vtkSlicerMedialABCModuleMRML)
+target_link_libraries(medialabc PRIVATE vtkSlicerMedialABCModuleLogic)
 
 # The 3D Slicer CLI module (SlicerExecutionModel: --xml, LPS .vtp models, RAS points, return parameters).
 # Its XML description lives in MedialABCTerritories.xml and is embedded at build time.

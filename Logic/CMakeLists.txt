@@ -49,7 +49,8 @@ target_include_directories(MedialABCIOBase PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/IO
 target_link_libraries(MedialABCIOBase PUBLIC MedialABCCore ${VTK_LIBRARIES})
 set_target_properties(MedialABCIOBase PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The VTK-facing logic: mesh reading (MedialABCIO, one reader per format in IO/), result files, the vtkObject facade.
+# The VTK-facing logic: mesh reading (MedialABCIO, one reader per format in IO/), result files, the vtkObject facade,
+# and what reads and writes MRML for the pipeline (the node adapters, the scene folder I/O); above the MRML layer.
 add_library(vtkSlicerMedialABCModuleLogic STATIC
   IO/Frame.cxx
   IO/FromPolyData.cxx
@@ -65,8 +66,10 @@ add_library(vtkSlicerMedialABCModuleLogic STATIC
   OutputFolder.cxx
   ResultReader.cxx
   ResultWriter.cxx
+  vtkMRMLMedialABCNodeAdapters.cxx
+  vtkMRMLMedialABCSceneIO.cxx
   vtkSlicerMedialABCLogic.cxx
 )
 target_include_directories(vtkSlicerMedialABCModuleLogic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vtkSlicerMedialABCModuleLogic PUBLIC MedialABCIOBase MedialABCCore ${VTK_LIBRARIES} nlohmann_json::nlohmann_json)
+target_link_libraries(vtkSlicerMedialABCModuleLogic PUBLIC vtkSlicerMedialABCModuleMRML MedialABCIOBase MedialABCCore ${VTK_LIBRARIES} nlohmann_json::nlohmann_json)
 set_target_properties(vtkSlicerMedialABCModuleLogic PROPERTIES POSITION_INDEPENDENT_CODE ON)

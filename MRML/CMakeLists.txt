@@ -1,12 +1,10 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
-# The MRML layer: the parameter node, node adapters (host data <-> core) and the Slicer scene folder.
-# No Qt.
+# The MRML layer: the parameter node and the scene container with its storage in Slicer 5's formats.
+# Below the logic: it uses only the core's types and the IO helpers of MedialABCIOBase. No Qt.
 add_library(vtkSlicerMedialABCModuleMRML STATIC
   vtkMRMLMedialABCParameterNode.cxx
   vtkMRMLMedialABCScene.cxx
-  vtkMRMLMedialABCSceneIO.cxx
-  vtkMRMLMedialABCNodeAdapters.cxx
 )
 target_include_directories(vtkSlicerMedialABCModuleMRML PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vtkSlicerMedialABCModuleMRML PUBLIC MedialABCIOBase vtkSlicerMedialABCModuleLogic)
+target_link_libraries(vtkSlicerMedialABCModuleMRML PUBLIC MedialABCIOBase MedialABCCore ${VTK_LIBRARIES} nlohmann_json::nlohmann_json)
 set_target_properties(vtkSlicerMedialABCModuleMRML PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 # Python bindings made with VTK's own wrapping (vtkWrapPython), as 3D Slicer wraps its logic classes:
-#   medialabc.vtkSlicerMedialABCModuleLogic  -- the wrapped facade vtkSlicerMedialABCLogic
+#   medialabc.vtkSlicerMedialABCModuleLogic  -- the wrapped facade vtkSlicerMedialABCLogic and vtkMRMLMedialABCSceneIO
 #   medialabc.vtkSlicerMedialABCModuleMRML   -- the wrapped vtkMRMLMedialABCParameterNode
 #   medialabc                                -- Python/medialabc: errors as exceptions, numpy views
 # Built into ${CMAKE_BINARY_DIR}/${MEDIALABC_PYTHON_DESTINATION} (PYTHONPATH for the build tree) and

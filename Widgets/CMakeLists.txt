@@ -44,7 +44,7 @@ add_library(qSlicerMedialABCModuleWidgets STATIC
 # The host's module interface (header only).
 target_include_directories(qSlicerMedialABCModuleWidgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(qSlicerMedialABCModuleWidgets PUBLIC MedialABCHostInterface)
-target_link_libraries(qSlicerMedialABCModuleWidgets PUBLIC vtkSlicerMedialABCModuleMRML Qt5::Widgets VTK::FiltersGeneral
+target_link_libraries(qSlicerMedialABCModuleWidgets PUBLIC vtkSlicerMedialABCModuleLogic vtkSlicerMedialABCModuleMRML Qt5::Widgets VTK::FiltersGeneral
   VTK::FiltersGeometry VTK::RenderingCore)
 set_target_properties(qSlicerMedialABCModuleWidgets PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
-# A header-only VTK module over the facade's header: vtk_module_wrap_python wraps the classes of VTK
-# modules, and the class itself stays compiled in the vtkSlicerMedialABCModuleLogic library it belongs to.
+# A header-only VTK module over the facade's and the scene folder I/O's headers: vtk_module_wrap_python
+# wraps the classes of VTK modules, and the classes themselves stay compiled in the
+# vtkSlicerMedialABCModuleLogic library they belong to.
 vtk_module_add_module(MedialABC::LogicWrapping HEADER_ONLY
-  HEADERS ${PROJECT_SOURCE_DIR}/Logic/vtkSlicerMedialABCLogic.h)
+  HEADERS ${PROJECT_SOURCE_DIR}/Logic/vtkSlicerMedialABCLogic.h ${PROJECT_SOURCE_DIR}/Logic/vtkMRMLMedialABCSceneIO.h)
 vtk_module_link(MedialABC::LogicWrapping INTERFACE vtkSlicerMedialABCModuleLogic)
 # The wrapping tools parse the header with the module target's own INCLUDE_DIRECTORIES, which an
 # INTERFACE target only has when set explicitly.

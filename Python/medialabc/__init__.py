@@ -23,12 +23,12 @@ import math
 from vtkmodules.util import numpy_support as _numpy_support
 from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray, vtkPoints
 
-from .vtkSlicerMedialABCModuleLogic import vtkSlicerMedialABCLogic
+from .vtkSlicerMedialABCModuleLogic import vtkSlicerMedialABCLogic, vtkMRMLMedialABCSceneIO
 
 try:  # built where the MRML layer is
-    from .vtkSlicerMedialABCModuleMRML import vtkMRMLMedialABCParameterNode, vtkMRMLMedialABCSceneIO
+    from .vtkSlicerMedialABCModuleMRML import vtkMRMLMedialABCParameterNode
 except ImportError:  # pragma: no cover
-    vtkMRMLMedialABCParameterNode = vtkMRMLMedialABCSceneIO = None
+    vtkMRMLMedialABCParameterNode = None
 
 __all__ = ["MedialABCError", "Session", "vtkSlicerMedialABCLogic", "vtkMRMLMedialABCParameterNode",
            "vtkMRMLMedialABCSceneIO", "STAGES",

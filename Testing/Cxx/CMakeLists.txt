@@ -71,7 +71,7 @@ gtest_discover_tests(MedialABCTerritoryTests DISCOVERY_TIMEOUT 60 PROPERTIES
 
 # The MRML layer: parameter node round trip, the Slicer scene folder on the phantom.
 add_executable(MedialABCMRMLTests TestMRML.cxx)
-target_link_libraries(MedialABCMRMLTests PRIVATE vtkSlicerMedialABCModuleMRML MedialABCPhantom GTest::gtest_main)
+target_link_libraries(MedialABCMRMLTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantom GTest::gtest_main)
 gtest_discover_tests(MedialABCMRMLTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "mrml" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
 
