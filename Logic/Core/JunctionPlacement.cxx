@@ -336,13 +336,13 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
       for (int q : parent)
         if (tree.Contains(q))
           onRoute.push_back(q);
+      auto nearest = [&](const Vec3& p) {
+        return *std::min_element(onRoute.begin(), onRoute.end(), [&](int a, int b) {
+          return Distance(p, out.position[a]) < Distance(p, out.position[b]);
+        });
+      };
       for (const int h : hanging)
       {
-        auto nearest = [&](const Vec3& p) {
-          return *std::min_element(onRoute.begin(), onRoute.end(), [&](int a, int b) {
-            return Distance(p, out.position[a]) < Distance(p, out.position[b]);
-          });
-        };
         const int leaf = ChainLeaf(h, children, tree);
         if (leaf >= 0)
           if (const int n = nearest(out.position[leaf]); Distance(out.position[leaf], out.position[n]) < out.radius[n])

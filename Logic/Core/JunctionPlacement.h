@@ -49,7 +49,11 @@ struct PlacedJunctions
 /// side branch then leaves from the parent's node nearest the take-off, and its nodes before the
 /// parting are replaced by nodes of the CDT (node n is tet n) on the straight line from the take-off
 /// to the parting, each placed on that line. A move is made only when every new node lies inside the
-/// artery and no new link crosses its wall; otherwise the side branch stays as it was.
+/// artery and no new link crosses its wall; otherwise the side branch stays as it was. A side branch
+/// is followed (for its parting and fit) through branch points whose other branches are ends shorter
+/// than `shortEndMm`; what hung from its replaced nodes hangs from the nearest node of the new route or
+/// the parent's axis, or goes if it is an unbranched end inside that node's ball (or its link would
+/// cross the wall); nodes a removal cut off from the root go too.
 /// O(branch points x (parent reach + chain length)) plus a walk through `tets` per new node.
 PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& position, const std::vector<double>& radius,
                                const SurfaceQuery& surface, const TetMesh& tets, const JunctionOptions& options = {});

@@ -26,7 +26,12 @@ Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const Surfa
     changed = false;
     const Children children = BuildChildren(out);
     std::vector<std::pair<double, int>> spurs; // (extent, first node below the junction)
-    std::vector<std::pair<int, int>> ends;     // (leaf, junction) of the terminal branches that are no spur by length
+    struct End
+    {
+      int leaf, junction, below;
+      double extent;
+    };
+    std::vector<End> ends; // the terminal branches that are no spur by their length
     for (std::size_t leaf = 0; leaf < out.parent.size(); ++leaf)
     {
       if (out.parent[leaf] < 0 || children.Count(int(leaf)) != 0)
@@ -50,23 +55,24 @@ Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const Surfa
       if (extent < factor * size)
         spurs.push_back({extent, below});
       else
-        ends.push_back({int(leaf), j});
+        ends.push_back({int(leaf), j, below, extent});
     }
     // An end whose leaf lies inside the ball of an axis node near its junction (along the tree, within
     // twice its extent) ends inside that vessel's lumen: it is the groove of a side branch still merged
     // with its parent, followed backwards, not a vessel's end. (A leaf that ends against a part of the
     // axis far along the tree is where a loop was cut open: that stays.)
-    std::vector<char> onChain(out.parent.size(), 0);
-    for (const auto& [leaf, j] : ends)
+    std::vector<char> skip(out.parent.size(), 0); // the end's own chain, and what the search has reached
+    for (const End& e : ends)
     {
+      const int leaf = e.leaf, j = e.junction;
+      const double extent = e.extent;
       for (int v = leaf; v != j; v = out.parent[v])
-        onChain[v] = 1;
-      const double extent = Distance(position[leaf], position[j]);
+        skip[v] = 1;
       const double near = 3.0 * wallDistance(j); // no ball near the junction is wider: nodes farther are not measured
       bool inside = false;
       std::vector<std::pair<int, double>> stack{{j, 0.0}}; // (node, arc from j)
       std::vector<int> seen{j};
-      onChain[j] = 1;
+      skip[j] = 1;
       while (!stack.empty() && !inside)
       {
         const int v = stack.back().first;
@@ -75,25 +81,20 @@ Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const Surfa
         if (const double d = Distance(position[leaf], position[v]); v != j && d < near && d < wallDistance(v))
           inside = true;
         auto visit = [&](int u) {
-          if (u >= 0 && !onChain[u])
+          if (u >= 0 && !skip[u])
             if (const double a = arc + Distance(position[u], position[v]); a <= 2.0 * extent)
-              onChain[u] = 1, seen.push_back(u), stack.push_back({u, a});
+              skip[u] = 1, seen.push_back(u), stack.push_back({u, a});
         };
         visit(out.parent[v]);
         for (const int* c = children.begin(v); c != children.end(v); ++c)
           visit(*c);
       }
       for (int v = leaf; v != j; v = out.parent[v])
-        onChain[v] = 0;
+        skip[v] = 0;
       for (int v : seen)
-        onChain[v] = 0;
+        skip[v] = 0;
       if (inside)
-      {
-        int below = leaf;
-        while (out.parent[below] != j)
-          below = out.parent[below];
-        spurs.push_back({extent, below});
-      }
+        spurs.push_back({extent, e.below});
     }
     std::sort(spurs.begin(), spurs.end());
     // Drop the shortest spurs first: two spurs of one junction must not both go when the junction

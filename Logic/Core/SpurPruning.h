@@ -11,7 +11,10 @@ namespace medialabc {
 
 /// Removes, repeatedly until none is left, every terminal branch (junction or root -> leaf) whose
 /// leaf lies closer to the junction than `factor` x the largest wall distance along the branch
-/// (sampled every 4th node). A branch whose
+/// (sampled every 4th node), and every terminal branch whose leaf lies inside the ball (wall distance)
+/// of an axis node near its junction — within twice the branch's extent along the tree and 3 wall
+/// distances of the junction: the groove of a side branch still merged with its parent, reached from
+/// downstream (a leaf that ends against the axis far along the tree, a loop's cut, stays). A branch whose
 /// removal would leave its root with nothing is kept. O(|N|) per round, few rounds. `wallCache`, when
 /// given, holds per node the wall distance at `position` (NaN: not measured yet); it stays valid while
 /// the positions do, so threshold changes reuse it.
