@@ -15,6 +15,7 @@
 #include <vtkCellData.h>
 #include <vtkIntArray.h>
 #include <vtkNew.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 
 #include <unistd.h>
@@ -28,7 +29,6 @@
 #include <functional>
 #include <iostream>
 #include <limits>
-#include <mutex>
 #include <sstream>
 #include <utility>
 
@@ -230,21 +230,6 @@ std::string SchemaPathFor(const std::string& tsv)
   return tsv + ".schema.tsv";
 }
 
-/// The LV surface with cell data AtRisk (0/1: the face's tet lies below one of `risk`'s nodes) beside SegmentId.
-vtkSmartPointer<vtkPolyData> AtRiskPolyData(const HeartPipeline& heart, const AtRisk& risk)
-{
-  vtkSmartPointer<vtkPolyData> poly = LVSurfacePolyData(heart);
-  const std::vector<int> marked = heart.Index().MarkAtRisk(risk, heart.LVFaceNodes());
-  vtkNew<vtkIntArray> flag;
-  flag->SetName("AtRisk");
-  flag->SetNumberOfValues(vtkIdType(marked.size()));
-  for (std::size_t f = 0; f < marked.size(); ++f)
-    flag->SetValue(vtkIdType(f), marked[f]);
-  poly->GetCellData()->AddArray(flag);
-  poly->GetCellData()->SetActiveScalars("AtRisk");
-  return poly;
-}
-
 void Progress(double fraction)
 {
   std::cout << "<filter-progress>" << fraction << "</filter-progress>" << std::endl;
@@ -315,14 +300,10 @@ int Run(const Arguments& a)
   logic->SetRepair(a.repair);
   Progress(0.1);
 
-  // Each stage's start moves the bar from 0.1 to 0.85; the pipeline's threads report one at a time.
+  // Each stage's start moves the bar from 0.1 to 0.85 (the logic reports on this thread).
   const int steps = logic->GetNumberOfArteries() * vtkSlicerMedialABCLogic::GetNumberOfStages() + (a.lv.empty() ? 0 : 3);
-  std::mutex progressMutex;
   int started = 0;
-  logic->SetProgressFunction([&](int, const char*) {
-    std::lock_guard<std::mutex> lock(progressMutex);
-    Progress(0.1 + 0.75 * std::min(1.0, double(started++) / steps));
-  });
+  logic->SetProgressFunction([&](int, const char*) { Progress(0.1 + 0.75 * std::min(1.0, double(started++) / steps)); });
   require(logic->Update());
   Progress(0.85);
   const HeartPipeline& heart = logic->GetPipeline();
@@ -345,15 +326,25 @@ int Run(const Arguments& a)
       std::cout << "warning: " << heart.LVFile() << ": " << w << std::endl;
   }
 
-  AtRisk risk;
-  BifurcationLesion lesion; // of the first obstruction point that is one
+  // The query, through the logic: the union's volume and fraction, the first bifurcation lesion's volumes.
+  double atRiskMm3 = 0, atRiskFraction = 0;
+  bool lesion = false;
+  double withSideBranchMm3 = 0, withoutSideBranchMm3 = 0;
   if (!a.obstructions.empty())
   {
-    const AtRiskSummary summary = heart.Index().QueryAll(a.obstructions);
-    for (const AtRisk& single : summary.single)
-      if (!lesion.lesion && single.bifurcation.lesion)
-        lesion = single.bifurcation;
-    risk = summary.all;
+    vtkNew<vtkPoints> points;
+    for (const Vec3& p : a.obstructions)
+      points->InsertNextPoint(p.data());
+    require(logic->Query(points));
+    atRiskMm3 = logic->GetAtRiskVolume();
+    atRiskFraction = logic->GetAtRiskFraction();
+    for (int i = 0; i < logic->GetNumberOfObstructions() && !lesion; ++i)
+      if (logic->GetObstructionIsBifurcationLesion(i))
+      {
+        lesion = true;
+        withSideBranchMm3 = logic->GetObstructionAtRiskVolumeWithSideBranch(i);
+        withoutSideBranchMm3 = logic->GetObstructionAtRiskVolumeWithoutSideBranch(i);
+      }
   }
   Progress(0.9);
 
@@ -369,7 +360,20 @@ int Run(const Arguments& a)
   if (!a.lvTerritories.empty())
     model(a.lvTerritories, LVSurfacePolyData(heart));
   if (!a.atRisk.empty())
-    model(a.atRisk, AtRiskPolyData(heart, risk));
+  {
+    vtkSmartPointer<vtkPolyData> atRisk = logic->GetAtRiskSurface();
+    if (!atRisk) // no obstruction point: the LV surface with nothing at risk
+    {
+      atRisk = LVSurfacePolyData(heart);
+      vtkNew<vtkIntArray> flag;
+      flag->SetName("AtRisk");
+      flag->SetNumberOfValues(atRisk->GetNumberOfCells());
+      flag->FillValue(0);
+      atRisk->GetCellData()->AddArray(flag);
+      atRisk->GetCellData()->SetActiveScalars("AtRisk");
+    }
+    model(a.atRisk, atRisk);
+  }
   if (!a.segmentTable.empty())
   {
     outputs.Write(a.segmentTable, [&](const std::string& path) { WriteSegmentTable(heart, path); });
@@ -379,12 +383,12 @@ int Run(const Arguments& a)
     outputs.Write(a.returnParameterFile, [&](const std::string& path) {
       std::ofstream out(path);
       out.precision(std::numeric_limits<double>::max_digits10);
-      out << "atRiskVolumeMl = " << risk.volumeMm3 / 1000.0 << "\n"
-          << "atRiskFraction = " << risk.fraction << "\n"
-          << "lvVolumeMl = " << (heart.HasLV() ? heart.LV().volume : 0.0) / 1000.0 << "\n"
-          << "bifurcationLesion = " << (lesion.lesion ? "true" : "false") << "\n"
-          << "atRiskWithSideBranchMl = " << (lesion.lesion ? lesion.withSideBranchMm3 / 1000.0 : 0.0) << "\n"
-          << "atRiskWithoutSideBranchMl = " << (lesion.lesion ? lesion.withoutSideBranchMm3 / 1000.0 : 0.0) << "\n";
+      out << "atRiskVolumeMl = " << atRiskMm3 / 1000.0 << "\n"
+          << "atRiskFraction = " << atRiskFraction << "\n"
+          << "lvVolumeMl = " << logic->GetLVVolume() / 1000.0 << "\n"
+          << "bifurcationLesion = " << (lesion ? "true" : "false") << "\n"
+          << "atRiskWithSideBranchMl = " << withSideBranchMm3 / 1000.0 << "\n"
+          << "atRiskWithoutSideBranchMl = " << withoutSideBranchMm3 / 1000.0 << "\n";
       out.close();
       if (!out)
         throw Error(path + ": could not be written");

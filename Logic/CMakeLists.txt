@@ -64,6 +64,7 @@ add_library(vtkSlicerMedialABCModuleLogic STATIC
   InputLimits.cxx
   MedialABCIO.cxx
   OutputFolder.cxx
+  ProgressRelay.cxx
   ResultReader.cxx
   ResultWriter.cxx
   vtkMRMLMedialABCNodeAdapters.cxx

@@ -8,12 +8,15 @@
 #include "InputLimits.h"
 #include "MedialABCIO.h"
 #include "OutputFolder.h"
+#include "ProgressRelay.h"
 #include "ResultWriter.h"
 
+#include <vtkCommand.h>
 #include <vtkObjectFactory.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <sstream>
@@ -385,6 +388,12 @@ bool vtkSlicerMedialABCLogic::GetLastUpdateCancelled() { return this->Internal->
 bool vtkSlicerMedialABCLogic::Update()
 {
   Internals& in = *this->Internal;
+  if (in.updating) // from a progress observer
+  {
+    this->LastErrorMessage = "Update() is already running";
+    return false;
+  }
+  in.updating = true;
   in.hasResults = false;
   in.cancelled = false;
   in.cancelRequested = false;
@@ -417,15 +426,35 @@ bool vtkSlicerMedialABCLogic::Update()
     hp.lvAssignment = common.assignment;
     hp.repairLV = common.repair;
     in.heart.SetParameters(hp);
+    // Progress goes to the observers on this thread: the pipeline runs on a worker, whose stages (and
+    // the LV's, on a thread of their own) wait while their announcement is handed on.
+    const int arteryCount = int(in.arteries.size());
+    const double fullRun = arteryCount * kStageCount + (in.heart.HasLV() ? 1 : 0); // segment-lv ends it
+    double& fraction = in.progressFraction;
+    fraction = 0;
+    auto deliver = [&](int artery, const char* stage) {
+      in.progressArtery = artery;
+      in.progressStage = stage;
+      const int position = artery >= 0 ? artery * kStageCount + std::max(0, StageIndex(stage))
+                           : std::strcmp(stage, "segment-lv") == 0 ? arteryCount * kStageCount
+                                                                 : 0; // check, cdt-lv: beside the arteries
+      fraction = std::max(fraction, position / fullRun);
+      if (in.progress)
+        in.progress(artery, stage);
+      this->InvokeEvent(vtkCommand::ProgressEvent, &fraction);
+    };
     try
     {
-      in.heart.Update([&in](int artery, const char* stage) {
-        if (in.cancelRequested)
-          return false;
-        if (in.progress)
-          in.progress(artery, stage);
-        return true;
-      });
+      RunRelayingProgress(
+        [&in](const PostProgress& post) {
+          in.heart.Update([&in, &post](int artery, const char* stage) {
+            if (in.cancelRequested)
+              return false;
+            post(artery, stage);
+            return !in.cancelRequested;
+          });
+        },
+        deliver);
     }
     catch (const medialabc::Cancelled&)
     {
@@ -433,8 +462,18 @@ bool vtkSlicerMedialABCLogic::Update()
       throw;
     }
   });
+  in.updating = false;
+  in.progressArtery = -1;
+  in.progressStage.clear();
+  in.progressFraction = 0;
   return in.hasResults;
 }
+
+int vtkSlicerMedialABCLogic::GetProgressArtery() { return this->Internal->progressArtery; }
+
+const char* vtkSlicerMedialABCLogic::GetProgressStage() { return this->Internal->progressStage.c_str(); }
+
+double vtkSlicerMedialABCLogic::GetProgress() { return this->Internal->progressFraction; }
 
 bool vtkSlicerMedialABCLogic::HasResults() { return this->Internal->hasResults; }
 

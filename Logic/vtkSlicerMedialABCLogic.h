@@ -124,10 +124,21 @@ public:
   // Running --------------------------------------------------------------------------------------------
   /// Runs the stale stages. False on bad input, with one line in GetLastErrorMessage(); the previous
   /// outputs are then gone (nothing half-computed is presented as a result).
+  /// Before each stage it invokes vtkCommand::ProgressEvent (call data: a double, the fraction of a
+  /// full run's stages before this one) on the thread that called Update(), whichever of the
+  /// pipeline's threads runs the stage; GetProgressArtery() and GetProgressStage() say which stage
+  /// starts. An observer may call Cancel(): the stage announced then does not run.
   bool Update();
-  /// Asks the Update() running on another thread to stop before its next stage: it then returns false
-  /// with GetLastUpdateCancelled() true. What ran is kept, so the next Update() goes on from there.
+  /// Asks the running Update() to stop before its next stage (from another thread, or from a progress
+  /// observer): it then returns false with GetLastUpdateCancelled() true. What ran is kept, so the next
+  /// Update() goes on from there.
   void Cancel();
+  /// The stage announced by the last progress event: the artery's index (-1: the LV) and the stage's
+  /// name; "" and -1 outside Update().
+  int GetProgressArtery();
+  const char* GetProgressStage();
+  /// The last progress event's fraction (its call data); 0 outside Update().
+  double GetProgress();
   /// Whether the last Update() was stopped by Cancel().
   bool GetLastUpdateCancelled();
   /// Empty after a success.
@@ -185,7 +196,7 @@ public:
   // Obstructions (stage `query`, Fig. 20; needs an LV) --------------------------------------------------
   /// Obstruction points (LPS mm) on the arteries; their union is at risk. False when a point lies more
   /// than 5 mm from every artery, or without results or an LV.
-  bool QueryAtRisk(vtkPoints* obstructions);
+  bool Query(vtkPoints* obstructions);
   /// Of the union, mm^3 and fraction of the LV volume.
   double GetAtRiskVolume();
   double GetAtRiskFraction();
@@ -234,7 +245,7 @@ public:
   /// segments from `heart`.
   void SetParameters(const medialabc::ArteryParameters& common, const medialabc::HeartParameters& heart);
   /// Called by Update() before each stage, with the artery's index (-1: the LV) and the stage's name
-  /// (docs/DESIGN.md), possibly from several of the pipeline's threads at once; may be empty.
+  /// (docs/DESIGN.md), on the thread that called Update() (before the ProgressEvent); may be empty.
   using ProgressFunction = std::function<void(int artery, const char* stage)>;
   void SetProgressFunction(ProgressFunction progress);
   /// The pipeline behind the facade, for reading its results (the writers, the scene code, the widgets).

@@ -34,6 +34,10 @@ struct vtkSlicerMedialABCLogic::Internals
   ProgressFunction progress;
   std::atomic<bool> cancelRequested{false};
   bool cancelled = false; // the last Update()
+  bool updating = false;  // Update() is running (an observer calling it again is refused)
+  int progressArtery = -1;
+  std::string progressStage; // the stage the last progress event announced
+  double progressFraction = 0; // and its fraction
 
   // Outputs, built on first request after an Update().
   vtkSmartPointer<vtkPolyData> centerline, arterySurfaces, lvSurface, atRiskSurface;

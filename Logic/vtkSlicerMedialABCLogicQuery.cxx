@@ -34,7 +34,7 @@ vtkSmartPointer<A> NamedArray(const char* name)
 
 // Obstructions -----------------------------------------------------------------------------------------
 
-bool vtkSlicerMedialABCLogic::QueryAtRisk(vtkPoints* obstructions)
+bool vtkSlicerMedialABCLogic::Query(vtkPoints* obstructions)
 {
   Internals& in = *this->Internal;
   in.ClearQuery();

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstring>
 
 namespace medialabc {
 
@@ -23,6 +24,14 @@ const char* StageName(Stage stage)
                                            "backward",   "outrageous", "shave", "straighten",
                                            "prune",      "recenter",   "junction",   "segment-axis", "segment-artery"};
   return names[int(stage)];
+}
+
+int StageIndex(const char* name)
+{
+  for (int s = 0; name && s < kStageCount; ++s)
+    if (std::strcmp(name, StageName(Stage(s))) == 0)
+      return s;
+  return -1;
 }
 
 ArteryPipeline::ArteryPipeline(std::string name, std::string file, SurfaceMesh raw)

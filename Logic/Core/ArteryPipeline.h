@@ -43,6 +43,8 @@ enum class Stage
 };
 constexpr int kStageCount = int(Stage::Count);
 const char* StageName(Stage stage);
+/// The artery stage of that name (as StageName gives it), -1 for any other name (null too).
+int StageIndex(const char* name);
 
 /// Called before each stage runs, with the artery's index (-1: the LV) and the stage's name; false
 /// stops the update there (it throws Cancelled). May be called from several threads at once (the LV's

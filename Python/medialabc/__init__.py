@@ -11,7 +11,7 @@ come as numpy arrays, and every other method of the logic is reachable through i
     s = medialabc.Session()
     lca = s.add_artery("lca.stl", roots=[(x, y, z)])
     s.set_lv("lv.stl")
-    s.run()
+    s.run(progress=lambda artery, stage, fraction: print(artery, stage))
     s.logic.SetDeltaMin(2.0); s.run()         # re-runs from `shave` only
     volume_mm3, fraction = s.query_at_risk([(x, y, z)])
 
@@ -21,7 +21,7 @@ All coordinates are LPS millimetres (3D Slicer's file convention; a file's SPACE
 import math
 
 from vtkmodules.util import numpy_support as _numpy_support
-from vtkmodules.vtkCommonCore import vtkDoubleArray, vtkIntArray, vtkPoints
+from vtkmodules.vtkCommonCore import vtkCommand, vtkDoubleArray, vtkIntArray, vtkPoints
 
 from .vtkSlicerMedialABCModuleLogic import vtkSlicerMedialABCLogic, vtkMRMLMedialABCSceneIO
 
@@ -30,7 +30,7 @@ try:  # built where the MRML layer is
 except ImportError:  # pragma: no cover
     vtkMRMLMedialABCParameterNode = None
 
-__all__ = ["MedialABCError", "Session", "vtkSlicerMedialABCLogic", "vtkMRMLMedialABCParameterNode",
+__all__ = ["MedialABCError", "MedialABCCancelled", "Session", "vtkSlicerMedialABCLogic", "vtkMRMLMedialABCParameterNode",
            "vtkMRMLMedialABCSceneIO", "STAGES",
            "LV_STAGES"]
 
@@ -42,6 +42,10 @@ LV_STAGES = ("check", "cdt-lv", "segment-lv")
 
 class MedialABCError(RuntimeError):
     """Bad input: the one-line message of the core (the CLI prints it after ``medialabc: ``)."""
+
+
+class MedialABCCancelled(MedialABCError):
+    """A run stopped by ``Session.cancel()`` or a progress callback returning ``False``."""
 
 
 _LIMIT_MM = 1e5  # the core's bound on coordinates (kCoordinateLimitMm)
@@ -171,10 +175,38 @@ class Session:
         return node
 
     # Running --------------------------------------------------------------------------------------
-    def run(self):
-        """Runs the stale stages; raises MedialABCError on bad input."""
-        self._check(self.logic.Update())
+    def run(self, progress=None):
+        """Runs the stale stages; raises MedialABCError on bad input, MedialABCCancelled when stopped.
+
+        ``progress(artery, stage, fraction)`` (optional) is called before each stage on this thread:
+        the artery's name (``"LV"`` for the LV's stages), the stage's name and the fraction of a full
+        run's stages before it. It may return ``False`` to stop the run before that stage (as
+        ``cancel()`` does); what ran is kept and the next ``run()`` goes on from there.
+        """
+        observer = None
+        if progress is not None:
+            logic = self.logic
+
+            def on_progress(caller, event):
+                artery = logic.GetProgressArtery()
+                name = "LV" if artery < 0 else logic.GetArteryName(artery)
+                if progress(name, logic.GetProgressStage(), logic.GetProgress()) is False:
+                    logic.Cancel()
+
+            observer = logic.AddObserver(vtkCommand.ProgressEvent, on_progress)
+        try:
+            ok = self.logic.Update()
+        finally:
+            if observer is not None:
+                self.logic.RemoveObserver(observer)
+        if not ok and self.logic.GetLastUpdateCancelled():
+            raise MedialABCCancelled(self.logic.GetLastErrorMessage())
+        self._check(ok)
         return self
+
+    def cancel(self):
+        """Stops a run going on (called from a progress callback or another thread) before its next stage."""
+        self.logic.Cancel()
 
     def stages(self, artery):
         """{stage: (milliseconds, recomputed, size)} of the last run; artery -1 is the LV."""
@@ -234,7 +266,7 @@ class Session:
     # Obstructions ---------------------------------------------------------------------------------
     def query_at_risk(self, points):
         """Obstruction points (LPS mm); returns (at-risk volume mm^3, fraction of the LV) of their union."""
-        self._check(self.logic.QueryAtRisk(_points(points)))
+        self._check(self.logic.Query(_points(points)))
         return self.logic.GetAtRiskVolume(), self.logic.GetAtRiskFraction()
 
     def bifurcations(self):

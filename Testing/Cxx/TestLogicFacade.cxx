@@ -12,7 +12,9 @@
 
 #include <gtest/gtest.h>
 
+#include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
+#include <vtkCommand.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
 #include <vtkIntArray.h>
@@ -29,6 +31,7 @@
 #include <filesystem>
 #include <memory>
 #include <mutex>
+#include <thread>
 
 using namespace medialabc;
 
@@ -217,7 +220,7 @@ TEST_F(LogicFacade, QueryAnswersLikeTheTerritoryIndexAndTheResultFolder)
   const Vec3 proximal = lad.points[lad.points.size() * 3 / 10], distal = lad.points[lad.points.size() * 7 / 10];
   vtkNew<vtkPoints> one;
   one->InsertNextPoint(proximal.data());
-  ASSERT_TRUE(logic->QueryAtRisk(one)) << logic->GetLastErrorMessage();
+  ASSERT_TRUE(logic->Query(one)) << logic->GetLastErrorMessage();
   const AtRisk expected = core->Index().Query(proximal);
   EXPECT_NEAR(logic->GetAtRiskVolume(), expected.volumeMm3, 1e-9 * expected.volumeMm3);
   EXPECT_NEAR(logic->GetAtRiskFraction(), expected.fraction, 1e-12);
@@ -246,7 +249,7 @@ TEST_F(LogicFacade, QueryAnswersLikeTheTerritoryIndexAndTheResultFolder)
   vtkNew<vtkPoints> two;
   two->InsertNextPoint(proximal.data());
   two->InsertNextPoint(distal.data());
-  ASSERT_TRUE(logic->QueryAtRisk(two));
+  ASSERT_TRUE(logic->Query(two));
   EXPECT_EQ(logic->GetNumberOfObstructions(), 2);
   EXPECT_DOUBLE_EQ(logic->GetAtRiskVolume(), expected.volumeMm3);
   EXPECT_LT(logic->GetObstructionAtRiskVolume(1), logic->GetObstructionAtRiskVolume(0));
@@ -362,6 +365,86 @@ TEST_F(LogicFacade, UpdateReportsEachStageAndCancelResumes)
   ExpectSameAsCore(l);
 }
 
+TEST_F(LogicFacade, ProgressEventsComeOnTheCallingThreadAndAnObserverCanCancel)
+{
+  // VTK observers (and so Python callbacks) hear every stage on the thread that called Update(), though
+  // the LV's stages run on a thread of their own; cancelling from one stops the run before the stage it
+  // announced, which the next Update() then runs first.
+  vtkNew<vtkSlicerMedialABCLogic> l;
+  for (const phantom::ArteryTruth& a : truth.arteries)
+  {
+    const int k = l->AddArteryFromFile((dir + "/" + a.file).c_str());
+    l->AddRootPoint(k, a.rootClick[0], a.rootClick[1], a.rootClick[2]);
+  }
+  l->SetLVSurfaceFromFile((dir + "/" + truth.lv.file).c_str());
+  struct Heard
+  {
+    std::vector<std::pair<int, std::string>> stages;
+    std::vector<double> fractions;
+    bool otherThread = false;
+    std::thread::id caller = std::this_thread::get_id();
+    std::pair<int, std::string> cancelAt{-2, ""};
+  } heard;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(&heard);
+  observer->SetCallback([](vtkObject* caller, unsigned long, void* client, void* call) {
+    auto* h = static_cast<Heard*>(client);
+    auto* logic = static_cast<vtkSlicerMedialABCLogic*>(caller);
+    h->otherThread = h->otherThread || std::this_thread::get_id() != h->caller;
+    h->stages.emplace_back(logic->GetProgressArtery(), logic->GetProgressStage());
+    h->fractions.push_back(*static_cast<double*>(call));
+    EXPECT_EQ(*static_cast<double*>(call), logic->GetProgress());
+    if (h->stages.back() == h->cancelAt)
+      logic->Cancel();
+  });
+  l->AddObserver(vtkCommand::ProgressEvent, observer);
+
+  heard.cancelAt = {1, "shave"};
+  EXPECT_FALSE(l->Update());
+  EXPECT_TRUE(l->GetLastUpdateCancelled());
+  EXPECT_FALSE(heard.otherThread);
+  EXPECT_EQ(heard.stages.back(), heard.cancelAt);
+  for (const char* stage : {"check", "cdt-lv"})
+    EXPECT_NE(std::find(heard.stages.begin(), heard.stages.end(), std::make_pair(-1, std::string(stage))),
+              heard.stages.end()) << stage;
+  for (int s = 0; s < vtkSlicerMedialABCLogic::GetNumberOfStages(); ++s)
+    EXPECT_NE(std::find(heard.stages.begin(), heard.stages.end(),
+                        std::make_pair(0, std::string(vtkSlicerMedialABCLogic::GetStageName(s)))),
+              heard.stages.end()) << s;
+  EXPECT_TRUE(std::is_sorted(heard.fractions.begin(), heard.fractions.end()));
+  EXPECT_GE(heard.fractions.front(), 0.0);
+  EXPECT_LT(heard.fractions.back(), 1.0);
+  EXPECT_EQ(l->GetProgressArtery(), -1); // outside Update()
+  EXPECT_STREQ(l->GetProgressStage(), "");
+
+  heard = Heard();
+  ASSERT_TRUE(l->Update()) << l->GetLastErrorMessage();
+  ASSERT_FALSE(heard.stages.empty());
+  EXPECT_EQ(heard.stages.front(), std::make_pair(1, std::string("shave"))); // the stage cancelled before it ran
+  EXPECT_EQ(heard.stages.back(), std::make_pair(-1, std::string("segment-lv")));
+  EXPECT_FALSE(heard.otherThread);
+  ExpectSameAsCore(l);
+}
+
+TEST_F(LogicFacade, UpdateFromAnObserverIsRefused)
+{
+  vtkNew<vtkSlicerMedialABCLogic> l;
+  const phantom::ArteryTruth& a = truth.arteries.front();
+  const int k = l->AddArteryFromFile((dir + "/" + a.file).c_str());
+  l->AddRootPoint(k, a.rootClick[0], a.rootClick[1], a.rootClick[2]);
+  std::string inner;
+  vtkNew<vtkCallbackCommand> observer;
+  observer->SetClientData(&inner);
+  observer->SetCallback([](vtkObject* caller, unsigned long, void* client, void*) {
+    auto* logic = static_cast<vtkSlicerMedialABCLogic*>(caller);
+    if (static_cast<std::string*>(client)->empty() && !logic->Update())
+      *static_cast<std::string*>(client) = logic->GetLastErrorMessage();
+  });
+  l->AddObserver(vtkCommand::ProgressEvent, observer);
+  EXPECT_TRUE(l->Update()) << l->GetLastErrorMessage();
+  EXPECT_EQ(inner, "Update() is already running");
+}
+
 TEST_F(LogicFacade, BadInputReturnsFalseWithTheCoreMessage)
 {
   const std::string lca = dir + "/" + truth.arteries[0].file;
@@ -400,7 +483,7 @@ TEST_F(LogicFacade, BadInputReturnsFalseWithTheCoreMessage)
     // No LV: no query.
     vtkNew<vtkPoints> p;
     p->InsertNextPoint(root.data());
-    EXPECT_FALSE(l->QueryAtRisk(p));
+    EXPECT_FALSE(l->Query(p));
     EXPECT_STREQ(l->GetLastErrorMessage(), "obstruction queries need an LV surface");
     // Thresholds out of range.
     l->SetDeltaMin(-1);
@@ -427,7 +510,7 @@ TEST_F(LogicFacade, BadInputReturnsFalseWithTheCoreMessage)
     // An obstruction far from every artery.
     vtkNew<vtkPoints> far;
     far->InsertNextPoint(500, 500, 500);
-    EXPECT_FALSE(logic->QueryAtRisk(far));
+    EXPECT_FALSE(logic->Query(far));
     EXPECT_NE(std::string(logic->GetLastErrorMessage()).find("mm"), std::string::npos) << logic->GetLastErrorMessage();
     EXPECT_EQ(logic->GetAtRiskSurface(), nullptr);
   }

@@ -113,3 +113,31 @@ def test_static_medial_axis_on_raw_vtk_data(phantom, session):
 def test_the_logic_prints_its_state(session):
     text = str(session.logic)
     assert "vtkSlicerMedialABCLogic" in text and "DeltaMin: auto" in text and "HasResults: 1" in text
+
+
+def test_progress_callback_hears_each_stage_and_can_stop_the_run(phantom):
+    folder, truth = phantom
+    artery = truth["arteries"][0]
+    s = medialabc.Session()
+    path = os.path.join(folder, artery["file"])
+    s.add_artery(path, name=path, roots=[artery["root_click"]])
+    heard = []
+
+    def stop_before_shave(name, stage, fraction):
+        heard.append((name, stage, fraction))
+        return stage != "shave"
+
+    with pytest.raises(medialabc.MedialABCCancelled, match="shave"):
+        s.run(progress=stop_before_shave)
+    assert [stage for _, stage, _ in heard] == list(medialabc.STAGES[: medialabc.STAGES.index("shave") + 1])
+    assert all(name == path for name, _, _ in heard)
+    fractions = [f for _, _, f in heard]
+    assert fractions == sorted(fractions) and 0 <= fractions[0] and fractions[-1] < 1
+    assert s.GetLastUpdateCancelled()
+
+    again = []
+    s.run(progress=lambda name, stage, fraction: again.append(stage))
+    assert again == list(medialabc.STAGES[medialabc.STAGES.index("shave"):])  # resumes where it stopped
+    assert s.GetNumberOfSegments(0) == expected_segments(artery)
+    s.run()  # no observer is left behind: nothing stale, nothing heard
+    assert len(again) == len(medialabc.STAGES) - medialabc.STAGES.index("shave")
