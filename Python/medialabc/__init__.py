@@ -181,16 +181,24 @@ class Session:
         ``progress(artery, stage, fraction)`` (optional) is called before each stage on this thread:
         the artery's name (``"LV"`` for the LV's stages), the stage's name and the fraction of a full
         run's stages before it. It may return ``False`` to stop the run before that stage (as
-        ``cancel()`` does); what ran is kept and the next ``run()`` goes on from there.
+        ``cancel()`` does); what ran is kept and the next ``run()`` goes on from there. An exception
+        it raises stops the run the same way and is raised from ``run()``.
         """
         observer = None
+        raised = []  # an exception of the callback stops the run and is raised from here
         if progress is not None:
             logic = self.logic
 
             def on_progress(caller, event):
+                if raised:
+                    return
                 artery = logic.GetProgressArtery()
                 name = "LV" if artery < 0 else logic.GetArteryName(artery)
-                if progress(name, logic.GetProgressStage(), logic.GetProgress()) is False:
+                try:
+                    if progress(name, logic.GetProgressStage(), logic.GetProgress()) is False:
+                        logic.Cancel()
+                except BaseException as e:  # noqa: B036 -- KeyboardInterrupt too: it is re-raised below
+                    raised.append(e)
                     logic.Cancel()
 
             observer = logic.AddObserver(vtkCommand.ProgressEvent, on_progress)
@@ -199,6 +207,8 @@ class Session:
         finally:
             if observer is not None:
                 self.logic.RemoveObserver(observer)
+        if raised:
+            raise raised[0]
         if not ok and self.logic.GetLastUpdateCancelled():
             raise MedialABCCancelled(self.logic.GetLastErrorMessage())
         self._check(ok)

@@ -141,3 +141,23 @@ def test_progress_callback_hears_each_stage_and_can_stop_the_run(phantom):
     assert s.GetNumberOfSegments(0) == expected_segments(artery)
     s.run()  # no observer is left behind: nothing stale, nothing heard
     assert len(again) == len(medialabc.STAGES) - medialabc.STAGES.index("shave")
+
+
+def test_an_exception_in_the_progress_callback_stops_the_run_and_is_raised(phantom):
+    folder, truth = phantom
+    artery = truth["arteries"][0]
+    s = medialabc.Session()
+    s.add_artery(os.path.join(folder, artery["file"]), roots=[artery["root_click"]])
+    heard = []
+
+    def fail_at_graph(name, stage, fraction):
+        heard.append(stage)
+        if stage == "graph":
+            raise KeyError("stop here")
+
+    with pytest.raises(KeyError, match="stop here"):
+        s.run(progress=fail_at_graph)
+    assert heard == ["check", "cdt", "graph"]
+    assert not s.HasResults()
+    s.run()
+    assert s.GetNumberOfSegments(0) == expected_segments(artery)
