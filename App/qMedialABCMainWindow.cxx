@@ -4,16 +4,18 @@
 #include "MedialABCIO.h"
 #include "OutputFolder.h"
 #include "PhantomGenerator.h"
-#include "ResultWriter.h"
 #include "qMedialABCSceneView.h"
-#include "vtkMRMLMedialABCNodeAdapters.h"
 #include "vtkMRMLMedialABCScene.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
 #include <vtkCellPicker.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
 
@@ -26,6 +28,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QIcon>
 #include <QLabel>
 #include <QMouseEvent>
 #include <QMenuBar>
@@ -43,6 +46,34 @@
 #include <iostream>
 
 using namespace medialabc;
+
+namespace {
+
+/// A mesh file as a model node, as Slicer's model reader makes one: the reader of its format (MedialABCIO),
+/// the points in LPS and in double precision, so that a module reads back the numbers of the file.
+MRMLModel ReadModel(const QString& path)
+{
+  const SurfaceMesh mesh = ReadSurfaceMeshLPS(path.toStdString(), Frame::LPS);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(vtkIdType(mesh.points.size()));
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+    points->SetPoint(vtkIdType(i), mesh.points[i].data());
+  vtkNew<vtkCellArray> polys;
+  for (const auto& t : mesh.triangles)
+  {
+    const vtkIdType ids[3] = {t[0], t[1], t[2]};
+    polys->InsertNextCell(3, ids);
+  }
+  MRMLModel model;
+  model.name = QFileInfo(path).completeBaseName().toStdString();
+  model.polyData = vtkSmartPointer<vtkPolyData>::New();
+  model.polyData->SetPoints(points);
+  model.polyData->SetPolys(polys);
+  return model;
+}
+
+} // namespace
 
 qMedialABCMainWindow::qMedialABCMainWindow(QWidget* parent)
   : QMainWindow(parent)
@@ -74,6 +105,9 @@ qMedialABCMainWindow::qMedialABCMainWindow(QWidget* parent)
   this->ModuleTabs = new QTabWidget(dock);
   this->ModuleTabs->setObjectName("ModuleTabs");
   dock->setWidget(this->ModuleTabs);
+  // A floating dock is a window of its own, with the icon of the module it shows.
+  connect(this->ModuleTabs, &QTabWidget::currentChanged, dock,
+          [tabs = this->ModuleTabs, dock](int tab) { dock->setWindowIcon(tabs->tabIcon(tab)); });
   this->addDockWidget(Qt::LeftDockWidgetArea, dock);
 
   this->PickLabel = new QLabel(this);
@@ -149,7 +183,10 @@ int qMedialABCMainWindow::loadModules(const QString& dir)
     scroll->setWidgetResizable(true);
     scroll->setFrameShape(QFrame::NoFrame);
     scroll->setWidget(module->createPanel(this, scroll));
-    this->ModuleTabs->addTab(scroll, module->title());
+    const QIcon icon = module->icon();
+    this->ModuleTabs->addTab(scroll, icon, module->title());
+    if (this->windowIcon().isNull())
+      this->setWindowIcon(icon); // the workbench has no icon of its own: its first module's
     this->Modules.push_back(module);
     ++loaded;
   }
@@ -177,9 +214,7 @@ bool qMedialABCMainWindow::openMesh(const QString& path, QString* error)
 {
   try
   {
-    Frame frame = Frame::LPS;
-    const SurfaceMesh mesh = ReadSurfaceMeshLPS(path.toStdString(), Frame::LPS, &frame);
-    MRMLModel model = ModelFromSurface(mesh, QFileInfo(path).completeBaseName().toStdString());
+    MRMLModel model = ReadModel(path);
     model.display.color = {0.9, 0.8, 0.7};
     this->Scene->AddModel(std::move(model));
   }

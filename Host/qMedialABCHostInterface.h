@@ -6,6 +6,7 @@
 // abstract classes.
 #pragma once
 
+#include <QIcon>
 #include <QString>
 #include <QtPlugin>
 
@@ -49,6 +50,9 @@ public:
   virtual ~qMedialABCModuleInterface() = default;
 
   virtual QString title() const = 0;
+  /// Shown beside the title where the host lists its modules (the module dock's tab), as Slicer's
+  /// qSlicerAbstractModule::icon(); typically from the module's Qt resources.
+  virtual QIcon icon() const = 0;
   /// Called once; the panel belongs to `parent`.
   virtual QWidget* createPanel(qMedialABCHostInterface* host, QWidget* parent) = 0;
   /// The host replaced the scene or added nodes to it (File > Open mesh, Open scene).
@@ -70,5 +74,5 @@ public:
   virtual QString reportTables() const = 0;
 };
 
-#define qMedialABCModuleInterface_iid "org.medialabc.Workbench.ModuleInterface/2.0"
+#define qMedialABCModuleInterface_iid "org.medialabc.Workbench.ModuleInterface/2.1"
 Q_DECLARE_INTERFACE(qMedialABCModuleInterface, qMedialABCModuleInterface_iid)

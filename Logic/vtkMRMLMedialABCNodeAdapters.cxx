@@ -2,6 +2,7 @@
 #include "vtkMRMLMedialABCNodeAdapters.h"
 
 #include "MedialABCIO.h"
+#include "vtkSlicerMedialABCLogic.h"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
@@ -414,6 +415,13 @@ void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, c
                {"AtRiskWithSideBranch_mm3", "mm3", "at risk if the lesion also blocks that branch point's side branches (a bifurcation lesion; else AtRiskVolume_mm3)"},
                {"AtRiskWithoutSideBranch_mm3", "mm3", "at risk if the lesion spares them (a bifurcation lesion; else AtRiskVolume_mm3)"}};
   node->SetNodeReferenceID(Node::AtRiskTableRole(), scene->AddTable(std::move(t)));
+}
+
+void SetSceneResults(vtkMRMLMedialABCScene* scene, vtkSlicerMedialABCLogic* logic, const std::vector<Vec3>& obstructions)
+{
+  if (!logic || !logic->HasResults())
+    throw Error("no results to show: the logic has not run successfully");
+  SetSceneResults(scene, logic->GetPipeline(), obstructions);
 }
 
 } // namespace medialabc

@@ -11,6 +11,8 @@
 #include "ResultWriter.h"
 #include "vtkMRMLMedialABCScene.h"
 
+class vtkSlicerMedialABCLogic;
+
 namespace medialabc {
 
 /// The surface in LPS (a RAS model is flipped). Throws Error naming the model if it has no triangles.
@@ -69,5 +71,8 @@ MRMLTable SegmentTable(const std::vector<SegmentRow>& rows, bool withLV);
 /// outputs. With obstructions (they need an LV) also the at-risk models and table. Throws Error when an
 /// obstruction lies more than 5 mm from every artery.
 void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, const std::vector<Vec3>& obstructions);
+/// The same from the logic's last Update(), which must have succeeded (else throws Error): what the
+/// module panel publishes.
+void SetSceneResults(vtkMRMLMedialABCScene* scene, vtkSlicerMedialABCLogic* logic, const std::vector<Vec3>& obstructions);
 
 } // namespace medialabc

@@ -241,6 +241,13 @@ public:
   const medialabc::HeartPipeline& GetPipeline() const;
 #endif
 
+  // For the module panel (Widgets/), which reads the pipeline only through the logic ---------------------
+  /// Whether an Update() has built the medial axes (they stay when a later one is cancelled), so that a
+  /// parameter change re-runs only the stale stages.
+  bool HasMedialAxes();
+  /// The artery whose wall is nearest to (x, y, z) (LPS mm); -1 while HasMedialAxes() is false.
+  int FindNearestArtery(double x, double y, double z);
+
 protected:
   vtkSlicerMedialABCLogic();
   ~vtkSlicerMedialABCLogic() override;

@@ -19,6 +19,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 using namespace medialabc;
 
@@ -321,3 +322,23 @@ bool vtkSlicerMedialABCLogic::GetNodalAngles(int artery, vtkDoubleArray* degrees
 
 #undef MEDIALABC_ARTERY_RESULT
 #undef MEDIALABC_REQUIRE_ARTERY_RESULT
+
+// For the module panel --------------------------------------------------------------------------------
+
+bool vtkSlicerMedialABCLogic::HasMedialAxes() { return this->Internal->heart.Forest().NodeCount() > 0; }
+
+int vtkSlicerMedialABCLogic::FindNearestArtery(double x, double y, double z)
+{
+  if (!this->HasMedialAxes())
+    return -1;
+  const HeartPipeline& heart = this->Internal->heart;
+  int nearest = -1;
+  double nearestDistance = std::numeric_limits<double>::infinity();
+  for (int a = 0; a < heart.ArteryCount(); ++a)
+  {
+    const double d = heart.Artery(a).Surface().WallDistance({x, y, z});
+    if (d < nearestDistance)
+      nearestDistance = d, nearest = a;
+  }
+  return nearest;
+}

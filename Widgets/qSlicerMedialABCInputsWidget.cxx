@@ -137,15 +137,14 @@ void qSlicerMedialABCInputsWidget::clearStages()
   this->UI->StageTree->clear();
 }
 
-void qSlicerMedialABCInputsWidget::addStages(const QString& group, const std::vector<std::pair<QString, StageRecord>>& stages,
-                                             bool greyCached)
+void qSlicerMedialABCInputsWidget::addStages(const QString& group, const std::vector<Stage>& stages, bool greyCached)
 {
   auto* parent = new QTreeWidgetItem(this->UI->StageTree, {group});
   double total = 0;
-  for (const auto& [name, r] : stages)
+  for (const Stage& r : stages)
   {
     total += r.ran ? r.milliseconds : 0;
-    auto* item = new QTreeWidgetItem(parent, {name, r.ran ? QString::number(r.milliseconds, 'f', 0) : "cached",
+    auto* item = new QTreeWidgetItem(parent, {r.name, r.ran ? QString::number(r.milliseconds, 'f', 0) : "cached",
                                               QString::number(r.size)});
     if (greyCached)
       item->setForeground(1, r.ran ? QBrush(Qt::black) : QBrush(Qt::gray));

@@ -5,12 +5,13 @@
 
 #include "qSlicerMedialABCCollapsibleSection.h"
 
-#include "ArteryPipeline.h"
+#include "Types.h"
+
+#include <QString>
 
 #include <memory>
 #include <set>
 #include <string>
-#include <utility>
 #include <vector>
 
 namespace Ui {
@@ -48,11 +49,18 @@ public:
   /// No message, and no line kept for it (an empty text would keep one).
   void clearMessage();
 
+  /// What a stage did in the last run, as the logic's GetStage* report it.
+  struct Stage
+  {
+    QString name;
+    bool ran = false; // recomputed, not taken from the cache
+    double milliseconds = 0;
+    long long size = 0;
+  };
   void clearStages();
   /// One group of stage rows (an artery, the LV) with their total time; `greyCached` greys the times
   /// of the stages the last run took from the cache.
-  void addStages(const QString& group, const std::vector<std::pair<QString, medialabc::StageRecord>>& stages,
-                 bool greyCached);
+  void addStages(const QString& group, const std::vector<Stage>& stages, bool greyCached);
 
 signals:
   /// The ticked arteries or the LV changed.

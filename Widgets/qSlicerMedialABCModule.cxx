@@ -5,6 +5,13 @@
 
 #include <QLabel>
 
+QIcon qSlicerMedialABCModule::icon() const
+{
+  // The resources are in the panel's static library, whose initialisers the linker may drop.
+  Q_INIT_RESOURCE(qSlicerMedialABCModule);
+  return QIcon(":/Icons/MedialABC.png");
+}
+
 QWidget* qSlicerMedialABCModule::createPanel(qMedialABCHostInterface* host, QWidget* parent)
 {
   if (!vtkMRMLMedialABCScene::SafeDownCast(host->scene()))

@@ -44,6 +44,8 @@ class qSlicerMedialABCModule : public QObject, public qMedialABCModuleInterface
   Q_INTERFACES(qMedialABCModuleInterface)
 public:
   QString title() const override { return "MedialABC"; }
+  /// Resources/Icons/MedialABC.png.
+  QIcon icon() const override;
   /// A message in place of the panel when the host's scene is not a vtkMRMLMedialABCScene.
   QWidget* createPanel(qMedialABCHostInterface* host, QWidget* parent) override;
   void sceneChanged() override;

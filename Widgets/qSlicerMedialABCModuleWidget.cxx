@@ -8,6 +8,10 @@
 #include "qSlicerMedialABCSceneNodes.h"
 #include "vtkMRMLMedialABCNodeAdapters.h"
 #include "vtkMRMLMedialABCScene.h"
+#include "vtkSlicerMedialABCLogic.h"
+
+#include <vtkDoubleArray.h>
+#include <vtkNew.h>
 
 #include <QIcon>
 #include <QStringList>
@@ -20,6 +24,18 @@
 using namespace medialabc;
 using namespace qSlicerMedialABCSceneNodes;
 using Node = vtkMRMLMedialABCParameterNode;
+
+namespace {
+
+std::vector<double> Values(vtkDoubleArray* array)
+{
+  std::vector<double> values(std::size_t(array->GetNumberOfValues()));
+  for (vtkIdType i = 0; i < array->GetNumberOfValues(); ++i)
+    values[std::size_t(i)] = array->GetValue(i);
+  return values;
+}
+
+} // namespace
 
 qSlicerMedialABCModuleWidget::qSlicerMedialABCModuleWidget(qMedialABCHost* host, QWidget* parent)
   : QWidget(parent)
@@ -206,8 +222,8 @@ void qSlicerMedialABCModuleWidget::updateGUIFromMRML()
   // delta_min: the value used by the last run where it is automatic.
   double delta = node->GetDeltaMin();
   if (node->GetDeltaMinMode() == Node::DeltaMinModeAuto && this->Runner->hasResults() &&
-      this->Runner->pipeline().ArteryCount() > 0)
-    delta = this->Runner->pipeline().Artery(0).Result().deltaMin;
+      this->Runner->logic()->GetNumberOfArteries() > 0)
+    delta = this->Runner->logic()->GetDeltaMinUsed(0);
   const bool percentile = node->GetThetaMaxMode() == Node::ThetaMaxModePercentile;
   this->UI->ThresholdsSection->setThresholds(node->GetDeltaMinMode() == Node::DeltaMinModeAuto, delta, percentile,
                                              percentile ? node->GetThetaMaxPercentile() : node->GetThetaMaxDegrees());
@@ -322,27 +338,27 @@ QString qSlicerMedialABCModuleWidget::publishResults()
   if (!this->Runner->hasResults())
     return {};
   vtkMRMLMedialABCScene* scene = this->Host->scene();
-  const HeartPipeline& heart = this->Runner->pipeline();
+  vtkSlicerMedialABCLogic* logic = this->Runner->logic();
   const std::string obstructionID = ObstructionsNode(this->Host->scene(), false);
   std::vector<Vec3> obstructions;
   if (!obstructionID.empty())
     obstructions = PointsFromMarkups(*scene->GetMarkups(obstructionID));
   QString message;
-  if (!obstructions.empty() && !heart.HasLV())
+  if (!obstructions.empty() && !logic->HasLVSurface())
   {
     message = "obstruction points need an LV";
     obstructions.clear();
   }
   try
   {
-    SetSceneResults(scene, heart, obstructions);
+    SetSceneResults(scene, logic, obstructions);
   }
   catch (const std::exception& e)
   {
     message = e.what();
     try
     {
-      SetSceneResults(scene, heart, {});
+      SetSceneResults(scene, logic, {});
     }
     catch (const std::exception& e2)
     {
@@ -351,9 +367,8 @@ QString qSlicerMedialABCModuleWidget::publishResults()
     }
   }
   this->UI->ObstructionsSection->setMessage(message);
-  int segments = int(heart.Forest().segmentEnd.size());
-  this->Host->showStatusMessage(QString("MedialABC: %1 segments%2").arg(segments).arg(
-    heart.HasLV() ? QString(", LV %1 mL").arg(heart.LV().volume / 1000.0, 0, 'f', 1) : QString()));
+  this->Host->showStatusMessage(QString("MedialABC: %1 segments%2").arg(logic->GetNumberOfSegments()).arg(
+    logic->HasLVSurface() ? QString(", LV %1 mL").arg(logic->GetLVVolume() / 1000.0, 0, 'f', 1) : QString()));
   this->UI->ViewSection->applyViewSettings();
   this->updateGUIFromMRML();
   return message;
@@ -365,19 +380,23 @@ void qSlicerMedialABCModuleWidget::updateStageTree()
   inputs->clearStages();
   if (!this->Runner->hasResults())
     return;
-  const HeartPipeline& heart = this->Runner->pipeline();
-  for (int a = 0; a < heart.ArteryCount(); ++a)
+  vtkSlicerMedialABCLogic* logic = this->Runner->logic();
+  auto stage = [logic](int artery, const char* name) {
+    return qSlicerMedialABCInputsWidget::Stage{name, logic->GetStageRecomputed(artery, name),
+                                               logic->GetStageMilliseconds(artery, name), logic->GetStageSize(artery, name)};
+  };
+  for (int a = 0; a < logic->GetNumberOfArteries(); ++a)
   {
-    std::vector<std::pair<QString, StageRecord>> stages;
-    for (int s = 0; s < kStageCount; ++s)
-      stages.emplace_back(StageName(Stage(s)), this->Runner->stageRecords()[a][s]);
+    std::vector<qSlicerMedialABCInputsWidget::Stage> stages;
+    for (int s = 0; s < vtkSlicerMedialABCLogic::GetNumberOfStages(); ++s)
+      stages.push_back(stage(a, vtkSlicerMedialABCLogic::GetStageName(s)));
     inputs->addStages(this->UI->ThresholdsSection->plotArteryName(a), stages, true);
   }
-  if (heart.HasLV())
+  if (logic->HasLVSurface())
   {
-    std::vector<std::pair<QString, StageRecord>> stages;
-    for (const char* s : {"check", "cdt-lv", "segment-lv"})
-      stages.emplace_back(s, heart.LVRecord(s));
+    std::vector<qSlicerMedialABCInputsWidget::Stage> stages;
+    for (const char* s : {"check", "cdt-lv", "segment-lv"}) // artery -1: the LV's stages
+      stages.push_back(stage(-1, s));
     inputs->addStages("LV", stages, false);
   }
 }
@@ -395,8 +414,9 @@ void qSlicerMedialABCModuleWidget::onThresholdControlsChanged()
   {
     // Switching modes starts from the other mode's stored value (or the value now in use).
     node->SetThetaMaxMode(percentile ? Node::ThetaMaxModePercentile : Node::ThetaMaxModeDegrees);
-    if (node->GetThetaMaxMode() == Node::ThetaMaxModeDegrees && this->Runner->hasResults() && this->Runner->pipeline().ArteryCount())
-      node->SetThetaMaxDegrees(this->Runner->pipeline().Artery(0).Result().thetaMax);
+    if (node->GetThetaMaxMode() == Node::ThetaMaxModeDegrees && this->Runner->hasResults() &&
+        this->Runner->logic()->GetNumberOfArteries())
+      node->SetThetaMaxDegrees(this->Runner->logic()->GetThetaMaxUsed(0));
     this->updateGUIFromMRML();
   }
   this->updateMRMLFromGUI();
@@ -410,21 +430,29 @@ void qSlicerMedialABCModuleWidget::updatePlots()
     return; // the plots keep the last answer while the next one is computed
   qSlicerMedialABCThresholdsWidget* thresholds = this->UI->ThresholdsSection;
   const int a = thresholds->plotArtery();
-  if (!this->Runner->hasResults() || a < 0 || a >= this->Runner->pipeline().ArteryCount())
+  vtkSlicerMedialABCLogic* logic = this->Runner->logic();
+  if (!this->Runner->hasResults() || a < 0 || a >= logic->GetNumberOfArteries())
   {
     thresholds->clearPlots();
     return;
   }
-  const HeartPipeline& heart = this->Runner->pipeline();
   // The slider spans the delta_i of all arteries (log scale), the threshold being common to them.
   double lo = std::numeric_limits<double>::infinity(), hi = 0;
-  for (int k = 0; k < heart.ArteryCount(); ++k)
-    for (double d : heart.Artery(k).Result().contributions.delta)
+  vtkNew<vtkDoubleArray> deltas;
+  for (int k = 0; k < logic->GetNumberOfArteries(); ++k)
+  {
+    logic->GetDeltaProfile(k, deltas);
+    for (double d : Values(deltas))
       if (d > 0)
         lo = std::min(lo, d), hi = std::max(hi, d);
+  }
   if (hi > lo)
     thresholds->setDeltaRange(lo, hi);
-  thresholds->setPlots(heart.Artery(a).Result());
+  vtkNew<vtkDoubleArray> angles;
+  logic->GetDeltaProfile(a, deltas);
+  logic->GetNodalAngles(a, angles);
+  thresholds->setPlots(Values(deltas), logic->GetDeltaMinUsed(a), Values(angles), logic->GetLogNormalMu(a),
+                       logic->GetLogNormalSigma(a), logic->GetThetaMaxUsed(a));
 }
 
 // --- segments -------------------------------------------------------------------------------------------

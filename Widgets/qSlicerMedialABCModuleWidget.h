@@ -42,7 +42,7 @@ public:
   bool openSampleCase(const QString& dir, QString* error);
   bool isBusy() const;
   QString reportTables() const;
-  /// The scene was replaced: a run going on is discarded and the pipeline dropped, so nothing of the
+  /// The scene was replaced: a run going on is discarded and the logic dropped, so nothing of the
   /// previous case is published into the new scene (its own result nodes stay as loaded).
   void sceneReplaced();
   /// Why the last run failed or was cancelled; empty after a successful one.
@@ -85,7 +85,7 @@ private:
   void requestRun();
   void startRun();
   void onRunFinished(bool success, const QString& error, bool cancelled);
-  /// The pipeline's results (and the obstructions' answer) into the scene, then the view and the GUI.
+  /// The logic's results (and the obstructions' answer) into the scene, then the view and the GUI.
   /// Returns why the obstructions could not be answered (then only the results are shown), or empty.
   QString publishResults();
   /// Replaces the obstruction points; a change the query refuses is undone, and said so.

@@ -5,7 +5,6 @@
 #include <QThread>
 
 #include <atomic>
-#include <limits>
 #include <memory>
 
 using namespace medialabc;
@@ -81,8 +80,7 @@ bool qSlicerMedialABCPipelineRunner::start(const RunInputs& inputs, const std::v
   this->CancelRequested = false;
   // One Update of the logic (the LV's check and cdt-lv on a second thread beside the arteries); its
   // progress function reports each stage before it runs; cancel() stops the run there.
-  const int steps = logic->GetNumberOfArteries() * kStageCount + (logic->HasLVSurface() ? 3 : 0);
-  this->Records.assign(logic->GetNumberOfArteries(), std::vector<StageRecord>(kStageCount));
+  const int steps = logic->GetNumberOfArteries() * logic->GetNumberOfStages() + (logic->HasLVSurface() ? 3 : 0);
   std::vector<QString> names;
   for (int a = 0; a < logic->GetNumberOfArteries(); ++a)
     names.push_back(QString::fromStdString(logic->GetArteryName(a)));
@@ -104,10 +102,6 @@ bool qSlicerMedialABCPipelineRunner::start(const RunInputs& inputs, const std::v
       this->Cancelled = true;
     else
       this->Error = QString::fromStdString(logic->GetLastErrorMessage());
-    const HeartPipeline& heart = logic->GetPipeline();
-    for (int a = 0; a < heart.ArteryCount(); ++a)
-      for (int s = 0; s < kStageCount; ++s)
-        this->Records[a][s] = heart.Artery(a).Record(Stage(s));
   });
   connect(this->Thread, &QThread::finished, this, &qSlicerMedialABCPipelineRunner::onThreadFinished);
   this->Thread->start();
@@ -127,14 +121,13 @@ void qSlicerMedialABCPipelineRunner::reset()
   if (this->Thread)
   {
     this->cancel();
-    this->Discard = true; // the pipeline goes when the thread is done with it
+    this->Discard = true; // the logic goes when the thread is done with it
     return;
   }
   this->Logic = nullptr;
   this->ArteryMeshes.clear();
   this->HasLV = false;
   this->LVMesh = SurfaceMesh{};
-  this->Records.clear();
 }
 
 void qSlicerMedialABCPipelineRunner::onThreadFinished()
@@ -150,23 +143,12 @@ void qSlicerMedialABCPipelineRunner::onThreadFinished()
     this->reset();
   }
   if (!this->Error.isEmpty())
-    this->Logic = nullptr; // the stage cache of a pipeline that threw is not to be trusted
+    this->Logic = nullptr; // the stage cache of a logic whose run threw is not to be trusted
   emit this->progress(1, 1, QString());
   emit this->finished(this->Results, this->Error, this->Cancelled);
 }
 
 int qSlicerMedialABCPipelineRunner::nearestArtery(const Vec3& p) const
 {
-  if (!this->hasComputed())
-    return -1;
-  int best = -1;
-  double bestDistance = std::numeric_limits<double>::infinity();
-  const HeartPipeline& heart = this->Logic->GetPipeline();
-  for (int a = 0; a < heart.ArteryCount(); ++a)
-  {
-    const double d = heart.Artery(a).Surface().WallDistance(p);
-    if (d < bestDistance)
-      bestDistance = d, best = a;
-  }
-  return best;
+  return this->hasComputed() ? this->Logic->FindNearestArtery(p[0], p[1], p[2]) : -1;
 }

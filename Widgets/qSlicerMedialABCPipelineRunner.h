@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Runs the module logic (vtkSlicerMedialABCLogic::Update) off the GUI thread for the module panel.
 // It holds the logic between runs, so its stage cache makes a threshold change re-run only the stages
-// after it; new input meshes start a new logic. One run at a time; the logic and its pipeline may be
-// read only while no run is going on (isBusy() false), and only from the GUI thread.
+// after it; new input meshes start a new logic. One run at a time; the logic may be read only while no
+// run is going on (isBusy() false), and only from the GUI thread.
 #pragma once
 
-#include "HeartPipeline.h"
 #include "vtkMRMLMedialABCNodeAdapters.h"
 #include "vtkSlicerMedialABCLogic.h"
 
@@ -33,26 +32,21 @@ public:
   /// Asks the run to stop before its next stage; its result is then discarded (finished(false, ..., true)).
   void cancel();
   bool isBusy() const { return this->Thread != nullptr; }
-  /// Whether the pipeline holds the results of a successful run.
+  /// Whether the logic holds the results of a successful run.
   bool hasResults() const { return this->Results && !this->isBusy(); }
-  /// Whether the pipeline has computed the axes once (a cancelled re-run included), so that a parameter
+  /// Whether the logic has computed the axes once (a cancelled re-run included), so that a parameter
   /// change re-runs only the stale stages.
-  bool hasComputed() const
-  {
-    return !this->isBusy() && this->Logic && this->Logic->GetPipeline().Forest().NodeCount() > 0;
-  }
-  /// Drops the pipeline and its results (the scene was replaced); a run going on is cancelled and its
+  bool hasComputed() const { return !this->isBusy() && this->Logic && this->Logic->HasMedialAxes(); }
+  /// Drops the logic and its results (the scene was replaced); a run going on is cancelled and its
   /// result discarded when it ends (finished(false, "", true)).
   void reset();
   /// Whether the run going on is one reset() discards.
   bool isDiscarding() const { return this->Discard; }
+  /// The logic of the last run, for reading its results (its stage records, thresholds, plots); null
+  /// before the first run and after reset() or a failed run.
   vtkSlicerMedialABCLogic* logic() const { return this->Logic; }
-  /// The logic's pipeline, for reading results.
-  const medialabc::HeartPipeline& pipeline() const { return this->Logic->GetPipeline(); }
-  /// The artery whose wall is nearest to p, -1 before the pipeline has computed the axes.
+  /// The artery whose wall is nearest to p, -1 before the logic has computed the axes.
   int nearestArtery(const medialabc::Vec3& p) const;
-  /// Per artery, what each stage did in the last run.
-  const std::vector<std::vector<medialabc::StageRecord>>& stageRecords() const { return this->Records; }
 
 signals:
   /// `step` of `steps` stages started; `what` names the one starting now ("FILE: stage", "the LV: cdt-lv").
@@ -69,7 +63,6 @@ private:
   medialabc::SurfaceMesh LVMesh;
   QThread* Thread = nullptr;
   std::atomic<bool> CancelRequested{false};
-  std::vector<std::vector<medialabc::StageRecord>> Records;
   // Written by the run's thread; Error is read only after that thread has finished.
   std::atomic<bool> Results{false};
   QString Error;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 qSlicerMedialABCThresholdsWidget::qSlicerMedialABCThresholdsWidget(QWidget* parent)
   : qSlicerMedialABCCollapsibleSection(parent)
@@ -98,10 +99,12 @@ void qSlicerMedialABCThresholdsWidget::setDeltaRange(double lo, double hi)
   this->UI->DeltaMinSlider->setValue(this->deltaToSlider(this->UI->DeltaMinSpinBox->value()));
 }
 
-void qSlicerMedialABCThresholdsWidget::setPlots(const medialabc::ArteryResult& r)
+void qSlicerMedialABCThresholdsWidget::setPlots(std::vector<double> deltaProfile, double deltaMinUsed,
+                                                std::vector<double> nodalAngles, double mu, double sigma,
+                                                double thetaMaxUsed)
 {
-  this->UI->DeltaProfilePlot->setData(r.contributions.delta, r.deltaMin);
-  this->UI->AngleHistogramPlot->setData(r.nodalAngles.degrees, r.angleFit.mu, r.angleFit.sigma, r.thetaMax);
+  this->UI->DeltaProfilePlot->setData(std::move(deltaProfile), deltaMinUsed);
+  this->UI->AngleHistogramPlot->setData(std::move(nodalAngles), mu, sigma, thetaMaxUsed);
 }
 
 void qSlicerMedialABCThresholdsWidget::clearPlots()

@@ -6,11 +6,10 @@
 
 #include "qSlicerMedialABCCollapsibleSection.h"
 
-#include "ArteryPipeline.h"
-
 #include <QStringList>
 
 #include <memory>
+#include <vector>
 
 namespace Ui {
 class qSlicerMedialABCThresholdsWidget;
@@ -36,7 +35,10 @@ public:
   QString plotArteryName(int artery) const;
   /// The delta_i range (mm) the delta_min slider spans, log scale.
   void setDeltaRange(double lo, double hi);
-  void setPlots(const medialabc::ArteryResult& result);
+  /// One artery's plots: its delta_i profile (mm, shaving order) with the delta_min used, its nodal
+  /// angles (degrees) with their log-normal fit (mu, sigma of ln degrees) and the theta_max used.
+  void setPlots(std::vector<double> deltaProfile, double deltaMinUsed, std::vector<double> nodalAngles, double mu,
+                double sigma, double thetaMaxUsed);
   void clearPlots();
 
 signals:
