@@ -12,6 +12,8 @@
 
 #include <algorithm>
 #include <limits>
+#include <map>
+#include <set>
 
 namespace medialabc::testing {
 
@@ -90,6 +92,44 @@ AdjacencyGraph GraphFromEdges(std::vector<Vec3> position, const std::vector<Edge
     g.offset.push_back(int(g.target.size()));
   }
   return g;
+}
+
+SurfaceMesh VoxelSurface(const std::vector<std::array<int, 3>>& cubes, double size)
+{
+  const std::set<std::array<int, 3>> filled(cubes.begin(), cubes.end());
+  std::map<std::array<int, 3>, int> corner;
+  SurfaceMesh s;
+  auto vertex = [&](const std::array<int, 3>& g) {
+    const auto [it, added] = corner.emplace(g, int(s.points.size()));
+    if (added)
+      s.points.push_back({size * g[0], size * g[1], size * g[2]});
+    return it->second;
+  };
+  // The face of axis a at side 0 or 1; its corners counter-clockwise seen from the +a side.
+  constexpr int square[4][2] = {{0, 0}, {1, 0}, {1, 1}, {0, 1}};
+  for (const auto& c : cubes)
+    for (int a = 0; a < 3; ++a)
+      for (int side = 0; side < 2; ++side)
+      {
+        std::array<int, 3> across = c;
+        across[a] += side ? 1 : -1;
+        if (filled.count(across))
+          continue;
+        int q[4];
+        for (int k = 0; k < 4; ++k)
+        {
+          std::array<int, 3> g = c;
+          g[a] += side;
+          g[(a + 1) % 3] += square[k][0];
+          g[(a + 2) % 3] += square[k][1];
+          q[k] = vertex(g);
+        }
+        if (side)
+          s.triangles.insert(s.triangles.end(), {{q[0], q[1], q[2]}, {q[0], q[2], q[3]}});
+        else
+          s.triangles.insert(s.triangles.end(), {{q[0], q[2], q[1]}, {q[0], q[3], q[2]}});
+      }
+  return s;
 }
 
 } // namespace medialabc::testing

@@ -31,4 +31,9 @@ struct Edge
 };
 AdjacencyGraph GraphFromEdges(std::vector<Vec3> position, const std::vector<Edge>& edges);
 
+/// The outward surface of a union of axis-aligned cubes of side `size` mm, cube (i, j, k) spanning
+/// [i, i + 1] x [j, j + 1] x [k, k + 1] times `size`: two triangles per cube face not shared by two
+/// cubes, one vertex per grid corner (so cubes meeting only along an edge make a non-manifold edge).
+SurfaceMesh VoxelSurface(const std::vector<std::array<int, 3>>& cubes, double size = 1.0);
+
 } // namespace medialabc::testing

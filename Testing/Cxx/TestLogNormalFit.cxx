@@ -10,7 +10,7 @@
 
 using namespace medialabc;
 
-TEST(LogNormal, AppendixBPercentiles)
+TEST(LogNormalFit, AppendixBPercentiles)
 {
   const LogNormal fit{2.86, 0.78, 100};
   // The paper's figures, from its rounded mu and sigma.
@@ -21,7 +21,7 @@ TEST(LogNormal, AppendixBPercentiles)
   EXPECT_NEAR(LogNormalPercentile(fit, 99), std::exp(2.86 + 0.78 * 2.326348), 1e-3);
 }
 
-TEST(LogNormal, StandardNormalQuantiles)
+TEST(LogNormalFit, StandardNormalQuantiles)
 {
   EXPECT_NEAR(StandardNormalQuantile(0.5), 0.0, 1e-9);
   EXPECT_NEAR(StandardNormalQuantile(0.95), 1.644854, 1e-6);
@@ -31,7 +31,7 @@ TEST(LogNormal, StandardNormalQuantiles)
   EXPECT_THROW(StandardNormalQuantile(0.0), Error);
 }
 
-TEST(LogNormal, MaximumLikelihoodRecoversParameters)
+TEST(LogNormalFit, MaximumLikelihoodRecoversParameters)
 {
   std::mt19937 rng(7);
   std::normal_distribution<double> normal(2.86, 0.78);
@@ -45,7 +45,7 @@ TEST(LogNormal, MaximumLikelihoodRecoversParameters)
   EXPECT_NEAR(fit.sigma, 0.78, 0.01);
 }
 
-TEST(LogNormal, TooFewAnglesIsAnError)
+TEST(LogNormalFit, TooFewAnglesIsAnError)
 {
   EXPECT_THROW(FitLogNormal({0.0, 5.0}), Error);
 }

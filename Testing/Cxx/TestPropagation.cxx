@@ -26,7 +26,7 @@ TetMesh Strip()
 
 } // namespace
 
-TEST(PropagateAssignment, GrowThenHandBoundaryCellsToTheCloserSegment)
+TEST(Propagation, GrowThenHandBoundaryCellsToTheCloserSegment)
 {
   const TetMesh strip = Strip();
   // Node 0 (segment 0) seeded in tet 0 but lying at tet 15's centre; node 1 (segment 1) in tet 19.

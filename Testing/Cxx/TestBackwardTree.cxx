@@ -9,7 +9,7 @@
 using namespace medialabc;
 using medialabc::testing::GraphFromEdges;
 
-TEST(BackwardDijkstra, LeavesJoinTheTreeGrownSoFar)
+TEST(BackwardTree, LeavesJoinTheTreeGrownSoFar)
 {
   // 0 -1- 1 -1- 2 -2- 4,  0 -1.5- 3 -1- 2,  1 -3- 5.
   const AdjacencyGraph g = GraphFromEdges(std::vector<Vec3>(6, Vec3{0, 0, 0}),

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The paper's initial LV association (§5.3): each axis node finds its closest LV surface vertex
-// through the rings of the Delaunay triangulation of both, then the tet at that vertex whose centre
-// of mass is nearest: the seeds that `segment-lv` grows from.
+// Stage `segment-lv` (§5.3), the paper's initial LV association: each axis node finds its closest LV
+// surface vertex through the rings of the Delaunay triangulation of both, then the tet at that vertex
+// whose centre of mass is nearest: the seeds that `segment-lv` grows from (growth: TestPropagation).
 #include "LVSegmentation.h"
 
 #include <gtest/gtest.h>
@@ -29,7 +29,7 @@ TetMesh Strip()
 
 } // namespace
 
-TEST(InitialLVAssociation, EachNodeSeedsTheNearestTetAtItsClosestSurfaceVertex)
+TEST(LVSegmentation, EachNodeSeedsTheNearestTetAtItsClosestSurfaceVertex)
 {
   const TetMesh strip = Strip();
   std::vector<int> surface(strip.points.size());

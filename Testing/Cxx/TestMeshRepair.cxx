@@ -11,7 +11,7 @@
 using namespace medialabc;
 using medialabc::testing::CapsuleUnion;
 
-TEST(RepairMesh, FillsAHoleAndDropsAStrayComponent)
+TEST(MeshRepair, FillsAHoleAndDropsAStrayComponent)
 {
   const SurfaceMesh tube = CapsuleUnion({{{0, 0, 0}, {10, 0, 0}, 1.5}});
   MeshDiagnostics whole;

@@ -21,7 +21,7 @@ AdjacencyGraph Graph()
 
 } // namespace
 
-TEST(ForwardDijkstra, ShortestPathsFromOneRoot)
+TEST(ForwardTree, ShortestPathsFromOneRoot)
 {
   const ForwardTree f = ForwardDijkstra(Graph(), {0});
   EXPECT_EQ(f.tree.parent, (std::vector<int>{Tree::kRoot, 0, 1, 0, 2, 1, Tree::kAbsent}));
@@ -29,7 +29,7 @@ TEST(ForwardDijkstra, ShortestPathsFromOneRoot)
   EXPECT_EQ(f.dist, (std::vector<double>{0.0, 1.0, 2.0, 1.5, 4.0, 4.0, inf}));
 }
 
-TEST(ForwardDijkstra, TwoRootsGiveAForest)
+TEST(ForwardTree, TwoRootsGiveAForest)
 {
   // Roots 0 and 5: node 1 is 1 mm from root 0 and 3 mm from root 5, so it and everything beyond hang from 0.
   const ForwardTree f = ForwardDijkstra(Graph(), {0, 5});

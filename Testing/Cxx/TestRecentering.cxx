@@ -52,7 +52,7 @@ OffAxis Measure(bool recenter)
 
 } // namespace
 
-TEST(Recenter, ChainNodesEndOnTheTubesAxis)
+TEST(Recentering, ChainNodesEndOnTheTubesAxis)
 {
   const OffAxis before = Measure(false), after = Measure(true);
   std::cout << "off the axis: mean " << before.mean << ", max " << before.max << " mm as circumcentres; mean "

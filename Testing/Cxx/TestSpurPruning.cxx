@@ -13,7 +13,7 @@ using namespace medialabc;
 using medialabc::testing::CapsuleUnion;
 using medialabc::testing::Rotate;
 
-TEST(PruneSpurs, ASpurGoesASideBranchStays)
+TEST(SpurPruning, ASpurGoesASideBranchStays)
 {
   // A parent along x (radius 1.5, 0..30 mm) with a side branch (radius 1) along y from x = 20.
   MeshDiagnostics d;
@@ -52,7 +52,7 @@ TEST(PruneSpurs, ASpurGoesASideBranchStays)
   EXPECT_EQ(PruneSpurs(tree, position, query, 0.1).Size(), tree.Size() - 2);
 }
 
-TEST(PruneSpurs, AnEndInsideItsParentsLumenGoes)
+TEST(SpurPruning, AnEndInsideItsParentsLumenGoes)
 {
   // A wide parent along x (radius 3, 0..30 mm); from x = 20 an end runs back up the parent, 1.5 mm off
   // its axis, to x = 9: 11 mm from its junction (more than 3 wall distances), but its leaf lies in the
