@@ -56,3 +56,24 @@ TEST(LVSegmentation, EachNodeSeedsTheNearestTetAtItsClosestSurfaceVertex)
   ASSERT_EQ(moved.size(), 1u);
   EXPECT_EQ(moved[0], std::make_pair(11, 0));
 }
+
+TEST(LVSegmentation, TheClosestVertexMayLieOneRingBeyondTheFirstThatHoldsOne)
+{
+  // Node 0 at the origin. LV vertex 0 at (-4, 0, 0) is its Delaunay neighbour (nothing lies in the
+  // ball on that diameter); LV vertex 1 at (3, 0, 0) is nearer but hidden behind a wall of nodes on
+  // the plane x = 1.5 (1 mm apart over y, z in [-3, 3]): every point of the plane halfway between is
+  // nearer a wall node, so vertex 1 is only a neighbour of the wall, one ring further out. The one
+  // extra ring finds it. Each vertex has a tet of its own: tet 0 at vertex 0, tet 1 at vertex 1.
+  TetMesh lv;
+  lv.points = {{-4, 0, 0}, {3, 0, 0}, {-5, 0, 0}, {-4, 1, 0}, {-4, 0, 1}, {4, 0, 0}, {3, 1, 0}, {3, 0, 1}};
+  lv.tets = {{{0, 2, 3, 4}}, {{1, 5, 6, 7}}};
+  lv.neighbors = {{{-1, -1, -1, -1}}, {{-1, -1, -1, -1}}};
+  std::vector<Vec3> nodes{{0, 0, 0}};
+  for (int y = -3; y <= 3; ++y)
+    for (int z = -3; z <= 3; ++z)
+      nodes.push_back({1.5, double(y), double(z)});
+  const std::vector<std::pair<int, int>> seeds = InitialLVAssociation(lv, {0, 1}, nodes);
+  const auto origin = std::find_if(seeds.begin(), seeds.end(), [](const auto& s) { return s.second == 0; });
+  ASSERT_NE(origin, seeds.end());
+  EXPECT_EQ(origin->first, 1);
+}

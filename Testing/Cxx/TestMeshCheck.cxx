@@ -203,6 +203,17 @@ TEST(MeshCheck, CubesMeetingAlongAnEdgeMakeOneNonManifoldEdge)
   EXPECT_EQ(d.inconsistentEdges, 0);
   EXPECT_EQ(d.genus, -1);
   EXPECT_TRUE(StartsWith(Problem(d), "not 2-manifold: 1 edges")) << Problem(d);
+
+  // A fin: one more triangle on a cube edge, which three faces then share; the fin's other two
+  // edges are boundary edges of one hole.
+  SurfaceMesh fin = UnitCube();
+  const auto edge = fin.triangles[0];
+  fin.points.push_back({-1, -1, -1});
+  fin.triangles.push_back({edge[0], edge[2], int(fin.points.size()) - 1});
+  const MeshDiagnostics f = Check(fin);
+  EXPECT_EQ(f.nonManifoldEdges, 1);
+  EXPECT_EQ(f.boundaryEdges, 2);
+  EXPECT_EQ(f.boundaryLoops, 1);
 }
 
 TEST(MeshCheck, ACubePushedThroughItselfSelfIntersects)
