@@ -17,6 +17,12 @@
 #include "SpurPruning.h"
 #include "Tetrahedralization.h"
 #include "TreeUtils.h"
+#include "vtkSlicerMedialABCLogic.h"
+
+#include <vtkCallbackCommand.h>
+#include <vtkCommand.h>
+#include <vtkNew.h>
+#include <vtkSmartPointer.h>
 
 #include <benchmark/benchmark.h>
 #include <nlohmann/json.hpp>
@@ -403,6 +409,39 @@ void BM_ThetaMaxChangeWithoutJunction(benchmark::State& state)
   }
 }
 
+/// A theta_max change through the module logic, as the panel's slider and Python make it: the same
+/// stages as BM_ThetaMaxChange plus the logic's own cost (the worker thread, progress events with an
+/// observer, as the panel and Session.run(progress=...) have one).
+void BM_LogicThetaMaxChange(benchmark::State& state)
+{
+  static const vtkSmartPointer<vtkSlicerMedialABCLogic> logic = [] {
+    auto l = vtkSmartPointer<vtkSlicerMedialABCLogic>::New();
+    for (const PhantomArtery& a : ThePhantom().arteries)
+    {
+      const int k = l->AddArtery(ReadSurfaceMesh(a.file), a.file, "LPS");
+      l->AddRootPoint(k, a.root[0], a.root[1], a.root[2]);
+    }
+    l->SetLVSurface(ReadSurfaceMesh(ThePhantom().lvFile), ThePhantom().lvFile, "LPS");
+    vtkNew<vtkCallbackCommand> observer; // counts, as a progress bar would
+    observer->SetCallback([](vtkObject*, unsigned long, void*, void*) {});
+    l->AddObserver(vtkCommand::ProgressEvent, observer);
+    l->Update();
+    return l;
+  }();
+  const double automatic = logic->GetThetaMaxUsed(0);
+  int k = 0;
+  for (auto _ : state)
+  {
+    logic->SetThetaMaxDegrees(k++ % 2 ? 0.8 * automatic : automatic);
+    if (!logic->Update())
+      state.SkipWithError(logic->GetLastErrorMessage());
+  }
+  if (logic->GetStageRecomputed(0, "cdt") || logic->GetStageRecomputed(0, "graph"))
+    state.SkipWithError("a threshold change rebuilt a CDT or an adjacency graph");
+  logic->SetThetaMaxPercentile(95);
+  logic->Update();
+}
+
 /// One obstruction query, cycling through the true centerline points of both arteries.
 void BM_Query(benchmark::State& state)
 {
@@ -496,6 +535,7 @@ void RegisterAll()
   Register("BM_DeltaMinChange", 20, BM_DeltaMinChange);
   Register("BM_ThetaMaxChange", 20, BM_ThetaMaxChange);
   Register("BM_ThetaMaxChangeWithoutJunction", 20, BM_ThetaMaxChangeWithoutJunction);
+  Register("BM_LogicThetaMaxChange", 20, BM_LogicThetaMaxChange);
   Register("BM_Query", 0, BM_Query)->Unit(benchmark::kMicrosecond);
   Register("BM_CdtLV", 3, BM_CdtLV);
   Register("BM_SegmentLV", 5, BM_SegmentLV);

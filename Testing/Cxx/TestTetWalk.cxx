@@ -176,7 +176,9 @@ TEST(TetWalk, LocateFindsTheHolderOrSaysTheLineLeft)
       ++located;
     }
     else if (found == WalkResult::kLeft) // only where the straight line from the hint crosses the wall
+    {
       EXPECT_TRUE(y.query.Crosses(TetCentroid(y.tets, hint), p)) << "point " << i;
+    }
   }
   EXPECT_GT(located, 1000);
 }
