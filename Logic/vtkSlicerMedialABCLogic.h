@@ -252,7 +252,7 @@ public:
   const medialabc::HeartPipeline& GetPipeline() const;
 #endif
 
-  // For the module panel (Widgets/), which reads the pipeline only through the logic ---------------------
+  // The medial axes between runs (the panel's re-runs and split-point picking) ----------------------------
   /// Whether an Update() has built the medial axes (they stay when a later one is cancelled), so that a
   /// parameter change re-runs only the stale stages.
   bool HasMedialAxes();

@@ -27,15 +27,6 @@ namespace {
 
 const char* const kLVStages[] = {"check", "cdt-lv", "segment-lv"};
 
-/// The artery stage of that name, or -1.
-int ArteryStage(const char* name)
-{
-  for (int s = 0; name && s < kStageCount; ++s)
-    if (std::strcmp(name, StageName(Stage(s))) == 0)
-      return s;
-  return -1;
-}
-
 bool IsLVStage(const char* name)
 {
   for (const char* s : kLVStages)
@@ -176,7 +167,7 @@ const StageRecord* Record(const HeartPipeline& heart, int artery, const char* st
 {
   if (artery == -1)
     return heart.HasLV() && IsLVStage(stage) ? &heart.LVRecord(stage) : nullptr;
-  const int s = ArteryStage(stage);
+  const int s = StageIndex(stage);
   if (artery < 0 || artery >= heart.ArteryCount() || s < 0)
     return nullptr;
   return &heart.Artery(artery).Record(Stage(s));
@@ -323,7 +314,7 @@ bool vtkSlicerMedialABCLogic::GetNodalAngles(int artery, vtkDoubleArray* degrees
 #undef MEDIALABC_ARTERY_RESULT
 #undef MEDIALABC_REQUIRE_ARTERY_RESULT
 
-// For the module panel --------------------------------------------------------------------------------
+// The medial axes between runs --------------------------------------------------------------------------------
 
 bool vtkSlicerMedialABCLogic::HasMedialAxes() { return this->Internal->heart.Forest().NodeCount() > 0; }
 
