@@ -7,6 +7,8 @@
 //   Table + TableStorage                         -> Data/NAME.tsv + Data/NAME.schema.tsv
 //   ColorTable + ColorTableStorage               -> Data/NAME.ctbl ("index name r g b a", 0-255)
 //   the parameter node                           -> a ScriptedModule node (ModuleName="MedialABC")
+// Write and Read hand the work to the storages: vtkMRMLMedialABCSceneStorage (Scene.mrml) and one per
+// file format (vtkMRMLMedialABCModelStorage, ...MarkupsJsonStorage, ...TableStorage, ...ColorTableStorage).
 // This is not MRML: no events, no observers, no undo; just what the module stores and reads back.
 #pragma once
 
@@ -138,7 +140,7 @@ private:
   void operator=(const vtkMRMLMedialABCScene&) = delete;
 
   std::string NextID(const std::string& className) const;
-  /// Read's work: clears this scene, then fills it (left half-filled if it throws).
+  /// Read's work: clears this scene, then fills it (left empty if it throws).
   void ReadReplacing(const std::string& path);
 
   vtkSmartPointer<vtkMRMLMedialABCParameterNode> ParameterNode;
