@@ -75,6 +75,11 @@ target_link_libraries(MedialABCMRMLTests PRIVATE vtkSlicerMedialABCModuleLogic M
 gtest_discover_tests(MedialABCMRMLTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "mrml" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
 
+# The MRML storages one by one (Scene.mrml, models, markups, tables, colour tables) on hand-made nodes.
+add_executable(MedialABCMRMLStorageTests TestMRMLStorage.cxx)
+target_link_libraries(MedialABCMRMLStorageTests PRIVATE vtkSlicerMedialABCModuleMRML GTest::gtest_main)
+gtest_discover_tests(MedialABCMRMLStorageTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "mrml")
+
 # The scene folder as 3D Slicer 5 reads it (Scene.mrml, every referenced file, .mrk.json against
 # Slicer's schema), written by `medialabc run --scene` and by a continuation with --from-scene.
 add_test(NAME mrml.scene.make
