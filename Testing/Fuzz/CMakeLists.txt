@@ -29,6 +29,7 @@ get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 # The readers and what they call; the scene reader needs the result writer, hence the whole core.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${ROOT}/Logic/Core/*.cxx)
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${ROOT}/Logic/IO/*.cxx) # one reader per mesh format and their helpers
+file(GLOB MRML_SOURCES CONFIGURE_DEPENDS ${ROOT}/MRML/*.cxx) # the parameter node, the scene and its storages
 add_library(FuzzLogic STATIC
   ${CORE_SOURCES}
   ${IO_SOURCES}
@@ -36,8 +37,7 @@ add_library(FuzzLogic STATIC
   ${ROOT}/Logic/MedialABCIO.cxx
   ${ROOT}/Logic/ResultReader.cxx
   ${ROOT}/Logic/ResultWriter.cxx
-  ${ROOT}/MRML/vtkMRMLMedialABCParameterNode.cxx
-  ${ROOT}/MRML/vtkMRMLMedialABCScene.cxx
+  ${MRML_SOURCES}
   ${ROOT}/Phantom/PhantomTruth.cxx
 )
 target_include_directories(FuzzLogic PUBLIC ${ROOT}/Logic ${ROOT}/Logic/IO ${ROOT}/Logic/Core ${ROOT}/MRML ${ROOT}/Phantom)
