@@ -140,7 +140,7 @@ private:
   void operator=(const vtkMRMLMedialABCScene&) = delete;
 
   std::string NextID(const std::string& className) const;
-  /// Read's work: clears this scene, then fills it (left empty if it throws).
+  /// Read's work: clears this scene, then fills it (if it throws: no nodes, the parameter node maybe half read).
   void ReadReplacing(const std::string& path);
 
   vtkSmartPointer<vtkMRMLMedialABCParameterNode> ParameterNode;
