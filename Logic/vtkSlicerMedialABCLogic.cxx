@@ -439,9 +439,17 @@ bool vtkSlicerMedialABCLogic::Update()
                            : std::strcmp(stage, "segment-lv") == 0 ? arteryCount * kStageCount
                                                                  : 0; // check, cdt-lv: beside the arteries
       fraction = std::max(fraction, position / fullRun);
-      if (in.progress)
-        in.progress(artery, stage);
-      this->InvokeEvent(vtkCommand::ProgressEvent, &fraction);
+      try
+      {
+        if (in.progress)
+          in.progress(artery, stage);
+        this->InvokeEvent(vtkCommand::ProgressEvent, &fraction);
+      }
+      catch (...) // the run stops before the announced stage; Update() fails with this error
+      {
+        in.cancelRequested = true;
+        throw;
+      }
     };
     try
     {

@@ -245,7 +245,8 @@ public:
   /// segments from `heart`.
   void SetParameters(const medialabc::ArteryParameters& common, const medialabc::HeartParameters& heart);
   /// Called by Update() before each stage, with the artery's index (-1: the LV) and the stage's name
-  /// (docs/DESIGN.md), on the thread that called Update() (before the ProgressEvent); may be empty.
+  /// (docs/DESIGN.md), on the thread that called Update() (before the ProgressEvent); may be empty. One
+  /// that throws stops the run before that stage, and Update() fails with its message.
   using ProgressFunction = std::function<void(int artery, const char* stage)>;
   void SetProgressFunction(ProgressFunction progress);
   /// The pipeline behind the facade, for reading its results (the writers, the scene code, the widgets).

@@ -445,6 +445,29 @@ TEST_F(LogicFacade, UpdateFromAnObserverIsRefused)
   EXPECT_EQ(inner, "Update() is already running");
 }
 
+TEST_F(LogicFacade, AProgressFunctionThatThrowsStopsTheRunWithItsMessage)
+{
+  vtkNew<vtkSlicerMedialABCLogic> l;
+  const phantom::ArteryTruth& a = truth.arteries.front();
+  const int k = l->AddArteryFromFile((dir + "/" + a.file).c_str());
+  l->AddRootPoint(k, a.rootClick[0], a.rootClick[1], a.rootClick[2]);
+  std::vector<std::string> heard;
+  l->SetProgressFunction([&](int, const char* stage) {
+    heard.emplace_back(stage);
+    if (heard.back() == "graph")
+      throw Error("the progress display failed");
+  });
+  EXPECT_FALSE(l->Update());
+  EXPECT_STREQ(l->GetLastErrorMessage(), "the progress display failed");
+  EXPECT_FALSE(l->GetLastUpdateCancelled());
+  EXPECT_EQ(heard, (std::vector<std::string>{"check", "cdt", "graph"})); // nothing ran after it
+  EXPECT_FALSE(l->GetStageRecomputed(k, "graph"));
+  l->SetProgressFunction({});
+  ASSERT_TRUE(l->Update()) << l->GetLastErrorMessage();
+  EXPECT_TRUE(l->GetStageRecomputed(k, "graph"));
+  EXPECT_FALSE(l->GetStageRecomputed(k, "cdt")); // kept
+}
+
 TEST_F(LogicFacade, BadInputReturnsFalseWithTheCoreMessage)
 {
   const std::string lca = dir + "/" + truth.arteries[0].file;
