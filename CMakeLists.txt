@@ -32,6 +32,8 @@ find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersModeling FiltersSources
   ImagingCore IOGeometry IOLegacy IOPLY IOXML RenderingCore RenderingOpenGL2
   RenderingFreeType InteractionStyle IOImage)
+# ITK reads NRRD and MetaImage labelmaps with their direction matrix (VTK 9.1's readers drop it).
+find_package(ITK 5 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONRRD ITKIOMeta)
 find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
 find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 

@@ -2,6 +2,7 @@
 add_executable(medialabc medialabc.cxx
   CheckCommand.cxx
   Commands.h
+  MeshCommand.cxx
   MeshOptions.cxx
   MeshOptions.h
   QueryCommand.cxx

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The subcommands of `medialabc` (medialabc.cxx: the dispatch and the usage text), one file each:
-// RunCommand.cxx, QueryCommand.cxx, CheckCommand.cxx. Each takes the arguments after its name, returns
+// RunCommand.cxx, QueryCommand.cxx, CheckCommand.cxx, MeshCommand.cxx. Each takes the arguments after its name, returns
 // the exit status and throws UsageError on a bad command line, Error on a failure.
 #pragma once
 
@@ -17,5 +17,8 @@ int Query(const std::vector<std::string>& args);
 
 /// `medialabc check`: whether one mesh is usable, as JSON on stdout.
 int Check(const std::vector<std::string>& args);
+
+/// `medialabc mesh`: the surface of one label of a labelmap image, as a mesh file in LPS.
+int Mesh(const std::vector<std::string>& args);
 
 } // namespace medialabc::cli

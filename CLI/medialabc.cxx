@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// `medialabc run | query | check`: the batch command line of docs/DESIGN.md. Exit status 0 only on success;
+// `medialabc run | query | check | mesh`: the batch command line of docs/DESIGN.md. Exit status 0 only on success;
 // every failure is one line on stderr.
 #include "Arguments.h"
 #include "Commands.h"
@@ -34,7 +34,11 @@ const char* kUsage =
   "      On a terminal, the stage in progress and the elapsed time are shown on stderr; --quiet hides them\n"
   "      (nothing is shown when stderr is not a terminal).\n"
   "  medialabc query --result DIR --obstruction X,Y,Z [--obstruction ...] [--out QDIR] [--ras] [--force]\n"
-  "  medialabc check MESH [--repair] [--scale S|SX,SY,SZ]\n";
+  "  medialabc check MESH [--repair] [--scale S|SX,SY,SZ]\n"
+  "  medialabc mesh --labelmap SEG --label N|NAME --out MESH.vtp|.stl [--smoothing K] [--force]\n"
+  "      the surface of one label of a labelmap (.nii, .nii.gz, .nrrd, .seg.nrrd, .mha, .mhd; NAME picks a\n"
+  "      .seg.nrrd segment by its name): closed, outward, the largest piece, in LPS mm; K windowed-sinc\n"
+  "      smoothing iterations (default 20, 0 = the voxel staircase). An existing MESH needs --force.\n";
 
 } // namespace
 
@@ -56,6 +60,8 @@ int main(int argc, char** argv)
       return cli::Check(args);
     if (command == "query")
       return cli::Query(args);
+    if (command == "mesh")
+      return cli::Mesh(args);
     throw UsageError("unknown command '" + command + "'");
   }
   catch (const UsageError& e)

@@ -49,11 +49,13 @@ target_include_directories(MedialABCIOBase PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/IO
 target_link_libraries(MedialABCIOBase PUBLIC MedialABCCore ${VTK_LIBRARIES})
 set_target_properties(MedialABCIOBase PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
-# The VTK-facing logic: mesh reading (MedialABCIO, one reader per format in IO/), result files, the vtkObject facade,
+# The VTK-facing logic: mesh reading (MedialABCIO, one reader per format in IO/), labelmaps (IO/LabelmapReader:
+# NIfTI with VTK, NRRD and MetaImage with ITK) and their surfaces (LabelmapSurface), result files, the vtkObject facade,
 # and what reads and writes MRML for the pipeline (the node adapters, the scene folder I/O); above the MRML layer.
 add_library(vtkSlicerMedialABCModuleLogic STATIC
   IO/Frame.cxx
   IO/FromPolyData.cxx
+  IO/LabelmapReader.cxx
   IO/LegacyVtkReader.cxx
   IO/NumberStream.cxx
   IO/ObjReader.cxx
@@ -62,6 +64,7 @@ add_library(vtkSlicerMedialABCModuleLogic STATIC
   IO/StlReader.cxx
   IO/VtpReader.cxx
   InputLimits.cxx
+  LabelmapSurface.cxx
   MedialABCIO.cxx
   OutputFolder.cxx
   ProgressRelay.cxx
@@ -75,5 +78,7 @@ add_library(vtkSlicerMedialABCModuleLogic STATIC
   vtkSlicerMedialABCLogicResults.cxx
 )
 target_include_directories(vtkSlicerMedialABCModuleLogic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(vtkSlicerMedialABCModuleLogic PUBLIC vtkSlicerMedialABCModuleMRML MedialABCIOBase MedialABCCore ${VTK_LIBRARIES} nlohmann_json::nlohmann_json)
+target_link_libraries(vtkSlicerMedialABCModuleLogic PUBLIC vtkSlicerMedialABCModuleMRML MedialABCIOBase MedialABCCore ${VTK_LIBRARIES} nlohmann_json::nlohmann_json
+                      PRIVATE ${ITK_LIBRARIES})
+target_include_directories(vtkSlicerMedialABCModuleLogic SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 set_target_properties(vtkSlicerMedialABCModuleLogic PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,360 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "IO/LabelmapReader.h"
+
+#include "IO/QuietVtkWarnings.h"
+#include "Types.h"
+
+#include <itkMetaDataObject.h>
+#include <itkMetaImageIO.h>
+#include <itkNrrdImageIO.h>
+
+#include <vtkImageData.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNIFTIImageHeader.h>
+#include <vtkNIFTIImageReader.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkDataArray.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+namespace medialabc {
+namespace {
+
+bool EndsWith(std::string s, const std::string& suffix)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+/// The one-line reason a path cannot be read at all, before any reader sees it.
+void RequireFile(const std::string& path)
+{
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+    throw Error(path + ": no such file");
+  if (std::filesystem::is_directory(path, ec))
+    throw Error(path + ": is a folder, not a labelmap file");
+  if (!std::filesystem::is_regular_file(path, ec))
+    throw Error(path + ": not a regular file");
+  if (std::filesystem::file_size(path, ec) == 0)
+    throw Error(path + ": is empty");
+  if (!std::ifstream(path, std::ios::binary))
+    throw Error(path + ": cannot be opened");
+}
+
+double AvailableMemory()
+{
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string key; meminfo >> key;)
+  {
+    double kb = 0;
+    meminfo >> kb;
+    if (key == "MemAvailable:")
+      return kb * 1024.0;
+    meminfo.ignore(64, '\n');
+  }
+  return std::numeric_limits<double>::infinity();
+}
+
+/// Refuses, from the header alone, an image whose voxels (read as `voxelBytes` each, kept as int32, and
+/// one byte of mask for the surface) would not fit in the memory available.
+void RequireMemory(const std::string& path, const std::array<int, 3>& dims, int layers, double voxelBytes)
+{
+  const double voxels = double(dims[0]) * dims[1] * dims[2];
+  const double needed = 50e6 + voxels * layers * (voxelBytes + 4.0) + voxels;
+  const double available = AvailableMemory();
+  if (needed > 0.9 * available || voxels * layers > double(std::numeric_limits<std::ptrdiff_t>::max() / 8))
+  {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << path << ": too large: " << dims[0] << " x " << dims[1] << " x " << dims[2] << " voxels"
+        << (layers > 1 ? " x " + std::to_string(layers) + " layers" : std::string()) << " would need about "
+        << needed / 1e9 << " GB, and " << available / 1e9 << " GB are available";
+    throw Error(msg.str());
+  }
+}
+
+void RequireVolume(const std::string& path, const std::array<int, 3>& dims, int dimensions)
+{
+  if (dimensions < 3 || std::min({dims[0], dims[1], dims[2]}) <= 1)
+  {
+    std::ostringstream msg;
+    msg << path << ": a " << std::min(dimensions, 2) << "-D image (" << dims[0] << " x " << dims[1];
+    if (dimensions >= 3)
+      msg << " x " << dims[2];
+    msg << " voxels); a labelmap must be 3-D";
+    throw Error(msg.str());
+  }
+}
+
+/// Refuses a voxel -> LPS matrix that is not finite, places the image beyond the coordinate limit,
+/// has an implausible step or is (nearly) singular.
+void RequireGeometry(const std::string& path, const std::array<double, 16>& m, const std::array<int, 3>& dims)
+{
+  for (double v : m)
+    if (!std::isfinite(v))
+      throw Error(path + ": the image geometry (origin, spacing or directions) is not finite");
+  double norms[3];
+  for (int c = 0; c < 3; ++c)
+  {
+    norms[c] = std::sqrt(m[c] * m[c] + m[4 + c] * m[4 + c] + m[8 + c] * m[8 + c]);
+    if (!(norms[c] >= 1e-4 && norms[c] <= 1e3))
+    {
+      std::ostringstream msg;
+      msg << path << ": a voxel step of " << norms[c] << " mm along axis " << c
+          << " is not plausible (0.0001 to 1000 mm)";
+      throw Error(msg.str());
+    }
+  }
+  const double det = m[0] * (m[5] * m[10] - m[6] * m[9]) - m[1] * (m[4] * m[10] - m[6] * m[8]) +
+                     m[2] * (m[4] * m[9] - m[5] * m[8]);
+  if (std::abs(det) < 1e-6 * norms[0] * norms[1] * norms[2])
+    throw Error(path + ": the image directions are singular (two axes parallel)");
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    const Vec3 ijk{corner & 1 ? dims[0] - 1.0 : 0.0, corner & 2 ? dims[1] - 1.0 : 0.0, corner & 4 ? dims[2] - 1.0 : 0.0};
+    const Vec3 p{m[0] * ijk[0] + m[1] * ijk[1] + m[2] * ijk[2] + m[3], m[4] * ijk[0] + m[5] * ijk[1] + m[6] * ijk[2] + m[7],
+                 m[8] * ijk[0] + m[9] * ijk[1] + m[10] * ijk[2] + m[11]};
+    if (!SaneCoordinates(p))
+      throw Error(path + ": the image extends beyond +-100000 mm (origin or spacing not in mm?)");
+  }
+}
+
+template <typename T>
+void ToLabels(const T* values, std::size_t n, const std::string& path, std::vector<std::int32_t>& out)
+{
+  out.resize(n);
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    if constexpr (sizeof(T) >= 4)
+      if (values[v] > T(std::numeric_limits<std::int32_t>::max()) ||
+          (std::numeric_limits<T>::is_signed && values[v] < T(std::numeric_limits<std::int32_t>::min())))
+        throw Error(path + ": label " + std::to_string(values[v]) + " is beyond the 32-bit range");
+    out[v] = std::int32_t(values[v]);
+  }
+}
+
+/// NIfTI with VTK's reader: the transform is sform when its code is set, else qform, else the
+/// voxel size alone (Analyze); VTK hands the image over with its slices possibly reversed (qfac)
+/// and the matrices adjusted to match, so index -> RAS is matrix * (origin + spacing * index).
+Labelmap ReadNifti(const std::string& path)
+{
+  QuietVtkWarnings quiet;
+  vtkNew<vtkNIFTIImageReader> reader;
+  if (!reader->CanReadFile(path.c_str()))
+    throw Error(path + ": not a NIfTI file (or a corrupt or truncated one)");
+  reader->SetFileName(path.c_str());
+  reader->UpdateInformation();
+  if (reader->GetErrorCode() != 0)
+    throw Error(path + ": not a NIfTI file (or a corrupt or truncated one)");
+  vtkNIFTIImageHeader* header = reader->GetNIFTIHeader();
+  Labelmap map;
+  int dimensions = int(header->GetDim(0));
+  for (int a = 0; a < 3; ++a)
+    map.dims[a] = a < dimensions ? int(header->GetDim(a + 1)) : 1;
+  RequireVolume(path, map.dims, dimensions);
+  for (int a = 4; a <= std::min(dimensions, 7); ++a)
+    if (header->GetDim(a) > 1)
+      throw Error(path + ": a " + std::to_string(dimensions) + "-D image (time points or vector voxels); a labelmap has one label per voxel");
+  const int type = reader->GetDataScalarType();
+  if (type == VTK_FLOAT || type == VTK_DOUBLE)
+    throw Error(path + ": a floating-point image, not a labelmap (labels are integers)");
+  const double slope = header->GetSclSlope(), inter = header->GetSclInter();
+  if ((std::isfinite(slope) && slope != 0.0 && slope != 1.0) || (std::isfinite(inter) && slope != 0.0 && inter != 0.0))
+    throw Error(path + ": its values are scaled (scl_slope/scl_inter), not labels");
+
+  vtkMatrix4x4* form = nullptr;
+  if (header->GetSFormCode() > 0)
+    form = reader->GetSFormMatrix();
+  else if (header->GetQFormCode() > 0)
+    form = reader->GetQFormMatrix();
+  else
+    map.warnings.push_back(path + ": no sform or qform: the axes are taken as RAS, the origin as 0");
+  double spacing[3], origin[3];
+  reader->GetDataSpacing(spacing);
+  reader->GetDataOrigin(origin);
+  // RAS -> LPS negates the first two rows.
+  for (int r = 0; r < 3; ++r)
+  {
+    const double sign = r < 2 ? -1.0 : 1.0;
+    for (int c = 0; c < 3; ++c)
+    {
+      const double f = form ? form->GetElement(r, c) : (r == c ? 1.0 : 0.0);
+      map.indexToLPS[4 * r + c] = sign * f * spacing[c];
+      map.indexToLPS[4 * r + 3] += sign * f * origin[c];
+    }
+    map.indexToLPS[4 * r + 3] += sign * (form ? form->GetElement(r, 3) : 0.0);
+  }
+  map.indexToLPS[15] = 1.0;
+  RequireGeometry(path, map.indexToLPS, map.dims);
+  RequireMemory(path, map.dims, 1, vtkDataArray::GetDataTypeSize(type));
+
+  reader->Update();
+  vtkImageData* image = reader->GetOutput();
+  vtkDataArray* scalars = image ? image->GetPointData()->GetScalars() : nullptr;
+  const std::size_t voxels = std::size_t(map.dims[0]) * map.dims[1] * map.dims[2];
+  if (reader->GetErrorCode() != 0 || !scalars || std::size_t(scalars->GetNumberOfTuples()) != voxels)
+    throw Error(path + ": corrupt or truncated image data");
+  switch (scalars->GetDataType())
+  {
+    vtkTemplateMacro(ToLabels(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), voxels, path, map.labels));
+    default:
+      throw Error(path + ": unsupported voxel type");
+  }
+  return map;
+}
+
+std::string MetaData(const itk::MetaDataDictionary& dict, const std::string& key)
+{
+  std::string value;
+  itk::ExposeMetaData<std::string>(dict, key, value);
+  return value;
+}
+
+/// A .seg.nrrd's segments from the header's SegmentN_Name / _LabelValue / _Layer; Slicer 4's files
+/// without label values hold one binary layer per segment.
+void ReadSegments(const itk::MetaDataDictionary& dict, Labelmap& map, const std::string& path)
+{
+  for (int s = 0;; ++s)
+  {
+    const std::string prefix = "Segment" + std::to_string(s) + "_";
+    const std::string name = MetaData(dict, prefix + "Name");
+    if (name.empty())
+      break;
+    LabelmapSegment segment{1, map.layers > 1 ? s : 0};
+    for (auto [key, value] : {std::pair{"LabelValue", &segment.label}, std::pair{"Layer", &segment.layer}})
+    {
+      const std::string text = MetaData(dict, prefix + key);
+      if (text.empty())
+        continue;
+      char* end = nullptr;
+      const long v = std::strtol(text.c_str(), &end, 10);
+      if (*end != '\0' || v < 0 || v > std::numeric_limits<std::int32_t>::max())
+        throw Error(path + ": " + prefix + key + " '" + text + "' is not a label");
+      *value = int(v);
+    }
+    if (segment.layer >= map.layers)
+      throw Error(path + ": segment '" + name + "' is in layer " + std::to_string(segment.layer) + " of " +
+                  std::to_string(map.layers));
+    map.segments[name] = segment;
+  }
+}
+
+/// NRRD and MetaImage with ITK, whose geometry is already LPS (ITK turns a NRRD's RAS space into LPS).
+Labelmap ReadWithItk(const std::string& path, bool nrrd)
+{
+  itk::ImageIOBase::Pointer io;
+  if (nrrd)
+    io = itk::NrrdImageIO::New();
+  else
+    io = itk::MetaImageIO::New();
+  const std::string format = nrrd ? "NRRD" : "MetaImage";
+  if (!io->CanReadFile(path.c_str()))
+    throw Error(path + ": not a " + format + " file");
+  io->SetFileName(path);
+  try
+  {
+    io->ReadImageInformation();
+  }
+  catch (const itk::ExceptionObject&)
+  {
+    throw Error(path + ": not a valid " + format + " header");
+  }
+  Labelmap map;
+  const int dimensions = int(io->GetNumberOfDimensions());
+  for (int a = 0; a < 3; ++a)
+    map.dims[a] = a < dimensions ? int(std::min<itk::SizeValueType>(io->GetDimensions(a), std::numeric_limits<int>::max())) : 1;
+  RequireVolume(path, map.dims, dimensions);
+  if (dimensions > 3)
+    throw Error(path + ": a " + std::to_string(dimensions) + "-D image; a labelmap is 3-D");
+  map.layers = int(io->GetNumberOfComponents());
+  const bool segmentation = EndsWith(path, ".seg.nrrd");
+  if (map.layers > 1 && !segmentation)
+    throw Error(path + ": " + std::to_string(map.layers) + " values per voxel; a labelmap has one label per voxel");
+  const auto component = io->GetComponentType();
+  if (component == itk::IOComponentEnum::FLOAT || component == itk::IOComponentEnum::DOUBLE)
+    throw Error(path + ": a floating-point image, not a labelmap (labels are integers)");
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+      map.indexToLPS[4 * r + c] = io->GetDirection(c)[r] * io->GetSpacing(c);
+    map.indexToLPS[4 * r + 3] = io->GetOrigin(r);
+  }
+  map.indexToLPS[15] = 1.0;
+  RequireGeometry(path, map.indexToLPS, map.dims);
+  RequireMemory(path, map.dims, map.layers, double(io->GetComponentSize()));
+  if (segmentation)
+    ReadSegments(io->GetMetaDataDictionary(), map, path);
+
+  const std::size_t values = std::size_t(map.dims[0]) * map.dims[1] * map.dims[2] * map.layers;
+  std::vector<char> buffer(io->GetImageSizeInBytes());
+  if (buffer.size() != values * io->GetComponentSize())
+    throw Error(path + ": unsupported voxel layout");
+  itk::ImageIORegion region(3);
+  for (int a = 0; a < 3; ++a)
+  {
+    region.SetIndex(a, 0);
+    region.SetSize(a, itk::SizeValueType(map.dims[a]));
+  }
+  io->SetIORegion(region);
+  try
+  {
+    io->Read(buffer.data());
+  }
+  catch (const itk::ExceptionObject&)
+  {
+    throw Error(path + ": corrupt or truncated image data");
+  }
+  const char* data = buffer.data();
+  switch (component)
+  {
+    case itk::IOComponentEnum::UCHAR: ToLabels(reinterpret_cast<const std::uint8_t*>(data), values, path, map.labels); break;
+    case itk::IOComponentEnum::CHAR: ToLabels(reinterpret_cast<const std::int8_t*>(data), values, path, map.labels); break;
+    case itk::IOComponentEnum::USHORT: ToLabels(reinterpret_cast<const std::uint16_t*>(data), values, path, map.labels); break;
+    case itk::IOComponentEnum::SHORT: ToLabels(reinterpret_cast<const std::int16_t*>(data), values, path, map.labels); break;
+    case itk::IOComponentEnum::UINT: ToLabels(reinterpret_cast<const std::uint32_t*>(data), values, path, map.labels); break;
+    case itk::IOComponentEnum::INT: ToLabels(reinterpret_cast<const std::int32_t*>(data), values, path, map.labels); break;
+    case itk::IOComponentEnum::ULONG: ToLabels(reinterpret_cast<const unsigned long*>(data), values, path, map.labels); break;
+    case itk::IOComponentEnum::LONG: ToLabels(reinterpret_cast<const long*>(data), values, path, map.labels); break;
+    case itk::IOComponentEnum::ULONGLONG: ToLabels(reinterpret_cast<const unsigned long long*>(data), values, path, map.labels); break;
+    case itk::IOComponentEnum::LONGLONG: ToLabels(reinterpret_cast<const long long*>(data), values, path, map.labels); break;
+    default: throw Error(path + ": unsupported voxel type");
+  }
+  return map;
+}
+
+} // namespace
+
+double Labelmap::Spacing(int axis) const
+{
+  return std::sqrt(indexToLPS[axis] * indexToLPS[axis] + indexToLPS[4 + axis] * indexToLPS[4 + axis] +
+                   indexToLPS[8 + axis] * indexToLPS[8 + axis]);
+}
+
+bool IsLabelmapFile(const std::string& path)
+{
+  for (const char* ext : {".nii", ".nii.gz", ".nrrd", ".nhdr", ".mha", ".mhd"})
+    if (EndsWith(path, ext))
+      return true;
+  return false;
+}
+
+Labelmap ReadLabelmap(const std::string& path)
+{
+  RequireFile(path);
+  if (EndsWith(path, ".nii") || EndsWith(path, ".nii.gz"))
+    return ReadNifti(path);
+  if (EndsWith(path, ".nrrd") || EndsWith(path, ".nhdr"))
+    return ReadWithItk(path, true);
+  if (EndsWith(path, ".mha") || EndsWith(path, ".mhd"))
+    return ReadWithItk(path, false);
+  throw Error(path + ": not a labelmap file (.nii, .nii.gz, .nrrd, .seg.nrrd, .nhdr, .mha or .mhd)");
+}
+
+} // namespace medialabc

@@ -1,0 +1,226 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "LabelmapSurface.h"
+
+#include "IO/FromPolyData.h"
+#include "IO/QuietVtkWarnings.h"
+#include "Types.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCleanPolyData.h>
+#include <vtkDataArray.h>
+#include <vtkDiscreteFlyingEdges3D.h>
+#include <vtkImageData.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataConnectivityFilter.h>
+#include <vtkReverseSense.h>
+#include <vtkTransform.h>
+#include <vtkTransformPolyDataFilter.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkWindowedSincPolyDataFilter.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace medialabc {
+namespace {
+
+/// Signed volumes enclosed by the triangles of each region (`regions` per cell, or all in region 0).
+std::vector<double> RegionVolumes(vtkPolyData* mesh, vtkDataArray* regions, int count)
+{
+  std::vector<double> volumes(std::size_t(std::max(count, 1)), 0.0);
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  vtkIdType cell = 0;
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids); ++cell)
+  {
+    if (n != 3)
+      continue;
+    double a[3], b[3], c[3];
+    mesh->GetPoint(ids[0], a);
+    mesh->GetPoint(ids[1], b);
+    mesh->GetPoint(ids[2], c);
+    const double v = (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                      a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
+    volumes[regions ? std::size_t(regions->GetTuple1(cell)) : 0] += v;
+  }
+  return volumes;
+}
+
+std::string Mm3(double v)
+{
+  std::ostringstream s;
+  s.precision(v < 10 ? 2 : 0);
+  s << std::fixed << v << " mm^3";
+  return s.str();
+}
+
+} // namespace
+
+LabelmapSegment ResolveLabel(const Labelmap& map, const std::string& label, const std::string& file)
+{
+  const auto named = map.segments.find(label);
+  if (named != map.segments.end())
+    return named->second;
+  char* end = nullptr;
+  const long value = std::strtol(label.c_str(), &end, 10);
+  if (!label.empty() && *end == '\0' && value >= std::numeric_limits<std::int32_t>::min() &&
+      value <= std::numeric_limits<std::int32_t>::max())
+  {
+    LabelmapSegment segment{int(value), 0};
+    if (map.layers > 1)
+    {
+      int found = 0;
+      for (const auto& [name, s] : map.segments)
+        if (s.label == segment.label)
+          segment = s, ++found;
+      if (found != 1)
+        throw Error(file + ": label " + label + " is in " + std::to_string(found) + " of its " +
+                    std::to_string(map.layers) + " layers: give the segment's name");
+    }
+    return segment;
+  }
+  std::string names;
+  for (const auto& [name, s] : map.segments)
+    names += (names.empty() ? "" : ", ") + ("'" + name + "'");
+  throw Error(file + ": no segment named '" + label + "'" +
+              (names.empty() ? std::string(" (the file names no segments; give a label number)")
+                             : " (its segments: " + names + ")"));
+}
+
+LabelSurface ExtractLabelSurface(const Labelmap& map, const LabelmapSegment& segment, const std::string& name,
+                                 const LabelSurfaceOptions& options)
+{
+  const std::string what = "label " + name;
+  // The label's bounding box; a voxel on the image border would leave the surface open there.
+  std::array<int, 3> lo{map.dims}, hi{-1, -1, -1};
+  LabelSurface result;
+  for (int k = 0; k < map.dims[2]; ++k)
+    for (int j = 0; j < map.dims[1]; ++j)
+      for (int i = 0; i < map.dims[0]; ++i)
+        if (map.At(i, j, k, segment.layer) == segment.label)
+        {
+          const int ijk[3] = {i, j, k};
+          for (int a = 0; a < 3; ++a)
+            lo[a] = std::min(lo[a], ijk[a]), hi[a] = std::max(hi[a], ijk[a]);
+          ++result.voxels;
+        }
+  if (result.voxels == 0)
+    throw Error(what + ": no voxel has this label (absent or empty)");
+  for (int a = 0; a < 3; ++a)
+    if (lo[a] == 0 || hi[a] == map.dims[a] - 1)
+      throw Error(what + " touches the image border (index " + std::to_string(lo[a] == 0 ? 0 : hi[a]) + " of axis " +
+                  "IJK"[a] + "): its surface would be open there");
+
+  // A binary mask of the box and a ring of background, in index coordinates.
+  vtkNew<vtkImageData> mask;
+  mask->SetOrigin(lo[0] - 1, lo[1] - 1, lo[2] - 1);
+  mask->SetDimensions(hi[0] - lo[0] + 3, hi[1] - lo[1] + 3, hi[2] - lo[2] + 3);
+  vtkNew<vtkUnsignedCharArray> inside;
+  inside->SetNumberOfTuples(vtkIdType(hi[0] - lo[0] + 3) * (hi[1] - lo[1] + 3) * (hi[2] - lo[2] + 3));
+  unsigned char* m = inside->GetPointer(0);
+  for (int k = lo[2] - 1; k <= hi[2] + 1; ++k)
+    for (int j = lo[1] - 1; j <= hi[1] + 1; ++j)
+      for (int i = lo[0] - 1; i <= hi[0] + 1; ++i)
+        *m++ = map.At(i, j, k, segment.layer) == segment.label ? 1 : 0;
+  mask->GetPointData()->SetScalars(inside);
+
+  QuietVtkWarnings quiet;
+  vtkNew<vtkDiscreteFlyingEdges3D> contour;
+  contour->SetInputData(mask);
+  contour->SetValue(0, 1);
+  contour->ComputeNormalsOff();
+  contour->ComputeGradientsOff();
+  contour->ComputeScalarsOff();
+
+  // The largest component; the others (specks, a detached piece) are named with their volumes.
+  vtkNew<vtkPolyDataConnectivityFilter> components;
+  components->SetInputConnection(contour->GetOutputPort());
+  components->SetExtractionModeToAllRegions();
+  components->ColorRegionsOn();
+  components->Update();
+  const int regions = components->GetNumberOfExtractedRegions();
+  const std::vector<double> volumes = RegionVolumes(
+    components->GetOutput(), components->GetOutput()->GetCellData()->GetArray("RegionId"), regions);
+  const double voxelVolume = std::abs(vtkMatrix4x4::Determinant(map.indexToLPS.data()));
+  int largest = 0;
+  for (int r = 1; r < regions; ++r)
+    if (std::abs(volumes[r]) > std::abs(volumes[largest]))
+      largest = r;
+  if (regions > 1)
+  {
+    std::vector<double> others;
+    for (int r = 0; r < regions; ++r)
+      if (r != largest)
+        others.push_back(std::abs(volumes[r]) * voxelVolume);
+    std::sort(others.rbegin(), others.rend());
+    std::string list;
+    for (std::size_t o = 0; o < others.size() && o < 5; ++o)
+      list += (o ? ", " : "") + Mm3(others[o]);
+    if (others.size() > 5)
+      list += ", ...";
+    result.warnings.push_back(what + ": kept the largest of " + std::to_string(regions) + " connected pieces (" +
+                              Mm3(std::abs(volumes[largest]) * voxelVolume) + "), dropped " +
+                              std::to_string(others.size()) + ": " + list);
+  }
+  components->SetExtractionModeToSpecifiedRegions();
+  components->InitializeSpecifiedRegionList();
+  components->AddSpecifiedRegion(largest);
+  components->ColorRegionsOff();
+  vtkNew<vtkCleanPolyData> clean;
+  clean->SetInputConnection(components->GetOutputPort());
+  clean->PointMergingOff();
+
+  // Smoothing in index space (the staircase is a voxel's size in every index direction).
+  vtkNew<vtkWindowedSincPolyDataFilter> smooth;
+  smooth->SetInputConnection(clean->GetOutputPort());
+  smooth->SetNumberOfIterations(options.smoothingIterations);
+  smooth->SetPassBand(options.passBand);
+  smooth->NormalizeCoordinatesOn();
+  smooth->BoundarySmoothingOff();
+  smooth->FeatureEdgeSmoothingOff();
+  smooth->NonManifoldSmoothingOn();
+
+  vtkNew<vtkTransform> toLPS;
+  toLPS->SetMatrix(map.indexToLPS.data());
+  vtkNew<vtkTransformPolyDataFilter> transform;
+  transform->SetTransform(toLPS);
+  if (options.smoothingIterations > 0)
+    transform->SetInputConnection(smooth->GetOutputPort());
+  else
+    transform->SetInputConnection(clean->GetOutputPort());
+  transform->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+  transform->Update();
+  vtkSmartPointer<vtkPolyData> surface = transform->GetOutput();
+
+  // A mirroring matrix (negative determinant) turns outward triangles inward: orient by the volume.
+  if (RegionVolumes(surface, nullptr, 1)[0] < 0)
+  {
+    vtkNew<vtkReverseSense> reverse;
+    reverse->SetInputData(surface);
+    reverse->ReverseCellsOn();
+    reverse->ReverseNormalsOff();
+    reverse->Update();
+    surface = reverse->GetOutput();
+  }
+  result.surface = surface;
+  result.volume = RegionVolumes(surface, nullptr, 1)[0];
+
+  MeshDiagnostics diag;
+  const SurfaceMesh mesh = CleanMesh(FromPolyData(surface, what), diag);
+  result.diagnostics = Diagnose(mesh, diag);
+  const std::string problem = Problem(result.diagnostics);
+  if (!result.diagnostics.IsClosedManifold() || result.diagnostics.components != 1 || !problem.empty())
+    throw Error(what + ": the surface is not a closed 2-manifold (" +
+                (problem.empty() ? std::string("several components") : problem) + ")");
+  return result;
+}
+
+} // namespace medialabc

@@ -1,0 +1,45 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The surface of one label of a labelmap, as the pipeline's input meshes are: closed, 2-manifold,
+// outward, one component, in LPS mm. Discrete flying edges in index space, windowed-sinc smoothing
+// (volume-preserving), then the voxel -> LPS matrix.
+#pragma once
+
+#include "IO/LabelmapReader.h"
+#include "MeshCheck.h"
+
+#include <vtkSmartPointer.h>
+
+#include <string>
+#include <vector>
+
+class vtkPolyData;
+
+namespace medialabc {
+
+struct LabelSurfaceOptions
+{
+  int smoothingIterations = 20;  // windowed-sinc iterations; 0 = the voxel staircase as extracted
+  double passBand = 0.01;        // windowed-sinc pass band (3D Slicer's default, smoothing factor 0.5)
+};
+
+struct LabelSurface
+{
+  vtkSmartPointer<vtkPolyData> surface;  // LPS mm, outward triangles
+  MeshDiagnostics diagnostics;           // of `surface` (MeshCheck)
+  double volume = 0.0;                   // enclosed, mm^3
+  std::int64_t voxels = 0;               // of the label (all components)
+  std::vector<std::string> warnings;
+};
+
+/// The value and layer a label given as a number or a .seg.nrrd segment name stands for. Throws Error
+/// listing the segment names when `label` is neither a number nor one of them.
+LabelmapSegment ResolveLabel(const Labelmap& map, const std::string& label, const std::string& file);
+
+/// The surface of the voxels equal to `segment.label` in `segment.layer`. Throws Error (naming `name`,
+/// the label as the user gave it) when no voxel has the label, when one touches the image border (the
+/// surface would be open) or when the result is not a closed 2-manifold. Keeps the largest connected
+/// component, with a warning giving the others' volumes. O(voxels of the label's bounding box).
+LabelSurface ExtractLabelSurface(const Labelmap& map, const LabelmapSegment& segment, const std::string& name,
+                                 const LabelSurfaceOptions& options = {});
+
+} // namespace medialabc
