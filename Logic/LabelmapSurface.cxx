@@ -6,7 +6,6 @@
 #include "Types.h"
 
 #include <vtkCellArray.h>
-#include <vtkCellData.h>
 #include <vtkCleanPolyData.h>
 #include <vtkDataArray.h>
 #include <vtkDiscreteFlyingEdges3D.h>
@@ -31,15 +30,14 @@
 namespace medialabc {
 namespace {
 
-/// Signed volumes enclosed by the triangles of each region (`regions` per cell, or all in region 0).
+/// Signed volumes enclosed by the triangles of each region (`regions` per point, or all in region 0).
 std::vector<double> RegionVolumes(vtkPolyData* mesh, vtkDataArray* regions, int count)
 {
   std::vector<double> volumes(std::size_t(std::max(count, 1)), 0.0);
   vtkCellArray* polys = mesh->GetPolys();
   vtkIdType n = 0;
   const vtkIdType* ids = nullptr;
-  vtkIdType cell = 0;
-  for (polys->InitTraversal(); polys->GetNextCell(n, ids); ++cell)
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
   {
     if (n != 3)
       continue;
@@ -49,7 +47,7 @@ std::vector<double> RegionVolumes(vtkPolyData* mesh, vtkDataArray* regions, int 
     mesh->GetPoint(ids[2], c);
     const double v = (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
                       a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0;
-    volumes[regions ? std::size_t(regions->GetTuple1(cell)) : 0] += v;
+    volumes[regions ? std::size_t(regions->GetTuple1(ids[0])) : 0] += v;
   }
   return volumes;
 }
@@ -148,7 +146,7 @@ LabelSurface ExtractLabelSurface(const Labelmap& map, const LabelmapSegment& seg
   components->Update();
   const int regions = components->GetNumberOfExtractedRegions();
   const std::vector<double> volumes = RegionVolumes(
-    components->GetOutput(), components->GetOutput()->GetCellData()->GetArray("RegionId"), regions);
+    components->GetOutput(), components->GetOutput()->GetPointData()->GetArray("RegionId"), regions);
   const double voxelVolume = std::abs(vtkMatrix4x4::Determinant(map.indexToLPS.data()));
   int largest = 0;
   for (int r = 1; r < regions; ++r)

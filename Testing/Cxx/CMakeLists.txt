@@ -10,6 +10,12 @@ target_sources(MedialABCCoreTests PRIVATE TestOffReader.cxx) # the OFF reader, L
 target_link_libraries(MedialABCCoreTests PRIVATE MedialABCTestMeshes GTest::gtest_main)
 gtest_discover_tests(MedialABCCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
 
+# Labelmaps to surfaces: an asymmetric shape on oblique, anisotropic grids in every labelmap format.
+find_package(ZLIB REQUIRED)
+add_executable(MedialABCLabelmapTests TestLabelmap.cxx)
+target_link_libraries(MedialABCLabelmapTests PRIVATE vtkSlicerMedialABCModuleLogic ZLIB::ZLIB GTest::gtest_main)
+gtest_discover_tests(MedialABCLabelmapTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
+
 # Phantom accuracy: the fixture makes the phantoms once, the tests read them.
 set(PHANTOM_DIR ${CMAKE_BINARY_DIR}/Testing/phantoms)
 foreach(seed 1 2 3)
