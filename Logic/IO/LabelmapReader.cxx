@@ -18,8 +18,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <sstream>
 
@@ -210,6 +212,60 @@ Labelmap ReadNifti(const std::string& path)
   return map;
 }
 
+/// ITK's description of a failure in one line, without the class, its address and the method.
+std::string FirstLine(const std::string& text)
+{
+  std::string line = text.substr(0, text.find('\n'));
+  const std::size_t object = line.find("): ");
+  if (object != std::string::npos)
+    line = line.substr(object + 3);
+  for (const std::string method : {"ReadImageInformation: ", "Read: "})
+    if (line.rfind(method, 0) == 0)
+      line = line.substr(method.size());
+  while (!line.empty() && (line.back() == ' ' || line.back() == ':'))
+    line.pop_back();
+  return line;
+}
+
+/// The fields of a NRRD ("key: value") or MetaImage ("Key = value") header, read by hand only for what
+/// teem and MetaIO refuse with an unclear message: a 2-D image, a geometry that is not finite.
+std::map<std::string, std::string> HeaderFields(const std::string& path, const std::string& separator)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::map<std::string, std::string> fields;
+  std::string line;
+  for (int n = 0; n < 1000 && std::getline(in, line) && !line.empty(); ++n)
+  {
+    const std::size_t at = line.find(separator);
+    if (at != std::string::npos && line[0] != '#')
+      fields[line.substr(0, at)] = line.substr(at + separator.size());
+  }
+  return fields;
+}
+
+void RequireHeader(const std::string& path, bool nrrd)
+{
+  const auto fields = HeaderFields(path, nrrd ? ": " : " = ");
+  const auto dimension = fields.find(nrrd ? "dimension" : "NDims");
+  if (dimension != fields.end() && std::atoi(dimension->second.c_str()) > 0 && std::atoi(dimension->second.c_str()) < 3)
+  {
+    const auto sizes = fields.find(nrrd ? "sizes" : "DimSize");
+    throw Error(path + ": a " + dimension->second + "-D image (sizes " + (sizes == fields.end() ? "?" : sizes->second) +
+                "); a labelmap must be 3-D");
+  }
+  for (const char* key : {"space directions", "space origin", "spacings", "TransformMatrix", "Rotation", "Orientation",
+                          "Offset", "Origin", "Position", "ElementSpacing", "ElementSize"})
+  {
+    const auto field = fields.find(key);
+    if (field == fields.end())
+      continue;
+    std::string value = field->second;
+    std::transform(value.begin(), value.end(), value.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (value.find("nan") != std::string::npos || value.find("inf") != std::string::npos)
+      throw Error(path + ": the image geometry (" + key + ") is not finite");
+  }
+}
+
 std::string MetaData(const itk::MetaDataDictionary& dict, const std::string& key)
 {
   std::string value;
@@ -246,6 +302,19 @@ void ReadSegments(const itk::MetaDataDictionary& dict, Labelmap& map, const std:
   }
 }
 
+/// While alive, std::cerr prints nothing.
+class QuietStderr
+{
+public:
+  QuietStderr() : saved_(std::cerr.rdbuf(nullptr)) {}
+  ~QuietStderr() { std::cerr.rdbuf(saved_); }
+  QuietStderr(const QuietStderr&) = delete;
+  QuietStderr& operator=(const QuietStderr&) = delete;
+
+private:
+  std::streambuf* saved_;
+};
+
 /// NRRD and MetaImage with ITK, whose geometry is already LPS (ITK turns a NRRD's RAS space into LPS).
 Labelmap ReadWithItk(const std::string& path, bool nrrd)
 {
@@ -257,14 +326,16 @@ Labelmap ReadWithItk(const std::string& path, bool nrrd)
   const std::string format = nrrd ? "NRRD" : "MetaImage";
   if (!io->CanReadFile(path.c_str()))
     throw Error(path + ": not a " + format + " file");
+  RequireHeader(path, nrrd);
+  QuietStderr quiet; // MetaIO prints its parse errors to std::cerr
   io->SetFileName(path);
   try
   {
     io->ReadImageInformation();
   }
-  catch (const itk::ExceptionObject&)
+  catch (const itk::ExceptionObject& e)
   {
-    throw Error(path + ": not a valid " + format + " header");
+    throw Error(path + ": not a valid " + format + " header (" + FirstLine(e.GetDescription()) + ")");
   }
   Labelmap map;
   const int dimensions = int(io->GetNumberOfDimensions());
@@ -307,9 +378,9 @@ Labelmap ReadWithItk(const std::string& path, bool nrrd)
   {
     io->Read(buffer.data());
   }
-  catch (const itk::ExceptionObject&)
+  catch (const itk::ExceptionObject& e)
   {
-    throw Error(path + ": corrupt or truncated image data");
+    throw Error(path + ": corrupt or truncated image data (" + FirstLine(e.GetDescription()) + ")");
   }
   const char* data = buffer.data();
   switch (component)

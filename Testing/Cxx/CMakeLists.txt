@@ -63,6 +63,10 @@ add_test(NAME cli.hostile_user
          COMMAND bash ${PROJECT_SOURCE_DIR}/Testing/CLI/cli_hostile_tests.sh ${CMAKE_BINARY_DIR}/bin
                  ${PHANTOM_DIR}/seed1 ${CMAKE_BINARY_DIR}/Testing/cli-hostile)
 set_tests_properties(cli.hostile_user PROPERTIES FIXTURES_REQUIRED phantoms LABELS "cli")
+add_test(NAME cli.labelmap_mesh
+         COMMAND bash ${PROJECT_SOURCE_DIR}/Testing/CLI/cli_labelmap_tests.sh ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_BINARY_DIR}/Testing/cli-labelmap)
+set_tests_properties(cli.labelmap_mesh PROPERTIES LABELS "cli")
 
 # Inputs the fuzzers found crashing a reader, each now refused with one clear line.
 add_test(NAME fuzz.regressions
