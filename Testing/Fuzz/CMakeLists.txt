@@ -29,6 +29,7 @@ get_filename_component(ROOT ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
 # The readers and what they call; the scene reader needs the result writer, hence the whole core.
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS ${ROOT}/Logic/Core/*.cxx)
 file(GLOB IO_SOURCES CONFIGURE_DEPENDS ${ROOT}/Logic/IO/*.cxx) # one reader per mesh format and their helpers
+list(FILTER IO_SOURCES EXCLUDE REGEX "/Labelmap[^/]*\\.cxx$") # the labelmap readers need ITK, and no target calls them
 add_library(FuzzLogic STATIC
   ${CORE_SOURCES}
   ${IO_SOURCES}
