@@ -34,6 +34,7 @@ find_package(VTK REQUIRED COMPONENTS
   RenderingFreeType InteractionStyle IOImage)
 # ITK reads NRRD and MetaImage labelmaps with their direction matrix (VTK 9.1's readers drop it).
 find_package(ITK 5 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONRRD ITKIOMeta)
+find_package(OpenMesh REQUIRED CONFIG) # the decimation of labelmap surfaces (CONFIG: not CGAL's FindOpenMesh)
 find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
 find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// `medialabc mesh --labelmap SEG --label N|NAME --out MESH.vtp|.stl [--smoothing K] [--force]`.
+// `medialabc mesh --labelmap SEG --label N|NAME --out MESH.vtp|.stl [--smoothing K] [--edge-length MM] [--force]`.
 #include "Commands.h"
 
 #include "Arguments.h"
@@ -87,9 +87,15 @@ int Mesh(const std::vector<std::string>& args)
         throw UsageError("--smoothing expects a whole number of iterations from 0 to 1000, got '" + args[i] + "'");
       options.smoothingIterations = int(k);
     }
+    else if (a == "--edge-length" && value)
+    {
+      options.targetEdgeLength = ParseNumber(args[++i], "--edge-length");
+      if (options.targetEdgeLength < 0 || options.targetEdgeLength > 100)
+        throw UsageError("--edge-length expects mm from 0 (no decimation) to 100, got '" + args[i] + "'");
+    }
     else if (a == "--force")
       force = true;
-    else if (a == "--labelmap" || a == "--label" || a == "--out" || a == "--smoothing")
+    else if (a == "--labelmap" || a == "--label" || a == "--out" || a == "--smoothing" || a == "--edge-length")
       throw UsageError(a + " needs a value");
     else
       throw UsageError("unknown option '" + a + "'");
@@ -129,8 +135,10 @@ int Mesh(const std::vector<std::string>& args)
   std::printf("label %s (value %d%s): %lld voxels of %.3g x %.3g x %.3g mm\n", label.c_str(), segment.label,
               map.layers > 1 ? (", layer " + std::to_string(segment.layer)).c_str() : "",
               static_cast<long long>(surface.voxels), map.Spacing(0), map.Spacing(1), map.Spacing(2));
-  std::printf("surface: %d faces, %d vertices, volume %.1f mm^3, smoothing %d, closed 2-manifold, LPS\n",
-              surface.diagnostics.faces, surface.diagnostics.vertices, surface.volume, options.smoothingIterations);
+  std::printf("surface: %d faces, %d vertices, volume %.1f mm^3, smoothing %d, %s, closed 2-manifold, LPS\n",
+              surface.diagnostics.faces, surface.diagnostics.vertices, surface.volume, options.smoothingIterations,
+              options.targetEdgeLength > 0 ? ("decimated to edges of " + std::to_string(options.targetEdgeLength).substr(0, 5) + " mm").c_str()
+                                           : "not decimated");
   std::printf("wrote %s in %.2f s\n", out.c_str(), seconds);
   return 0;
 }

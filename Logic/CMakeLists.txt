@@ -79,6 +79,6 @@ add_library(vtkSlicerMedialABCModuleLogic STATIC
 )
 target_include_directories(vtkSlicerMedialABCModuleLogic PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vtkSlicerMedialABCModuleLogic PUBLIC vtkSlicerMedialABCModuleMRML MedialABCIOBase MedialABCCore ${VTK_LIBRARIES} nlohmann_json::nlohmann_json
-                      PRIVATE ${ITK_LIBRARIES})
+                      PRIVATE ${ITK_LIBRARIES} OpenMeshCore OpenMeshTools)
 target_include_directories(vtkSlicerMedialABCModuleLogic SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 set_target_properties(vtkSlicerMedialABCModuleLogic PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -5,6 +5,13 @@
 #include "IO/QuietVtkWarnings.h"
 #include "Types.h"
 
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>
+#include <OpenMesh/Tools/Decimater/ModEdgeLengthT.hh>
+#include <OpenMesh/Tools/Decimater/ModNormalDeviationT.hh>
+#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
+
 #include <vtkCellArray.h>
 #include <vtkCleanPolyData.h>
 #include <vtkDataArray.h>
@@ -60,7 +67,74 @@ std::string Mm3(double v)
   return s.str();
 }
 
+struct DoubleTraits : OpenMesh::DefaultTraits
+{
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+};
+using HalfedgeMesh = OpenMesh::TriMesh_ArrayKernelT<DoubleTraits>;
+
 } // namespace
+
+vtkSmartPointer<vtkPolyData> Decimated(vtkPolyData* surface, double edgeLength)
+{
+  HalfedgeMesh mesh;
+  std::vector<HalfedgeMesh::VertexHandle> vertices;
+  for (vtkIdType v = 0; v < surface->GetNumberOfPoints(); ++v)
+  {
+    double p[3];
+    surface->GetPoint(v, p);
+    vertices.push_back(mesh.add_vertex({p[0], p[1], p[2]}));
+  }
+  vtkCellArray* polys = surface->GetPolys();
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  for (polys->InitTraversal(); polys->GetNextCell(n, ids);)
+    if (n == 3 && !mesh.add_face(vertices[ids[0]], vertices[ids[1]], vertices[ids[2]]).is_valid())
+      throw Error("decimation: the surface is not a 2-manifold");
+  mesh.request_face_normals();
+  mesh.update_face_normals();
+
+  namespace D = OpenMesh::Decimater;
+  D::DecimaterT<HalfedgeMesh> decimater(mesh);
+  D::ModQuadricT<HalfedgeMesh>::Handle quadric;  // the order of collapses
+  D::ModEdgeLengthT<HalfedgeMesh>::Handle length;
+  D::ModNormalDeviationT<HalfedgeMesh>::Handle normals;
+  D::ModAspectRatioT<HalfedgeMesh>::Handle aspect;
+  decimater.add(quadric);
+  decimater.module(quadric).unset_max_err();
+  decimater.add(length);
+  decimater.module(length).set_edge_length(edgeLength);
+  decimater.module(length).set_binary(true);
+  decimater.add(normals);
+  decimater.module(normals).set_normal_deviation(20.0);
+  decimater.add(aspect);
+  decimater.module(aspect).set_aspect_ratio(5.0);
+  decimater.module(aspect).set_binary(true);
+  decimater.initialize();
+  decimater.decimate();
+  mesh.garbage_collection();
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const auto v : mesh.vertices())
+  {
+    const auto& p = mesh.point(v);
+    points->InsertNextPoint(p[0], p[1], p[2]);
+  }
+  vtkNew<vtkCellArray> triangles;
+  for (const auto f : mesh.faces())
+  {
+    vtkIdType corner[3], k = 0;
+    for (const auto v : mesh.fv_range(f))
+      corner[k++] = v.idx();
+    triangles->InsertNextCell(3, corner);
+  }
+  vtkSmartPointer<vtkPolyData> out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(points);
+  out->SetPolys(triangles);
+  return out;
+}
 
 LabelmapSegment ResolveLabel(const Labelmap& map, const std::string& label, const std::string& file)
 {
@@ -197,6 +271,8 @@ LabelSurface ExtractLabelSurface(const Labelmap& map, const LabelmapSegment& seg
   transform->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
   transform->Update();
   vtkSmartPointer<vtkPolyData> surface = transform->GetOutput();
+  if (options.targetEdgeLength > 0)
+    surface = Decimated(surface, options.targetEdgeLength);
 
   // A mirroring matrix (negative determinant) turns outward triangles inward: orient by the volume.
   if (RegionVolumes(surface, nullptr, 1)[0] < 0)

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The surface of one label of a labelmap, as the pipeline's input meshes are: closed, 2-manifold,
 // outward, one component, in LPS mm. Discrete flying edges in index space, windowed-sinc smoothing
-// (volume-preserving), then the voxel -> LPS matrix.
+// (volume-preserving), then the voxel -> LPS matrix, then, if asked, OpenMesh's decimater (quadric error,
+// no edge longer than the target, normal deviation and aspect ratio bounded).
 #pragma once
 
 #include "IO/LabelmapReader.h"
@@ -20,6 +21,7 @@ struct LabelSurfaceOptions
 {
   int smoothingIterations = 20;  // windowed-sinc iterations; 0 = the voxel staircase as extracted
   double passBand = 0.01;        // windowed-sinc pass band (3D Slicer's default, smoothing factor 0.5)
+  double targetEdgeLength = 0.0; // mm: collapse edges shorter than this; 0 = no decimation
 };
 
 struct LabelSurface
@@ -30,6 +32,11 @@ struct LabelSurface
   std::int64_t voxels = 0;               // of the label (all components)
   std::vector<std::string> warnings;
 };
+
+/// `surface` (a closed 2-manifold) with every edge shorter than `edgeLength` mm collapsed where the
+/// quadric error decides, no collapse turning a face normal by more than 20 degrees, making a triangle
+/// of aspect ratio above 5 or breaking the manifold (OpenMesh's link condition).
+vtkSmartPointer<vtkPolyData> Decimated(vtkPolyData* surface, double edgeLength);
 
 /// The value and layer a label given as a number or a .seg.nrrd segment name stands for. Throws Error
 /// listing the segment names when `label` is neither a number nor one of them.

@@ -114,6 +114,8 @@ check "no warning for one piece" '[ ! -s stderr ]'
 check "mesh by segment name to .stl" '[ $? -eq 0 ] && [ -s lv.stl ] && grep -q "value 1" stdout'
 "$bin" mesh --labelmap good.nii.gz --label 2 --out aorta.vtp >stdout 2>stderr
 check "mesh from .nii.gz" '[ $? -eq 0 ] && [ -s aorta.vtp ]'
+"$bin" mesh --labelmap good.nrrd --label 1 --out lv-decimated.vtp --edge-length 1.2 >stdout 2>stderr
+check "--edge-length decimates" '[ $? -eq 0 ] && grep -q "decimated to edges of 1.2" stdout && [ "$(grep -o "^surface: [0-9]*" stdout | grep -o "[0-9]*$")" -lt 2000 ]'
 sum=$(md5sum < lv.vtp)
 expect_error exists "exists (--force replaces it)" -- "$bin" mesh --labelmap good.nrrd --label 2 --out lv.vtp
 check "the existing file survives" '[ "$(md5sum < lv.vtp)" = "$sum" ]'
@@ -150,6 +152,7 @@ expect_error no-label "needs --labelmap, --label and --out" -- "$bin" mesh --lab
 expect_error bad-smoothing "--smoothing expects" -- "$bin" "${M[@]}" --labelmap good.nrrd --label 1 --smoothing -3
 mkdir -p dir.vtp
 expect_error out-is-folder-vtp "is a folder" -- "$bin" mesh --labelmap good.nrrd --label 1 --out dir.vtp --force
+expect_error bad-edge-length "--edge-length expects" -- "$bin" "${M[@]}" --labelmap good.nrrd --label 1 --edge-length nan
 expect_error out-folder-missing "its folder does not exist" -- "$bin" mesh --labelmap good.nrrd --label 1 --out no/such/out.vtp
 
 echo "cli_labelmap_tests: $pass passed, $fail failed"

@@ -274,15 +274,17 @@ protected:
 
   /// The surface of label 1 of `file` against the analytic shape: every vertex within half a voxel
   /// diagonal (plus 0.15 mm for smoothing and the first-order distance), the volume within 3 %.
-  static void ExpectShape(const std::string& file, int smoothing = 20)
+  static LabelSurface ExpectShape(const std::string& file, int smoothing = 20, double edgeLength = 0.0,
+                                  double extraTolerance = 0.0, double volumeTolerance = 0.03)
   {
     const Labelmap map = ReadLabelmap(file);
     for (int a = 0; a < 3; ++a)
       EXPECT_NEAR(map.Spacing(a), kSpacing[a], 1e-5) << file;
     LabelSurfaceOptions options;
     options.smoothingIterations = smoothing;
+    options.targetEdgeLength = edgeLength;
     const LabelSurface s = ExtractLabelSurface(map, ResolveLabel(map, "1", file), "1", options);
-    const double tolerance = 0.5 * std::sqrt(0.4 * 0.4 + 0.5 * 0.5 + 0.7 * 0.7) + 0.15;
+    const double tolerance = 0.5 * std::sqrt(0.4 * 0.4 + 0.5 * 0.5 + 0.7 * 0.7) + 0.15 + extraTolerance;
     double worst = 0;
     vtkPoints* points = s.surface->GetPoints();
     for (vtkIdType v = 0; v < points->GetNumberOfPoints(); ++v)
@@ -293,13 +295,14 @@ protected:
     }
     EXPECT_LT(worst, tolerance) << file << ": a vertex is " << worst << " mm off the true surface";
     EXPECT_GT(s.volume, 0) << file << ": inward triangles";
-    EXPECT_NEAR(s.volume, trueVolume_, 0.03 * trueVolume_) << file;
+    EXPECT_NEAR(s.volume, trueVolume_, volumeTolerance * trueVolume_) << file;
     EXPECT_TRUE(s.diagnostics.IsClosedManifold()) << file;
     EXPECT_EQ(s.diagnostics.components, 1) << file;
     EXPECT_TRUE(s.warnings.empty()) << file;
     std::printf("%s: %d faces, worst vertex %.3f mm (tolerance %.3f), volume %.1f mm^3 (true %.1f)\n",
                 std::filesystem::path(file).filename().c_str(), s.diagnostics.faces, worst, tolerance, s.volume,
                 trueVolume_);
+    return s;
   }
 
   static std::filesystem::path dir_;
@@ -347,6 +350,16 @@ TEST_F(LabelmapFiles, UnsmoothedStaircase)
 {
   WriteNrrd(Path("staircase.nrrd"), MakeGrid(false), "LPS", false);
   ExpectShape(Path("staircase.nrrd"), 0);
+}
+
+/// Decimation to 1.2 mm edges: far fewer faces, still closed and on the shape (0.1 mm more allowed; the
+/// halfedge collapses cut corners of the convex shape: 2.4 % of volume measured, 5 % allowed).
+TEST_F(LabelmapFiles, DecimatedToEdgeLength)
+{
+  WriteNrrd(Path("decimate.nrrd"), MakeGrid(true), "LPS", false);
+  const LabelSurface s = ExpectShape(Path("decimate.nrrd"), 20, 1.2, 0.1, 0.05);
+  EXPECT_LT(s.diagnostics.faces, 1500);
+  EXPECT_EQ(s.diagnostics.selfIntersections, 0);
 }
 
 /// A .seg.nrrd as 3D Slicer writes it: segments named in the header; a label picked by name.
