@@ -5,12 +5,16 @@
 #include "IO/QuietVtkWarnings.h"
 #include "Types.h"
 
+// OpenMesh's VectorT leaves its coordinates uninitialised by design; GCC 12 warns inside its property vectors.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>
 #include <OpenMesh/Tools/Decimater/ModEdgeLengthT.hh>
 #include <OpenMesh/Tools/Decimater/ModNormalDeviationT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
+#pragma GCC diagnostic pop
 
 #include <vtkCellArray.h>
 #include <vtkCleanPolyData.h>

@@ -20,7 +20,7 @@ namespace medialabc {
 struct LabelSurfaceOptions
 {
   int smoothingIterations = 20;  // windowed-sinc iterations; 0 = the voxel staircase as extracted
-  double passBand = 0.01;        // windowed-sinc pass band (3D Slicer's default, smoothing factor 0.5)
+  double passBand = 0.05;        // windowed-sinc pass band: 0.01 (3D Slicer's default) took 8 % off a 3 mm tube
   double targetEdgeLength = 0.0; // mm: collapse edges shorter than this; 0 = no decimation
 };
 

@@ -408,14 +408,6 @@ double Labelmap::Spacing(int axis) const
                    indexToLPS[8 + axis] * indexToLPS[8 + axis]);
 }
 
-bool IsLabelmapFile(const std::string& path)
-{
-  for (const char* ext : {".nii", ".nii.gz", ".nrrd", ".nhdr", ".mha", ".mhd"})
-    if (EndsWith(path, ext))
-      return true;
-  return false;
-}
-
 Labelmap ReadLabelmap(const std::string& path)
 {
   RequireFile(path);

@@ -43,7 +43,4 @@ struct Labelmap
 /// this machine's memory cannot hold (with the estimate). Then refuses a corrupt or truncated file.
 Labelmap ReadLabelmap(const std::string& path);
 
-/// True for the extensions ReadLabelmap reads (.nii, .nii.gz, .nrrd, .seg.nrrd, .nhdr, .mha, .mhd).
-bool IsLabelmapFile(const std::string& path);
-
 } // namespace medialabc
