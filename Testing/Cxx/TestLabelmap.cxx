@@ -160,15 +160,19 @@ std::string Full(double v)
   return s.str();
 }
 
-/// NRRD 4 (teem's format definition): `space` names the frame the directions and origin are in.
-void WriteNrrd(const std::string& path, const Grid& g, const std::string& space, bool gzip, const std::string& extra = "")
+/// NRRD 4 (teem's format definition): `space` names the frame the directions and origin are in. With
+/// `layers` > 1 (3D Slicer's overlapping segments), a first "list" axis of that many values per voxel.
+void WriteNrrd(const std::string& path, const Grid& g, const std::string& space, bool gzip, const std::string& extra = "",
+               int layers = 1)
 {
   std::ostringstream h;
-  h << "NRRD0004\n# written by TestLabelmap\ntype: uint8\ndimension: 3\nspace: " << space << "\nsizes: " << kDims[0]
-    << " " << kDims[1] << " " << kDims[2] << "\nspace directions:";
+  h << "NRRD0004\n# written by TestLabelmap\ntype: uint8\ndimension: " << (layers > 1 ? 4 : 3) << "\nspace: " << space
+    << "\nsizes: " << (layers > 1 ? std::to_string(layers) + " " : "") << kDims[0] << " " << kDims[1] << " " << kDims[2]
+    << "\nspace directions:" << (layers > 1 ? " none" : "");
   for (int c = 0; c < 3; ++c)
     h << " (" << Full(g.steps[0][c]) << "," << Full(g.steps[1][c]) << "," << Full(g.steps[2][c]) << ")";
-  h << "\nkinds: domain domain domain\nendian: little\nencoding: " << (gzip ? "gzip" : "raw") << "\nspace origin: ("
+  h << "\nkinds: " << (layers > 1 ? "list " : "") << "domain domain domain\nendian: little\nencoding: "
+    << (gzip ? "gzip" : "raw") << "\nspace origin: ("
     << Full(g.origin[0]) << "," << Full(g.origin[1]) << "," << Full(g.origin[2]) << ")\n"
     << extra << "\n";
   const std::string data = Bytes(g.labels);
@@ -388,6 +392,33 @@ TEST_F(LabelmapFiles, SegNrrdSegmentsByName)
   {
     EXPECT_NE(std::string(e.what()).find("'left ventricle', 'speck'"), std::string::npos) << e.what();
   }
+}
+
+/// Overlapping segments: two layers, the shape in layer 1 (label 1), a box overlapping it in layer 0
+/// (also label 1); the name picks the layer, the bare number is ambiguous.
+TEST_F(LabelmapFiles, SegNrrdLayers)
+{
+  const Grid shape = MakeGrid(false);
+  Grid layered = shape;
+  layered.labels.assign(2 * shape.labels.size(), 0);
+  for (std::size_t v = 0; v < shape.labels.size(); ++v)
+  {
+    const int i = int(v % kDims[0]), j = int(v / kDims[0] % kDims[1]), k = int(v / (kDims[0] * kDims[1]));
+    layered.labels[2 * v] = (i > 10 && i < 30 && j > 10 && j < 30 && k > 5 && k < 20) ? 1 : 0;
+    layered.labels[2 * v + 1] = shape.labels[v];
+  }
+  WriteNrrd(Path("layers.seg.nrrd"), layered, "LPS", true,
+            "Segment0_Name:=box\nSegment0_LabelValue:=1\nSegment0_Layer:=0\n"
+            "Segment1_Name:=shape\nSegment1_LabelValue:=1\nSegment1_Layer:=1\n", 2);
+  const Labelmap map = ReadLabelmap(Path("layers.seg.nrrd"));
+  ASSERT_EQ(map.layers, 2);
+  const LabelmapSegment segment = ResolveLabel(map, "shape", "layers.seg.nrrd");
+  EXPECT_EQ(segment.layer, 1);
+  const LabelSurface s = ExtractLabelSurface(map, segment, "shape");
+  EXPECT_NEAR(s.volume, trueVolume_, 0.03 * trueVolume_);
+  const LabelSurface box = ExtractLabelSurface(map, ResolveLabel(map, "box", "f"), "box");
+  EXPECT_NEAR(box.volume, 19 * 19 * 14 * 0.4 * 0.5 * 0.7, 0.05 * 19 * 19 * 14 * 0.4 * 0.5 * 0.7);
+  EXPECT_THROW(ResolveLabel(map, "1", "f"), Error);
 }
 
 TEST_F(LabelmapFiles, LargestPieceKeptWithWarning)
