@@ -10,6 +10,12 @@ target_sources(MedialABCCoreTests PRIVATE TestOffReader.cxx) # the OFF reader, L
 target_link_libraries(MedialABCCoreTests PRIVATE MedialABCTestMeshes GTest::gtest_main)
 gtest_discover_tests(MedialABCCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
 
+# Labelmaps to surfaces: an asymmetric shape on oblique, anisotropic grids in every labelmap format.
+find_package(ZLIB REQUIRED)
+add_executable(MedialABCLabelmapTests TestLabelmap.cxx)
+target_link_libraries(MedialABCLabelmapTests PRIVATE vtkSlicerMedialABCModuleLogic ZLIB::ZLIB GTest::gtest_main)
+gtest_discover_tests(MedialABCLabelmapTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
+
 # Phantom accuracy: the fixture makes the phantoms once, the tests read them.
 set(PHANTOM_DIR ${CMAKE_BINARY_DIR}/Testing/phantoms)
 foreach(seed 1 2 3)
@@ -57,6 +63,10 @@ add_test(NAME cli.hostile_user
          COMMAND bash ${PROJECT_SOURCE_DIR}/Testing/CLI/cli_hostile_tests.sh ${CMAKE_BINARY_DIR}/bin
                  ${PHANTOM_DIR}/seed1 ${CMAKE_BINARY_DIR}/Testing/cli-hostile)
 set_tests_properties(cli.hostile_user PROPERTIES FIXTURES_REQUIRED phantoms LABELS "cli")
+add_test(NAME cli.labelmap_mesh
+         COMMAND bash ${PROJECT_SOURCE_DIR}/Testing/CLI/cli_labelmap_tests.sh ${CMAKE_BINARY_DIR}/bin
+                 ${CMAKE_BINARY_DIR}/Testing/cli-labelmap)
+set_tests_properties(cli.labelmap_mesh PROPERTIES LABELS "cli")
 
 # Inputs the fuzzers found crashing a reader, each now refused with one clear line.
 add_test(NAME fuzz.regressions
