@@ -163,6 +163,8 @@ LabelmapSegment ResolveLabel(const Labelmap& map, const std::string& label, cons
     }
     return segment;
   }
+  if (!label.empty() && *end == '\0') // a whole number, but not one a 32-bit label can hold
+    throw Error(file + ": label " + label + " is out of range (labels are 32-bit integers)");
   std::string names;
   for (const auto& [name, s] : map.segments)
     names += (names.empty() ? "" : ", ") + ("'" + name + "'");

@@ -128,6 +128,7 @@ M=(mesh --out out.vtp)
 expect_error missing "no such file" -- "$bin" "${M[@]}" --labelmap nothere.nrrd --label 1
 expect_error not-an-image "not a NRRD file" -- "$bin" "${M[@]}" --labelmap notes.nrrd --label 1
 expect_error absent-label "no voxel has this label" -- "$bin" "${M[@]}" --labelmap good.nrrd --label 9
+expect_error label-out-of-range "label 99999999999 is out of range" -- "$bin" "${M[@]}" --labelmap good.nrrd --label 99999999999
 expect_error border "touches the image border" -- "$bin" "${M[@]}" --labelmap border.nrrd --label 3
 expect_error unknown-name "no segment named 'heart' (its segments: 'aorta', 'left ventricle')" -- \
   "$bin" "${M[@]}" --labelmap good.seg.nrrd --label heart
