@@ -30,9 +30,8 @@ try:  # built where the MRML layer is
 except ImportError:  # pragma: no cover
     vtkMRMLMedialABCParameterNode = None
 
-__all__ = ["MedialABCError", "MedialABCCancelled", "Session", "vtkSlicerMedialABCLogic", "vtkMRMLMedialABCParameterNode",
-           "vtkMRMLMedialABCSceneIO", "STAGES",
-           "LV_STAGES"]
+__all__ = ["MedialABCError", "MedialABCCancelled", "Session", "vtkSlicerMedialABCLogic",
+           "vtkMRMLMedialABCParameterNode", "vtkMRMLMedialABCSceneIO", "STAGES", "LV_STAGES"]
 
 #: The artery stages of docs/DESIGN.md, in pipeline order.
 STAGES = tuple(vtkSlicerMedialABCLogic.GetStageName(i) for i in range(vtkSlicerMedialABCLogic.GetNumberOfStages()))
