@@ -20,6 +20,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -43,6 +44,7 @@ struct ArteryArgument
 {
   std::string file;
   std::vector<Vec3> roots;
+  std::string label; // --artery-label: a label of --labelmap (then `file` is empty)
 };
 
 /// `run` on a terminal: one stderr line with the stage in progress and the elapsed seconds, redrawn in
@@ -124,6 +126,7 @@ int Run(const std::vector<std::string>& args)
 {
   std::vector<ArteryArgument> arteries;
   std::string out, lvFile;
+  std::string labelmap, lvLabel; // --labelmap SEG, --lv-label K
   Vec3 scale{1, 1, 1};
   Frame untagged = Frame::LPS; // of files without a SPACE tag (STL, OFF, most OBJ and PLY)
   ArteryParameters common;
@@ -142,11 +145,17 @@ int Run(const std::vector<std::string>& args)
       return args[++i];
     };
     if (a == "--artery")
-      arteries.push_back({value(), {}});
+      arteries.push_back({value(), {}, {}});
+    else if (a == "--artery-label")
+      arteries.push_back({{}, {}, value()});
+    else if (a == "--labelmap")
+      labelmap = value();
+    else if (a == "--lv-label")
+      lvLabel = value();
     else if (a == "--root")
     {
       if (arteries.empty())
-        throw UsageError("--root must follow the --artery it belongs to");
+        throw UsageError("--root must follow the --artery (or --artery-label) it belongs to");
       arteries.back().roots.push_back(ParsePoint(value(), a));
     }
     else if (a == "--out")
@@ -218,21 +227,37 @@ int Run(const std::vector<std::string>& args)
     throw UsageError("--from-scene takes the input models and roots from the scene: no --artery, --root, --lv or --scale");
   if (arteries.empty() && fromScene.empty())
     throw UsageError("run needs at least one --artery");
+  const bool labelled = !lvLabel.empty() || std::any_of(arteries.begin(), arteries.end(), [](const ArteryArgument& a) {
+    return !a.label.empty();
+  });
+  if (labelled && labelmap.empty())
+    throw UsageError("--artery-label and --lv-label need --labelmap SEG");
+  if (!labelmap.empty() && !labelled)
+    throw UsageError("--labelmap needs --artery-label or --lv-label");
+  if (!labelmap.empty() && !fromScene.empty())
+    throw UsageError("--from-scene takes the input models from the scene: no --labelmap");
+  if (!lvLabel.empty() && !lvFile.empty())
+    throw UsageError("give --lv or --lv-label, not both");
+  if (labelled && (given.count("--scale") || given.count("--ras")))
+    throw UsageError("--scale and --ras apply to mesh files; a labelmap's meshes and their roots are LPS mm");
   if (out.empty() && sceneDir.empty())
     throw UsageError("run needs --out DIR (or --scene DIR, or both)");
   if (!obstructions.empty() && sceneDir.empty())
     throw UsageError("--obstruction needs --scene DIR (for a result folder, use medialabc query)");
-  if (!obstructions.empty() && fromScene.empty() && lvFile.empty())
+  if (!obstructions.empty() && fromScene.empty() && lvFile.empty() && lvLabel.empty())
     throw UsageError("--obstruction needs --lv (the myocardium at risk is measured on it)");
   for (const ArteryArgument& a : arteries)
     if (a.roots.empty())
-      throw UsageError(a.file + ": no --root given for this artery");
+      throw UsageError((a.label.empty() ? a.file : labelmap + "#" + a.label) + ": no --root given for this artery");
 
   std::vector<std::string> files;
   for (const ArteryArgument& a : arteries)
-    files.push_back(a.file);
+    if (a.label.empty())
+      files.push_back(a.file);
   if (!lvFile.empty())
     files.push_back(lvFile);
+  if (!labelmap.empty())
+    files.push_back(labelmap);
   for (const std::string& f : files)
     (void)RequireReadable(f);
   RequireMemory(files);
@@ -299,6 +324,21 @@ int Run(const std::vector<std::string>& args)
   }
   for (std::size_t k = 0; k < arteries.size(); ++k)
   {
+    if (!arteries[k].label.empty()) // the mesh made by the logic, roots in LPS mm
+    {
+      progressLine.Show("reading " + labelmap + ", label " + arteries[k].label);
+      const int index = logic->AddArteryFromLabelmap(labelmap.c_str(), arteries[k].label.c_str());
+      require(index >= 0);
+      for (const Vec3& r : arteries[k].roots)
+        require(logic->AddRootPoint(index, r[0], r[1], r[2]));
+      const std::string name = logic->GetArteryName(index);
+      frames[name] = "LPS";
+      if (k == 0)
+        inputs.obstructions = obstructions;
+      if (!sceneDir.empty())
+        inputs.arteries.push_back({name, name, logic->GetPipeline().Artery(index).Input(), arteries[k].roots});
+      continue;
+    }
     progressLine.Show("reading " + arteries[k].file);
     Frame frame = untagged;
     SurfaceMesh mesh = Scaled(ReadSurfaceMeshLPS(arteries[k].file, untagged, &frame), scale);
@@ -322,6 +362,15 @@ int Run(const std::vector<std::string>& args)
       inputs.hasLV = true, inputs.lvName = std::filesystem::path(lvFile).stem().string(), inputs.lvFile = lvFile, inputs.lv = mesh;
     logic->SetLVSurface(std::move(mesh), lvFile, FrameName(frame));
     frames[lvFile] = FrameName(frame);
+  }
+  else if (!lvLabel.empty())
+  {
+    progressLine.Show("reading " + labelmap + ", label " + lvLabel);
+    require(logic->SetLVSurfaceFromLabelmap(labelmap.c_str(), lvLabel.c_str()));
+    lvFile = labelmap + "#" + lvLabel;
+    frames[lvFile] = "LPS";
+    if (!sceneDir.empty())
+      inputs.hasLV = true, inputs.lvName = lvFile, inputs.lvFile = lvFile, inputs.lv = logic->GetPipeline().LVInput();
   }
   else if (!heartParameters.noTerritorySegments.empty() && fromScene.empty())
     throw UsageError("--no-territory needs --lv");
@@ -354,6 +403,8 @@ int Run(const std::vector<std::string>& args)
                             {"untagged_inputs_read_as", FrameName(untagged)}};
   if (!fromScene.empty())
     summary["input_scene"] = fromScene;
+  if (!logic->GetLabelmapInputs().empty())
+    summary["input_labelmaps"] = logic->GetLabelmapInputs();
   // The scene is complete in memory (an obstruction far from every artery fails here) before anything is written.
   vtkNew<vtkMRMLMedialABCScene> scene;
   if (!sceneDir.empty())

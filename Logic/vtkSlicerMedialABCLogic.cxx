@@ -6,6 +6,7 @@
 
 #include "HeartPipeline.h"
 #include "InputLimits.h"
+#include "LabelmapSurface.h"
 #include "MedialABCIO.h"
 #include "OutputFolder.h"
 #include "ProgressRelay.h"
@@ -236,6 +237,89 @@ bool vtkSlicerMedialABCLogic::SetLVSurfaceFromFile(const char* path)
 
 bool vtkSlicerMedialABCLogic::HasLVSurface() { return this->Internal->heart.HasLV(); }
 
+// Inputs from a labelmap -------------------------------------------------------------------------------
+
+namespace {
+
+/// The labelmap last read and the records of the inputs made from labelmaps (the logic's Internals).
+struct LabelmapState
+{
+  std::string& file;
+  std::shared_ptr<const Labelmap>& map;
+  nlohmann::json& records;
+};
+
+/// The surface of `label` in the labelmap `file` (read once for its several labels), named `name`
+/// ("FILE#label"), and the record of how it was made into `state.records`.
+SurfaceMesh LabelmapMesh(LabelmapState state, const std::string& file, const std::string& label, const std::string& name)
+{
+  if (!state.map || state.file != file)
+  {
+    state.map = nullptr;
+    state.map = std::make_shared<const Labelmap>(ReadLabelmap(file));
+    state.file = file;
+  }
+  const Labelmap& map = *state.map;
+  const LabelmapSegment segment = ResolveLabel(map, label, file);
+  const LabelSurfaceOptions options;
+  const LabelSurface surface = ExtractLabelSurface(map, segment, label, options);
+  SurfaceMesh mesh = FromPolyData(surface.surface, name);
+  nlohmann::json warnings = map.warnings;
+  for (const std::string& w : surface.warnings)
+    warnings.push_back(w);
+  nlohmann::json record = {{"file", file},
+                           {"label", label},
+                           {"value", segment.label},
+                           {"voxel_size_mm", {map.Spacing(0), map.Spacing(1), map.Spacing(2)}},
+                           {"voxels", surface.voxels},
+                           {"smoothing_iterations", options.smoothingIterations},
+                           {"smoothing_pass_band", options.passBand},
+                           {"faces", surface.diagnostics.faces},
+                           {"vertices", surface.diagnostics.vertices},
+                           {"volume_mm3", surface.volume},
+                           {"warnings", warnings}};
+  if (map.layers > 1)
+    record["layer"] = segment.layer;
+  state.records[name] = record;
+  return mesh;
+}
+
+} // namespace
+
+int vtkSlicerMedialABCLogic::AddArteryFromLabelmap(const char* path, const char* label)
+{
+  Internals& in = *this->Internal;
+  int index = -1;
+  Guarded(this->LastErrorMessage, [&] {
+    const std::string file = path ? path : "", given = label ? label : "";
+    RequireMemory({RequireReadable(file)});
+    const std::string name = file + "#" + given;
+    SurfaceMesh mesh = LabelmapMesh({in.labelmapFile, in.labelmap, in.labelmaps}, file, given, name);
+    index = int(in.arteries.size());
+    in.heart.AddArtery("artery" + std::to_string(index), name, std::move(mesh));
+    in.arteries.push_back({name, {}, {}});
+    in.frames[name] = "LPS";
+  });
+  this->Modified();
+  return index;
+}
+
+bool vtkSlicerMedialABCLogic::SetLVSurfaceFromLabelmap(const char* path, const char* label)
+{
+  Internals& in = *this->Internal;
+  const bool ok = Guarded(this->LastErrorMessage, [&] {
+    const std::string file = path ? path : "", given = label ? label : "";
+    RequireMemory({RequireReadable(file)});
+    const std::string name = file + "#" + given;
+    in.heart.SetLV(name, LabelmapMesh({in.labelmapFile, in.labelmap, in.labelmaps}, file, given, name));
+    in.frames[name] = "LPS";
+  });
+  this->Modified();
+  return ok;
+}
+
+const nlohmann::json& vtkSlicerMedialABCLogic::GetLabelmapInputs() const { return this->Internal->labelmaps; }
+
 // Parameters -------------------------------------------------------------------------------------------
 
 void vtkSlicerMedialABCLogic::SetDeltaMin(double mm)
@@ -394,6 +478,8 @@ bool vtkSlicerMedialABCLogic::Update()
     return false;
   }
   in.updating = true;
+  in.labelmap = nullptr; // the labelmap read for its labels is not needed any more
+  in.labelmapFile.clear();
   in.hasResults = false;
   in.cancelled = false;
   in.cancelRequested = false;
@@ -497,10 +583,12 @@ bool vtkSlicerMedialABCLogic::WriteResults(const char* dir, bool force)
       throw Error("no results to write: Update() has not succeeded");
     if (!dir || !*dir)
       throw Error("WriteResults needs a folder");
-    const nlohmann::json summary = {{"generator", "vtkSlicerMedialABCLogic"},
+    nlohmann::json summary = {{"generator", "vtkSlicerMedialABCLogic"},
                                     {"units", "mm"},
                                     {"frame", "LPS"},
                                     {"input_frames", in.frames}};
+    if (!in.labelmaps.empty())
+      summary["input_labelmaps"] = in.labelmaps;
     WriteOutputFolder(
       dir, "medialabc logic", [&](const std::string& tmp) { medialabc::WriteResults(tmp, in.heart, summary); },
       OutputPolicy{force, in.heart.InputFiles(), {}});

@@ -26,6 +26,7 @@ class vtkPolyData;
 class vtkTable;
 class vtkUnstructuredGrid;
 #ifndef __VTK_WRAP__
+#include <nlohmann/json_fwd.hpp>
 namespace medialabc {
 class HeartPipeline;
 struct ArteryParameters;
@@ -78,6 +79,15 @@ public:
   bool SetLVSurface(vtkPolyData* surface, const char* name);
   bool SetLVSurfaceFromFile(const char* path);
   bool HasLVSurface();
+
+  // Inputs from a labelmap (NIfTI, NRRD, .seg.nrrd, MetaImage; see LabelmapReader) -------------------
+  /// The surface of label `label` (a number, or a .seg.nrrd segment name) of the labelmap `path`, made
+  /// as `medialabc mesh` makes it (default LabelSurfaceOptions), added as an artery named "FILE#label".
+  /// A file used for several labels is read once (until Update() or a new file). Returns the artery's
+  /// index, or -1 with the reason in GetLastErrorMessage(). How the mesh was made goes to summary.json.
+  int AddArteryFromLabelmap(const char* path, const char* label);
+  /// The LV myocardium from label `label` of the labelmap `path`, as AddArteryFromLabelmap.
+  bool SetLVSurfaceFromLabelmap(const char* path, const char* label);
 
   // Parameters, common to all arteries (as on the command line) --------------------------------------
   // Held as the core's medialabc::ArteryParameters and HeartParameters, the one parameter type; the
@@ -251,6 +261,9 @@ public:
   void SetProgressFunction(ProgressFunction progress);
   /// The pipeline behind the facade, for reading its results (the writers, the scene code, the widgets).
   const medialabc::HeartPipeline& GetPipeline() const;
+  /// How each input made from a labelmap was made (input name -> file, label, value, voxel size,
+  /// smoothing, faces, warnings), for summary.json's "input_labelmaps"; an empty object when none.
+  const nlohmann::json& GetLabelmapInputs() const;
 #endif
 
   // The medial axes between runs (the panel's re-runs and split-point picking) ----------------------------

@@ -7,6 +7,7 @@
 #include "vtkSlicerMedialABCLogic.h"
 
 #include "HeartPipeline.h"
+#include "IO/LabelmapReader.h"
 
 #include <nlohmann/json.hpp>
 #include <vtkPolyData.h>
@@ -15,6 +16,7 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <atomic>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -30,6 +32,9 @@ struct vtkSlicerMedialABCLogic::Internals
   medialabc::ArteryParameters common; // every artery's, without its roots and split points
   medialabc::HeartParameters heartParameters;
   nlohmann::json frames = nlohmann::json::object(); // input -> the frame it was read in
+  nlohmann::json labelmaps = nlohmann::json::object(); // input -> how it was made from a labelmap
+  std::string labelmapFile; // the labelmap last read, kept for its other labels until Update()
+  std::shared_ptr<const medialabc::Labelmap> labelmap;
   bool hasResults = false;
   ProgressFunction progress;
   std::atomic<bool> cancelRequested{false};

@@ -75,6 +75,17 @@ def _point(p, what):
     return x, y, z
 
 
+def _labelmap_label(surface, labelmap, label):
+    """(path, label text) for the logic's ...FromLabelmap methods; MedialABCError when one is missing."""
+    if surface is not None:
+        raise MedialABCError("give a surface or labelmap= and label=, not both")
+    if not isinstance(labelmap, str) or not labelmap:
+        raise MedialABCError("labelmap must be a labelmap file path, got %s" % _short(labelmap))
+    if isinstance(label, bool) or not isinstance(label, (int, str)) or label == "":
+        raise MedialABCError("label must be a label number or a segment name, got %s" % _short(label))
+    return labelmap, str(label)
+
+
 def _points(points, what="obstruction"):
     """A vtkPoints from an iterable of (x, y, z), or the vtkPoints itself."""
     if isinstance(points, vtkPoints):
@@ -105,15 +116,20 @@ class Session:
             raise MedialABCError(self.logic.GetLastErrorMessage())
 
     # Inputs ---------------------------------------------------------------------------------------
-    def add_artery(self, surface, name=None, roots=()):
-        """An artery from a mesh file path or a vtkPolyData (LPS mm); returns its index. `roots` (an
+    def add_artery(self, surface=None, name=None, roots=(), labelmap=None, label=None):
+        """An artery from a mesh file path or a vtkPolyData (LPS mm), or from label `label` (a number
+        or a .seg.nrrd segment name) of the labelmap file `labelmap`; returns its index. `roots` (an
         iterable of (x, y, z), or None for none) is checked before the artery is added."""
         if roots is None:
             roots = ()
         if not _iterable(roots):
             raise MedialABCError("roots must be a list of (x, y, z) points, got %s" % _short(roots))
         roots = [_point(r, "root") for r in roots]
-        if isinstance(surface, str):
+        if labelmap is not None or label is not None:
+            index = self.logic.AddArteryFromLabelmap(*_labelmap_label(surface, labelmap, label))
+        elif surface is None:
+            raise MedialABCError("add_artery needs a surface, or labelmap= and label=")
+        elif isinstance(surface, str):
             index = self.logic.AddArteryFromFile(surface)
         else:
             index = self.logic.AddArtery(surface, name or "")
@@ -126,9 +142,14 @@ class Session:
         x, y, z = _point(point, "root")
         self._check(self.logic.AddRootPoint(artery, x, y, z))
 
-    def set_lv(self, surface, name=None):
-        """The LV myocardium from a mesh file path or a vtkPolyData (LPS mm)."""
-        if isinstance(surface, str):
+    def set_lv(self, surface=None, name=None, labelmap=None, label=None):
+        """The LV myocardium from a mesh file path or a vtkPolyData (LPS mm), or from label `label` of
+        the labelmap file `labelmap` (as add_artery)."""
+        if labelmap is not None or label is not None:
+            self._check(self.logic.SetLVSurfaceFromLabelmap(*_labelmap_label(surface, labelmap, label)))
+        elif surface is None:
+            raise MedialABCError("set_lv needs a surface, or labelmap= and label=")
+        elif isinstance(surface, str):
             self._check(self.logic.SetLVSurfaceFromFile(surface))
         else:
             self._check(self.logic.SetLVSurface(surface, name or "LV"))

@@ -47,6 +47,15 @@ target_link_libraries(MedialABCPhantomTests PRIVATE vtkSlicerMedialABCModuleLogi
 gtest_discover_tests(MedialABCPhantomTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
 
+# Issue 16: the phantom of seed 1 rasterized into one labelmap (NRRD LPS, NIfTI RAS), run from its labels.
+# The rasterization: VTK's polydata stencil (for this test only).
+find_package(VTK REQUIRED COMPONENTS ImagingStencil)
+add_executable(MedialABCLabelmapPhantomTests TestLabelmapPhantom.cxx)
+target_link_libraries(MedialABCLabelmapPhantomTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantom VTK::ImagingStencil
+                      GTest::gtest_main)
+gtest_discover_tests(MedialABCLabelmapPhantomTests DISCOVERY_TIMEOUT 60 PROPERTIES
+  LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
+
 # Real meshes from ../shared/data (the tests skip with a message where the folder is absent).
 add_executable(MedialABCRealMeshTests TestRealMeshes.cxx)
 target_link_libraries(MedialABCRealMeshTests PRIVATE vtkSlicerMedialABCModuleLogic GTest::gtest_main)
