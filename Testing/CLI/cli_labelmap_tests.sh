@@ -156,5 +156,27 @@ expect_error out-is-folder-vtp "is a folder" -- "$bin" mesh --labelmap good.nrrd
 expect_error bad-edge-length "--edge-length expects" -- "$bin" "${M[@]}" --labelmap good.nrrd --label 1 --edge-length nan
 expect_error out-folder-missing "its folder does not exist" -- "$bin" mesh --labelmap good.nrrd --label 1 --out no/such/out.vtp
 
+# --- run --labelmap: bad input (one line, non-zero exit, no result folder out.run) ------------------------
+R=(run --out out.run)
+expect_error run-missing "no such file" -- "$bin" "${R[@]}" --labelmap nothere.nrrd --artery-label 1 --root 0,0,0
+expect_error run-absent-label "no voxel has this label" -- "$bin" "${R[@]}" --labelmap good.nrrd --artery-label 9 --root 0,0,0
+expect_error run-border "touches the image border" -- "$bin" "${R[@]}" --labelmap border.nrrd --artery-label 3 --root 0,0,0
+expect_error run-unknown-name "no segment named 'heart'" -- \
+  "$bin" "${R[@]}" --labelmap good.seg.nrrd --artery-label heart --root 0,0,0
+expect_error run-absent-lv-label "no voxel has this label" -- \
+  "$bin" "${R[@]}" --labelmap good.nrrd --artery-label 1 --root 0,0,0 --lv-label 9
+expect_error run-float "floating-point image" -- "$bin" "${R[@]}" --labelmap float.nrrd --artery-label 1 --root 0,0,0
+expect_error run-label-without-labelmap "need --labelmap SEG" -- "$bin" "${R[@]}" --artery-label 1 --root 0,0,0
+expect_error run-labelmap-without-label "--labelmap needs --artery-label or --lv-label" -- \
+  "$bin" "${R[@]}" --labelmap good.nrrd --artery a.stl --root 0,0,0
+expect_error run-lv-twice "give --lv or --lv-label, not both" -- \
+  "$bin" "${R[@]}" --labelmap good.nrrd --artery-label 1 --root 0,0,0 --lv-label 2 --lv lv.stl
+expect_error run-scale "--scale and --ras apply to mesh files" -- \
+  "$bin" "${R[@]}" --labelmap good.nrrd --artery-label 1 --root 0,0,0 --scale 10
+expect_error run-root-first "--root must follow the --artery (or --artery-label)" -- \
+  "$bin" "${R[@]}" --labelmap good.nrrd --root 0,0,0 --artery-label 1
+expect_error run-no-root "good.nrrd#1: no --root given" -- "$bin" "${R[@]}" --labelmap good.nrrd --artery-label 1
+check "no result folder left" '! ls -a | grep -q -e "^out\.run" -e partial'
+
 echo "cli_labelmap_tests: $pass passed, $fail failed"
 [ "$fail" -eq 0 ]
