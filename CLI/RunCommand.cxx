@@ -336,7 +336,8 @@ int Run(const std::vector<std::string>& args)
       if (k == 0)
         inputs.obstructions = obstructions;
       if (!sceneDir.empty())
-        inputs.arteries.push_back({name, name, logic->GetPipeline().Artery(index).Input(), arteries[k].roots});
+        inputs.arteries.push_back({std::filesystem::path(labelmap).stem().string() + "#" + arteries[k].label, name,
+                                  logic->GetPipeline().Artery(index).Input(), arteries[k].roots});
       continue;
     }
     progressLine.Show("reading " + arteries[k].file);
@@ -370,7 +371,8 @@ int Run(const std::vector<std::string>& args)
     lvFile = labelmap + "#" + lvLabel;
     frames[lvFile] = "LPS";
     if (!sceneDir.empty())
-      inputs.hasLV = true, inputs.lvName = lvFile, inputs.lvFile = lvFile, inputs.lv = logic->GetPipeline().LVInput();
+      inputs.hasLV = true, inputs.lvName = std::filesystem::path(labelmap).stem().string() + "#" + lvLabel,
+      inputs.lvFile = lvFile, inputs.lv = logic->GetPipeline().LVInput();
   }
   else if (!heartParameters.noTerritorySegments.empty() && fromScene.empty())
     throw UsageError("--no-territory needs --lv");
