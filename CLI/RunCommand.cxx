@@ -226,7 +226,7 @@ int Run(const std::vector<std::string>& args)
   if (!fromScene.empty() && (!arteries.empty() || !lvFile.empty() || given.count("--scale")))
     throw UsageError("--from-scene takes the input models and roots from the scene: no --artery, --root, --lv or --scale");
   if (arteries.empty() && fromScene.empty())
-    throw UsageError("run needs at least one --artery");
+    throw UsageError("run needs at least one --artery (or --artery-label with --labelmap)");
   const bool labelled = !lvLabel.empty() || std::any_of(arteries.begin(), arteries.end(), [](const ArteryArgument& a) {
     return !a.label.empty();
   });
