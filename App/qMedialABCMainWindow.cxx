@@ -53,23 +53,9 @@ namespace {
 /// the points in LPS and in double precision, so that a module reads back the numbers of the file.
 MRMLModel ReadModel(const QString& path)
 {
-  const SurfaceMesh mesh = ReadSurfaceMeshLPS(path.toStdString(), Frame::LPS);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(vtkIdType(mesh.points.size()));
-  for (std::size_t i = 0; i < mesh.points.size(); ++i)
-    points->SetPoint(vtkIdType(i), mesh.points[i].data());
-  vtkNew<vtkCellArray> polys;
-  for (const auto& t : mesh.triangles)
-  {
-    const vtkIdType ids[3] = {t[0], t[1], t[2]};
-    polys->InsertNextCell(3, ids);
-  }
   MRMLModel model;
   model.name = QFileInfo(path).completeBaseName().toStdString();
-  model.polyData = vtkSmartPointer<vtkPolyData>::New();
-  model.polyData->SetPoints(points);
-  model.polyData->SetPolys(polys);
+  model.polyData = PolyDataFromSurface(ReadSurfaceMeshLPS(path.toStdString(), Frame::LPS));
   return model;
 }
 

@@ -256,8 +256,7 @@ int Run(const std::vector<std::string>& args)
       files.push_back(a.file);
   if (!lvFile.empty())
     files.push_back(lvFile);
-  if (!labelmap.empty())
-    files.push_back(labelmap);
+  // A labelmap is checked by its reader (readable, and its voxels' memory from the header).
   for (const std::string& f : files)
     (void)RequireReadable(f);
   RequireMemory(files);

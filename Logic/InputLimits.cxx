@@ -49,6 +49,20 @@ const std::string& RequireReadable(const std::string& path)
   return path;
 }
 
+double AvailableMemoryBytes()
+{
+  std::ifstream meminfo("/proc/meminfo");
+  for (std::string key; meminfo >> key;)
+  {
+    double kb = 0;
+    meminfo >> kb;
+    if (key == "MemAvailable:")
+      return kb * 1024.0;
+    meminfo.ignore(64, '\n');
+  }
+  return double(sysconf(_SC_AVPHYS_PAGES)) * double(sysconf(_SC_PAGESIZE)); // no /proc/meminfo
+}
+
 /// Refuses, before reading anything, a set of meshes the machine cannot hold: a run needs about
 /// 2.5 kB per input triangle (measured: 204 MB for the 94k-face phantom, 1.4 GB for 750k faces).
 void RequireMemory(const std::vector<std::string>& files)
@@ -57,16 +71,7 @@ void RequireMemory(const std::vector<std::string>& files)
   for (const std::string& f : files)
     faces += FaceBound(f);
   const double needed = 50e6 + 2500.0 * faces;
-  double available = double(sysconf(_SC_AVPHYS_PAGES)) * double(sysconf(_SC_PAGESIZE));
-  std::ifstream meminfo("/proc/meminfo");
-  for (std::string key; meminfo >> key;)
-  {
-    double kb = 0;
-    meminfo >> kb;
-    if (key == "MemAvailable:")
-      available = kb * 1024.0;
-    meminfo.ignore(64, '\n');
-  }
+  const double available = AvailableMemoryBytes();
   if (needed > 0.9 * available)
   {
     std::ostringstream msg;

@@ -94,22 +94,9 @@ SurfaceMesh SurfaceFromModel(const MRMLModel& model)
 
 MRMLModel ModelFromSurface(const SurfaceMesh& mesh, const std::string& name)
 {
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(vtkIdType(mesh.points.size()));
-  for (std::size_t i = 0; i < mesh.points.size(); ++i)
-    points->SetPoint(vtkIdType(i), mesh.points[i].data());
-  vtkNew<vtkCellArray> polys;
-  for (const auto& t : mesh.triangles)
-  {
-    const vtkIdType ids[3] = {t[0], t[1], t[2]};
-    polys->InsertNextCell(3, ids);
-  }
   MRMLModel m;
   m.name = name;
-  m.polyData = vtkSmartPointer<vtkPolyData>::New();
-  m.polyData->SetPoints(points);
-  m.polyData->SetPolys(polys);
+  m.polyData = PolyDataFromSurface(mesh);
   return m;
 }
 

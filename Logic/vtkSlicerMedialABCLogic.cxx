@@ -292,7 +292,6 @@ int vtkSlicerMedialABCLogic::AddArteryFromLabelmap(const char* path, const char*
   int index = -1;
   Guarded(this->LastErrorMessage, [&] {
     const std::string file = path ? path : "", given = label ? label : "";
-    RequireMemory({RequireReadable(file)});
     const std::string name = file + "#" + given;
     SurfaceMesh mesh = LabelmapMesh({in.labelmapFile, in.labelmap, in.labelmaps}, file, given, name);
     index = int(in.arteries.size());
@@ -309,7 +308,6 @@ bool vtkSlicerMedialABCLogic::SetLVSurfaceFromLabelmap(const char* path, const c
   Internals& in = *this->Internal;
   const bool ok = Guarded(this->LastErrorMessage, [&] {
     const std::string file = path ? path : "", given = label ? label : "";
-    RequireMemory({RequireReadable(file)});
     const std::string name = file + "#" + given;
     in.heart.SetLV(name, LabelmapMesh({in.labelmapFile, in.labelmap, in.labelmaps}, file, given, name));
     in.frames[name] = "LPS";

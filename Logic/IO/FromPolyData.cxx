@@ -3,6 +3,7 @@
 
 #include <vtkCellArray.h>
 #include <vtkNew.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkTriangleFilter.h>
 
@@ -55,6 +56,25 @@ SurfaceMesh FromPolyData(vtkPolyData* polyData, const std::string& name)
   if (out.triangles.empty())
     throw Error(name + ": not a mesh (no triangles)");
   return out;
+}
+
+vtkSmartPointer<vtkPolyData> PolyDataFromSurface(const SurfaceMesh& mesh)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(vtkIdType(mesh.points.size()));
+  for (std::size_t i = 0; i < mesh.points.size(); ++i)
+    points->SetPoint(vtkIdType(i), mesh.points[i].data());
+  vtkNew<vtkCellArray> polys;
+  for (const auto& t : mesh.triangles)
+  {
+    const vtkIdType ids[3] = {t[0], t[1], t[2]};
+    polys->InsertNextCell(3, ids);
+  }
+  auto polyData = vtkSmartPointer<vtkPolyData>::New();
+  polyData->SetPoints(points);
+  polyData->SetPolys(polys);
+  return polyData;
 }
 
 } // namespace medialabc

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "IO/LabelmapReader.h"
+#include "InputLimits.h"
 
 #include "IO/QuietVtkWarnings.h"
 #include "Types.h"
@@ -50,27 +51,13 @@ void RequireFile(const std::string& path)
     throw Error(path + ": cannot be opened");
 }
 
-double AvailableMemory()
-{
-  std::ifstream meminfo("/proc/meminfo");
-  for (std::string key; meminfo >> key;)
-  {
-    double kb = 0;
-    meminfo >> kb;
-    if (key == "MemAvailable:")
-      return kb * 1024.0;
-    meminfo.ignore(64, '\n');
-  }
-  return std::numeric_limits<double>::infinity();
-}
-
 /// Refuses, from the header alone, an image whose voxels (read as `voxelBytes` each, kept as int32, and
 /// one byte of mask for the surface) would not fit in the memory available.
 void RequireMemory(const std::string& path, const std::array<int, 3>& dims, int layers, double voxelBytes)
 {
   const double voxels = double(dims[0]) * dims[1] * dims[2];
   const double needed = 50e6 + voxels * layers * (voxelBytes + 4.0) + voxels;
-  const double available = AvailableMemory();
+  const double available = AvailableMemoryBytes();
   if (needed > 0.9 * available || voxels * layers > double(std::numeric_limits<std::ptrdiff_t>::max() / 8))
   {
     std::ostringstream msg;

@@ -159,6 +159,8 @@ expect_error out-folder-missing "its folder does not exist" -- "$bin" mesh --lab
 # --- run --labelmap: bad input (one line, non-zero exit, no result folder out.run) ------------------------
 R=(run --out out.run)
 expect_error run-missing "no such file" -- "$bin" "${R[@]}" --labelmap nothere.nrrd --artery-label 1 --root 0,0,0
+mkdir -p folder.nrrd
+expect_error run-labelmap-folder "folder.nrrd: is a folder, not a labelmap file" -- "$bin" "${R[@]}" --labelmap folder.nrrd --artery-label 1 --root 0,0,0
 expect_error run-absent-label "no voxel has this label" -- "$bin" "${R[@]}" --labelmap good.nrrd --artery-label 9 --root 0,0,0
 expect_error run-border "touches the image border" -- "$bin" "${R[@]}" --labelmap border.nrrd --artery-label 3 --root 0,0,0
 expect_error run-unknown-name "no segment named 'heart'" -- \

@@ -4,33 +4,16 @@
 // each surface triangle finds the tet whose boundary face it is. The paper's heuristic is
 // TestPropagation's, the walks through the tets TestTetWalk's.
 #include "ArterySegmentation.h"
+#include "TestMeshes.h"
 
 #include <gtest/gtest.h>
 
 using namespace medialabc;
-
-namespace {
-
-/// A strip of 20 tets along x, tet k on points k..k+3 (point i at (i, i mod 2, (i / 2) mod 2)); the
-/// centre of mass of tet k is (k + 1.5, 0.5, 0.5).
-TetMesh Strip()
-{
-  TetMesh m;
-  for (int i = 0; i < 23; ++i)
-    m.points.push_back({double(i), double(i % 2), double((i / 2) % 2)});
-  for (int k = 0; k < 20; ++k)
-  {
-    m.tets.push_back({{k, k + 1, k + 2, k + 3}});
-    m.neighbors.push_back({{k + 1 < 20 ? k + 1 : -1, -1, -1, k - 1}});
-  }
-  return m;
-}
-
-} // namespace
+using medialabc::testing::TetStrip;
 
 TEST(ArterySegmentation, EachTetGoesToTheAxisNodeNearestItsCentreOfMass)
 {
-  const TetMesh strip = Strip();
+  const TetMesh strip = TetStrip();
   // Node 0 lies on the strip but is no axis node. Node 1 at x = 2 and node 2 at x = 12 part at
   // x = 7; node 2 and node 3, 2.5 mm off the strip at x = 16.5, part where
   // (x - 12)^2 = (x - 16.5)^2 + 2.5^2, x = 14.94.

@@ -3,35 +3,18 @@
 // surface vertex through the rings of the Delaunay triangulation of both, then the tet at that vertex
 // whose centre of mass is nearest: the seeds that `segment-lv` grows from (growth: TestPropagation).
 #include "LVSegmentation.h"
+#include "TestMeshes.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
 using namespace medialabc;
-
-namespace {
-
-/// A strip of 20 tets along x, tet k on points k..k+3 (point i at (i, i mod 2, (i / 2) mod 2)); the
-/// centre of mass of tet k is (k + 1.5, 0.5, 0.5).
-TetMesh Strip()
-{
-  TetMesh m;
-  for (int i = 0; i < 23; ++i)
-    m.points.push_back({double(i), double(i % 2), double((i / 2) % 2)});
-  for (int k = 0; k < 20; ++k)
-  {
-    m.tets.push_back({{k, k + 1, k + 2, k + 3}});
-    m.neighbors.push_back({{k + 1 < 20 ? k + 1 : -1, -1, -1, k - 1}});
-  }
-  return m;
-}
-
-} // namespace
+using medialabc::testing::TetStrip;
 
 TEST(LVSegmentation, EachNodeSeedsTheNearestTetAtItsClosestSurfaceVertex)
 {
-  const TetMesh strip = Strip();
+  const TetMesh strip = TetStrip();
   std::vector<int> surface(strip.points.size());
   for (std::size_t i = 0; i < surface.size(); ++i)
     surface[i] = int(i);

@@ -132,4 +132,17 @@ SurfaceMesh VoxelSurface(const std::vector<std::array<int, 3>>& cubes, double si
   return s;
 }
 
+TetMesh TetStrip()
+{
+  TetMesh m;
+  for (int i = 0; i < 23; ++i)
+    m.points.push_back({double(i), double(i % 2), double((i / 2) % 2)});
+  for (int k = 0; k < 20; ++k)
+  {
+    m.tets.push_back({{k, k + 1, k + 2, k + 3}});
+    m.neighbors.push_back({{k + 1 < 20 ? k + 1 : -1, -1, -1, k - 1}});
+  }
+  return m;
+}
+
 } // namespace medialabc::testing

@@ -36,4 +36,9 @@ AdjacencyGraph GraphFromEdges(std::vector<Vec3> position, const std::vector<Edge
 /// cubes, one vertex per grid corner (so cubes meeting only along an edge make a non-manifold edge).
 SurfaceMesh VoxelSurface(const std::vector<std::array<int, 3>>& cubes, double size = 1.0);
 
+/// A strip of 20 tets along x, tet k on points k..k+3 (point i at (i, i mod 2, (i / 2) mod 2)), each
+/// sharing a face with the next (neighbour opposite vertex 0 / vertex 3); the centre of mass of tet k
+/// is (k + 1.5, 0.5, 0.5).
+TetMesh TetStrip();
+
 } // namespace medialabc::testing

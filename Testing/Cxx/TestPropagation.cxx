@@ -3,32 +3,16 @@
 // go to the Euclidean-closer segment until stable.
 #include "Propagation.h"
 #include "Tetrahedralization.h"
+#include "TestMeshes.h"
 
 #include <gtest/gtest.h>
 
 using namespace medialabc;
-
-namespace {
-
-/// A strip of 20 tets along x, tet k on points k..k+3, each sharing a face with the next.
-TetMesh Strip()
-{
-  TetMesh m;
-  for (int i = 0; i < 23; ++i)
-    m.points.push_back({double(i), double(i % 2), double((i / 2) % 2)});
-  for (int k = 0; k < 20; ++k)
-  {
-    m.tets.push_back({{k, k + 1, k + 2, k + 3}});
-    m.neighbors.push_back({{k + 1 < 20 ? k + 1 : -1, -1, -1, k - 1}}); // opposite vertex 0 / vertex 3
-  }
-  return m;
-}
-
-} // namespace
+using medialabc::testing::TetStrip;
 
 TEST(Propagation, GrowThenHandBoundaryCellsToTheCloserSegment)
 {
-  const TetMesh strip = Strip();
+  const TetMesh strip = TetStrip();
   // Node 0 (segment 0) seeded in tet 0 but lying at tet 15's centre; node 1 (segment 1) in tet 19.
   const std::vector<Vec3> position{TetCentroid(strip, 15), TetCentroid(strip, 19)};
   const std::vector<int> assigned = PropagateAssignment(strip, {{0, 0}, {19, 1}}, position, {0, 1});
