@@ -31,9 +31,10 @@ find_package(MPI COMPONENTS C) # Debian's VTK links VTK::mpi to MPI::MPI_C
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel FiltersCore FiltersGeneral FiltersModeling FiltersSources
   ImagingCore IOGeometry IOLegacy IOPLY IOXML RenderingCore RenderingOpenGL2
-  RenderingFreeType InteractionStyle IOImage)
-# ITK reads NRRD and MetaImage labelmaps with their direction matrix (VTK 9.1's readers drop it).
-find_package(ITK 5 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONRRD ITKIOMeta)
+  RenderingFreeType InteractionStyle IOImage ImagingStencil)
+# ITK reads NRRD and MetaImage labelmaps with their direction matrix (VTK 9.1's readers drop it); its
+# writers (NIfTI too) write the phantom's labelmaps.
+find_package(ITK 5 REQUIRED COMPONENTS ITKCommon ITKIOImageBase ITKIONRRD ITKIOMeta ITKIONIFTI)
 find_package(OpenMesh REQUIRED CONFIG) # the decimation of labelmap surfaces (CONFIG: not CGAL's FindOpenMesh)
 find_library(TETGEN_LIBRARY NAMES tet REQUIRED)
 find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)

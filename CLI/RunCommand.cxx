@@ -126,7 +126,7 @@ int Run(const std::vector<std::string>& args)
 {
   std::vector<ArteryArgument> arteries;
   std::string out, lvFile;
-  std::string labelmap, lvLabel; // --labelmap SEG, --lv-label K
+  std::string labelmap, lvLabel, aortaLabel; // --labelmap SEG, --lv-label K, --aorta-label A
   Vec3 scale{1, 1, 1};
   Frame untagged = Frame::LPS; // of files without a SPACE tag (STL, OFF, most OBJ and PLY)
   ArteryParameters common;
@@ -152,6 +152,8 @@ int Run(const std::vector<std::string>& args)
       labelmap = value();
     else if (a == "--lv-label")
       lvLabel = value();
+    else if (a == "--aorta-label")
+      aortaLabel = value();
     else if (a == "--root")
     {
       if (arteries.empty())
@@ -227,11 +229,11 @@ int Run(const std::vector<std::string>& args)
     throw UsageError("--from-scene takes the input models and roots from the scene: no --artery, --root, --lv or --scale");
   if (arteries.empty() && fromScene.empty())
     throw UsageError("run needs at least one --artery (or --artery-label with --labelmap)");
-  const bool labelled = !lvLabel.empty() || std::any_of(arteries.begin(), arteries.end(), [](const ArteryArgument& a) {
+  const bool labelled = !lvLabel.empty() || !aortaLabel.empty() || std::any_of(arteries.begin(), arteries.end(), [](const ArteryArgument& a) {
     return !a.label.empty();
   });
   if (labelled && labelmap.empty())
-    throw UsageError("--artery-label and --lv-label need --labelmap SEG");
+    throw UsageError("--artery-label, --lv-label and --aorta-label need --labelmap SEG");
   if (!labelmap.empty() && !labelled)
     throw UsageError("--labelmap needs --artery-label or --lv-label");
   if (!labelmap.empty() && !fromScene.empty())
@@ -247,8 +249,9 @@ int Run(const std::vector<std::string>& args)
   if (!obstructions.empty() && fromScene.empty() && lvFile.empty() && lvLabel.empty())
     throw UsageError("--obstruction needs --lv (the myocardium at risk is measured on it)");
   for (const ArteryArgument& a : arteries)
-    if (a.roots.empty())
-      throw UsageError((a.label.empty() ? a.file : labelmap + "#" + a.label) + ": no --root given for this artery");
+    if (a.roots.empty() && (a.label.empty() || aortaLabel.empty()))
+      throw UsageError((a.label.empty() ? a.file : labelmap + "#" + a.label) + ": no --root given for this artery" +
+                       (a.label.empty() ? "" : " (or --aorta-label A to root it at its ostium)"));
 
   std::vector<std::string> files;
   for (const ArteryArgument& a : arteries)
@@ -321,6 +324,12 @@ int Run(const std::vector<std::string>& args)
     if (inputs.hasLV)
       logic->SetLVSurface(inputs.lv, inputs.lvFile, "LPS");
   }
+  std::vector<std::string> rootLines; // the automatic roots, printed once the progress line is done
+  if (!aortaLabel.empty())
+  {
+    progressLine.Show("reading " + labelmap + ", label " + aortaLabel);
+    require(logic->SetAortaFromLabelmap(labelmap.c_str(), aortaLabel.c_str()));
+  }
   for (std::size_t k = 0; k < arteries.size(); ++k)
   {
     if (!arteries[k].label.empty()) // the mesh made by the logic, roots in LPS mm
@@ -330,6 +339,15 @@ int Run(const std::vector<std::string>& args)
       require(index >= 0);
       for (const Vec3& r : arteries[k].roots)
         require(logic->AddRootPoint(index, r[0], r[1], r[2]));
+      Vec3 automatic;
+      if (arteries[k].roots.empty() && logic->GetAutomaticRoot(index, automatic.data()))
+      {
+        arteries[k].roots.push_back(automatic);
+        std::ostringstream line;
+        line << "medialabc: " << labelmap << "#" << arteries[k].label << ": rooted at its ostium on the aorta (label "
+             << aortaLabel << ") at " << automatic[0] << "," << automatic[1] << "," << automatic[2] << " (LPS mm)";
+        rootLines.push_back(line.str());
+      }
       const std::string name = logic->GetArteryName(index);
       frames[name] = "LPS";
       if (k == 0)
@@ -385,6 +403,17 @@ int Run(const std::vector<std::string>& args)
   logic->SetProgressFunction([&](int a, const char* stage) { progressLine.Show((a < 0 ? lvName : names[a]) + ": " + stage); });
   require(logic->Update());
   progressLine.Finish();
+  if (!quiet)
+    for (const std::string& line : rootLines)
+      std::cout << line << std::endl;
+  for (const auto& [name, record] : logic->GetLabelmapInputs().items())
+  {
+    for (const auto& w : record.at("warnings"))
+      std::cerr << "medialabc: warning: " << name << ": " << w.get<std::string>() << "\n";
+    if (record.contains("automatic_root"))
+      for (const auto& w : record["automatic_root"].at("warnings"))
+        std::cerr << "medialabc: warning: " << name << ": " << w.get<std::string>() << "\n";
+  }
   const HeartPipeline& heart = logic->GetPipeline();
   for (int a = 0; a < heart.ArteryCount(); ++a)
   {

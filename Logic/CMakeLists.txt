@@ -64,6 +64,7 @@ add_library(vtkSlicerMedialABCModuleLogic STATIC
   IO/StlReader.cxx
   IO/VtpReader.cxx
   InputLimits.cxx
+  LabelmapOstium.cxx
   LabelmapSurface.cxx
   MedialABCIO.cxx
   OutputFolder.cxx

@@ -6,6 +6,7 @@
 
 #include "HeartPipeline.h"
 #include "InputLimits.h"
+#include "LabelmapOstium.h"
 #include "LabelmapSurface.h"
 #include "MedialABCIO.h"
 #include "OutputFolder.h"
@@ -101,7 +102,8 @@ int vtkSlicerMedialABCLogic::AddArtery(vtkPolyData* surface, const char* name)
     SurfaceMesh mesh = FromPolyData(surface, label);
     index = int(in.arteries.size());
     in.heart.AddArtery("artery" + std::to_string(index), label, std::move(mesh));
-    in.arteries.push_back({label, {}, {}});
+    in.arteries.emplace_back();
+    in.arteries.back().name = label;
     in.frames[label] = "LPS";
   });
   this->Modified();
@@ -119,7 +121,8 @@ int vtkSlicerMedialABCLogic::AddArteryFromFile(const char* path)
     SurfaceMesh mesh = ReadSurfaceMeshLPS(file, Frame::LPS, &frame);
     index = int(in.arteries.size());
     in.heart.AddArtery("artery" + std::to_string(index), file, std::move(mesh));
-    in.arteries.push_back({file, {}, {}});
+    in.arteries.emplace_back();
+    in.arteries.back().name = file;
     in.frames[file] = FrameName(frame);
   });
   this->Modified();
@@ -131,7 +134,8 @@ int vtkSlicerMedialABCLogic::AddArtery(SurfaceMesh mesh, const std::string& file
   Internals& in = *this->Internal;
   const int index = int(in.arteries.size());
   in.heart.AddArtery("artery" + std::to_string(index), file, std::move(mesh));
-  in.arteries.push_back({file, {}, {}});
+  in.arteries.emplace_back();
+    in.arteries.back().name = file;
   in.frames[file] = frame;
   this->Modified();
   return index;
@@ -249,9 +253,8 @@ struct LabelmapState
   nlohmann::json& records;
 };
 
-/// The surface of `label` in the labelmap `file` (read once for its several labels), named `name`
-/// ("FILE#label"), and the record of how it was made into `state.records`.
-SurfaceMesh LabelmapMesh(LabelmapState state, const std::string& file, const std::string& label, const std::string& name)
+/// The labelmap `file`, read unless it was the last one read.
+const Labelmap& CachedLabelmap(LabelmapState state, const std::string& file)
 {
   if (!state.map || state.file != file)
   {
@@ -259,7 +262,15 @@ SurfaceMesh LabelmapMesh(LabelmapState state, const std::string& file, const std
     state.map = std::make_shared<const Labelmap>(ReadLabelmap(file));
     state.file = file;
   }
-  const Labelmap& map = *state.map;
+  return *state.map;
+}
+
+/// The surface of `label` in the labelmap `file` (read once for its several labels), named `name`
+/// ("FILE#label"), and the record of how it was made into `state.records`.
+SurfaceMesh LabelmapMesh(LabelmapState state, const std::string& file, const std::string& label, const std::string& name,
+                         LabelmapSegment* resolved = nullptr)
+{
+  const Labelmap& map = CachedLabelmap(state, file);
   const LabelmapSegment segment = ResolveLabel(map, label, file);
   const LabelSurfaceOptions options;
   const LabelSurface surface = ExtractLabelSurface(map, segment, label, options);
@@ -281,10 +292,38 @@ SurfaceMesh LabelmapMesh(LabelmapState state, const std::string& file, const std
   if (map.layers > 1)
     record["layer"] = segment.layer;
   state.records[name] = record;
+  if (resolved)
+    *resolved = segment;
   return mesh;
 }
 
 } // namespace
+
+void vtkSlicerMedialABCLogic::Internals::FindAutomaticRoots()
+{
+  Internals& in = *this;
+  for (auto& artery : in.arteries)
+  {
+    if (in.aorta.file.empty() || artery.labelmapFile != in.aorta.file || artery.automaticRoot ||
+        !artery.automaticRootError.empty())
+      continue;
+    const Labelmap& map = CachedLabelmap({in.labelmapFile, in.labelmap, in.labelmaps}, in.aorta.file);
+    try
+    {
+      const Ostium ostium = FindOstium(map, artery.segment, in.aorta.segment, artery.label, in.aorta.label);
+      artery.automaticRoot = ostium.point;
+      in.labelmaps[artery.name]["automatic_root"] = {{"aorta_label", in.aorta.label},
+                                                     {"point_lps", ostium.point},
+                                                     {"contact_voxels", ostium.contactVoxels},
+                                                     {"places", ostium.pieces},
+                                                     {"warnings", ostium.warnings}};
+    }
+    catch (const Error& e)
+    {
+      artery.automaticRootError = e.what();
+    }
+  }
+}
 
 int vtkSlicerMedialABCLogic::AddArteryFromLabelmap(const char* path, const char* label)
 {
@@ -293,11 +332,18 @@ int vtkSlicerMedialABCLogic::AddArteryFromLabelmap(const char* path, const char*
   Guarded(this->LastErrorMessage, [&] {
     const std::string file = path ? path : "", given = label ? label : "";
     const std::string name = file + "#" + given;
-    SurfaceMesh mesh = LabelmapMesh({in.labelmapFile, in.labelmap, in.labelmaps}, file, given, name);
+    LabelmapSegment segment;
+    SurfaceMesh mesh = LabelmapMesh({in.labelmapFile, in.labelmap, in.labelmaps}, file, given, name, &segment);
     index = int(in.arteries.size());
     in.heart.AddArtery("artery" + std::to_string(index), name, std::move(mesh));
-    in.arteries.push_back({name, {}, {}});
+    Internals::ArteryInput artery;
+    artery.name = name;
+    artery.labelmapFile = file;
+    artery.segment = segment;
+    artery.label = given;
+    in.arteries.push_back(std::move(artery));
     in.frames[name] = "LPS";
+    in.FindAutomaticRoots();
   });
   this->Modified();
   return index;
@@ -314,6 +360,43 @@ bool vtkSlicerMedialABCLogic::SetLVSurfaceFromLabelmap(const char* path, const c
   });
   this->Modified();
   return ok;
+}
+
+bool vtkSlicerMedialABCLogic::SetAortaFromLabelmap(const char* path, const char* label)
+{
+  Internals& in = *this->Internal;
+  const bool ok = Guarded(this->LastErrorMessage, [&] {
+    const std::string file = path ? path : "", given = label ? label : "";
+    const Labelmap& map = CachedLabelmap({in.labelmapFile, in.labelmap, in.labelmaps}, file);
+    const LabelmapSegment segment = ResolveLabel(map, given, file);
+    bool present = false;
+    for (int k = 0; k < map.dims[2] && !present; ++k)
+      for (int j = 0; j < map.dims[1] && !present; ++j)
+        for (int i = 0; i < map.dims[0] && !present; ++i)
+          present = map.At(i, j, k, segment.layer) == segment.label;
+    if (!present)
+      throw Error(file + ": the aorta's label " + given + " has no voxel");
+    in.aorta = {file, given, segment};
+    for (auto& artery : in.arteries) // found again for this aorta
+    {
+      artery.automaticRoot.reset();
+      artery.automaticRootError.clear();
+      if (in.labelmaps.contains(artery.name))
+        in.labelmaps[artery.name].erase("automatic_root");
+    }
+    in.FindAutomaticRoots();
+  });
+  this->Modified();
+  return ok;
+}
+
+bool vtkSlicerMedialABCLogic::GetAutomaticRoot(int artery, double lps[3])
+{
+  if (artery < 0 || artery >= this->GetNumberOfArteries() || !this->Internal->arteries[artery].automaticRoot)
+    return false;
+  const Vec3& p = *this->Internal->arteries[artery].automaticRoot;
+  std::copy(p.begin(), p.end(), lps);
+  return true;
 }
 
 const nlohmann::json& vtkSlicerMedialABCLogic::GetLabelmapInputs() const { return this->Internal->labelmaps; }
@@ -499,10 +582,13 @@ bool vtkSlicerMedialABCLogic::Update()
       throw Error("segments without territory need an LV surface");
     for (std::size_t a = 0; a < in.arteries.size(); ++a)
     {
-      if (in.arteries[a].roots.empty())
-        throw Error(in.arteries[a].name + ": no root point given for this artery");
+      const Internals::ArteryInput& artery = in.arteries[a];
+      if (artery.roots.empty() && !artery.automaticRootError.empty())
+        throw Error(artery.name + ": " + artery.automaticRootError);
+      if (artery.roots.empty() && !artery.automaticRoot)
+        throw Error(artery.name + ": no root point given for this artery");
       ArteryParameters p = common;
-      p.rootPoints = in.arteries[a].roots;
+      p.rootPoints = artery.roots.empty() ? std::vector<Vec3>{*artery.automaticRoot} : artery.roots;
       p.splitPoints = in.arteries[a].splits;
       in.heart.Artery(int(a)).SetParameters(p);
     }

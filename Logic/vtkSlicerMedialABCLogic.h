@@ -88,6 +88,12 @@ public:
   int AddArteryFromLabelmap(const char* path, const char* label);
   /// The LV myocardium from label `label` of the labelmap `path`, as AddArteryFromLabelmap.
   bool SetLVSurfaceFromLabelmap(const char* path, const char* label);
+  /// The aorta: label `label` of the labelmap `path`. Each artery made from the same labelmap, before or
+  /// after, is then rooted at its ostium (FindOstium: where its label touches the aorta's) whenever it
+  /// has no root point of its own. False with the reason when the label has no voxel.
+  bool SetAortaFromLabelmap(const char* path, const char* label);
+  /// The automatic root of `artery` (LPS mm), if it has one; used only while it has no root points.
+  bool GetAutomaticRoot(int artery, double lps[3]);
 
   // Parameters, common to all arteries (as on the command line) --------------------------------------
   // Held as the core's medialabc::ArteryParameters and HeartParameters, the one parameter type; the

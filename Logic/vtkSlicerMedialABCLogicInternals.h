@@ -17,6 +17,7 @@
 
 #include <atomic>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,16 @@ struct vtkSlicerMedialABCLogic::Internals
   {
     std::string name; // as given: the file named in messages
     std::vector<medialabc::Vec3> roots, splits;
+    std::string labelmapFile; // the labelmap it was made from, if one
+    medialabc::LabelmapSegment segment;
+    std::string label; // as given
+    std::optional<medialabc::Vec3> automaticRoot; // its ostium on the aorta, used when no root is given
+    std::string automaticRootError;               // or why there is none
+  };
+  struct AortaInput
+  {
+    std::string file, label; // empty file: no aorta
+    medialabc::LabelmapSegment segment;
   };
   medialabc::HeartPipeline heart;
   std::vector<ArteryInput> arteries;
@@ -35,6 +46,10 @@ struct vtkSlicerMedialABCLogic::Internals
   nlohmann::json labelmaps = nlohmann::json::object(); // input -> how it was made from a labelmap
   std::string labelmapFile; // the labelmap last read, kept for its other labels until Update()
   std::shared_ptr<const medialabc::Labelmap> labelmap;
+  AortaInput aorta;
+  /// Finds the ostium of every artery made from the aorta's labelmap that has none yet (nor a reason
+  /// why not), and adds it to the artery's labelmap record.
+  void FindAutomaticRoots();
   bool hasResults = false;
   ProgressFunction progress;
   std::atomic<bool> cancelRequested{false};

@@ -24,8 +24,14 @@ target_link_libraries(MedialABCPhantom PUBLIC MedialABCPhantomTruth VTK::CommonC
 vtk_module_autoinit(TARGETS MedialABCPhantom MODULES
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::IOGeometry)
 
+# The phantom as a labelmap (with an aortic root), written with ITK's image writers.
+add_library(MedialABCPhantomLabelmap STATIC AorticRoot.cxx PhantomLabelmap.cxx)
+target_link_libraries(MedialABCPhantomLabelmap PUBLIC MedialABCPhantom PRIVATE ${ITK_LIBRARIES}
+  VTK::ImagingStencil)
+target_include_directories(MedialABCPhantomLabelmap SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
+
 add_executable(medialabc-phantom PhantomMain.cxx)
-target_link_libraries(medialabc-phantom PRIVATE MedialABCPhantom)
+target_link_libraries(medialabc-phantom PRIVATE MedialABCPhantomLabelmap)
 
 # The same surface at another density (CGAL isotropic remeshing or midpoint subdivision).
 add_executable(medialabc-remesh Remesh.cxx)

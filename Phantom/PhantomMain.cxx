@@ -2,15 +2,18 @@
 // medialabc-phantom: writes the synthetic heart phantom of the MedialABCPhantom library (LV shell + LCA and
 // RCA trees, truth.json) to a folder, and with --verify checks what it wrote.
 #include "PhantomGenerator.h"
+#include "PhantomLabelmap.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -20,6 +23,8 @@ struct Options {
   std::string out;
   bool verify = false;
   ph::PhantomOptions phantom;
+  std::vector<std::string> labelmaps; // file names in `out`
+  ph::LabelmapGrid grid;
 };
 
 struct UsageError : std::runtime_error {
@@ -28,7 +33,8 @@ struct UsageError : std::runtime_error {
 
 const char* kUsage =
     "usage: medialabc-phantom --out DIR [--seed N] [--artery-faces N] [--lv-faces N] [--loop]\n"
-    "                         [--holes N] [--noise SIGMA_MM] [--anatomy classic|varied] [--verify] [--help]\n"
+    "                         [--holes N] [--noise SIGMA_MM] [--anatomy classic|varied] [--verify]\n"
+    "                         [--labelmap NAME ... [--voxel MM[,MM,MM]] [--oblique DEG]] [--help]\n"
     "Writes DIR/lca.stl, DIR/rca.stl, DIR/lv.stl and DIR/truth.json (mm, LPS); same seed, same bytes.\n"
     "  --seed N          random seed (default 1)\n"
     "  --artery-faces N  faces per artery mesh, 2000..200000 (default 12000)\n"
@@ -38,7 +44,12 @@ const char* kUsage =
     "  --noise SIGMA     displace artery vertices along their normals by U[-SIGMA, SIGMA] mm, 0..0.1\n"
     "  --anatomy A       classic (default): side branches leave at 42-68 degrees; varied: at 15-70 degrees\n"
     "                    on either side, some in pairs 2.5-5 mm apart, radii by Murray's law +-20 %\n"
-    "  --verify          re-read the outputs and check topology/geometry; exit 1 on failure\n";
+    "  --verify          re-read the outputs and check topology/geometry; exit 1 on failure\n"
+    "  --labelmap NAME   also write the phantom as a labelmap DIR/NAME (repeatable): .nii, .nii.gz, .nrrd,\n"
+    "                    .seg.nrrd, .mha or .mhd; labels 1 LCA, 2 RCA, 3 LV, 4 aortic root; DIR/labelmap.json\n"
+    "                    describes them\n"
+    "  --voxel MM[,MM,MM] the labelmap's voxel size, 0.1..2 mm (default 0.4)\n"
+    "  --oblique DEG     the labelmap's axes turned by DEG about (1, 1, 1), -90..90 (default 25)\n";
 
 // Short text of a number for error messages.
 std::string Format(double x) {
@@ -88,6 +99,20 @@ std::optional<Options> ParseOptions(int argc, char** argv) {
       o.phantom.anatomy = v == "varied" ? ph::Anatomy::Varied : ph::Anatomy::Classic;
     }
     else if (a == "--verify") o.verify = true;
+    else if (a == "--labelmap") {
+      const std::string name = value();
+      if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..")
+        throw UsageError("--labelmap expects a file name (no folder), got '" + name + "'");
+      o.labelmaps.push_back(name);
+    }
+    else if (a == "--voxel") {
+      const std::string v = value();
+      std::vector<std::string> parts{""};
+      for (char c : v) c == ',' ? parts.push_back("") : void(parts.back() += c);
+      if (parts.size() != 1 && parts.size() != 3) throw UsageError("--voxel expects MM or MM,MM,MM, got '" + v + "'");
+      for (int k = 0; k < 3; ++k) o.grid.spacing[k] = ParseNumber(a, parts[parts.size() == 1 ? 0 : k], 0.1, 2.0, false);
+    }
+    else if (a == "--oblique") o.grid.obliqueDegrees = ParseNumber(a, value(), -90, 90, false);
     else throw UsageError("unknown option '" + a + "'");
   }
   if (o.out.empty()) throw UsageError("--out DIR is required");
@@ -111,6 +136,17 @@ int Run(const Options& o) {
   const ph::Phantom phantom = ph::GeneratePhantom(o.phantom, PrintLine);
   ph::WritePhantom(phantom, o.out);
   std::printf("generated %s in %.2f s\n", o.out.c_str(), Seconds(t0));
+  if (!o.labelmaps.empty()) {
+    const auto t1 = std::chrono::steady_clock::now();
+    const ph::PhantomLabelmap map = ph::RasterizePhantom(phantom, o.grid);
+    for (const std::string& name : o.labelmaps) ph::WritePhantomLabelmap(map, o.out + "/" + name);
+    std::ofstream json(o.out + "/labelmap.json");
+    json << ph::LabelmapJson(map, o.grid, o.labelmaps);
+    if (!json.flush()) throw std::runtime_error("cannot write " + o.out + "/labelmap.json");
+    std::printf("labelmap: %d x %d x %d voxels of %g x %g x %g mm, %d labelmap files in %.2f s\n", map.dims[0],
+                map.dims[1], map.dims[2], map.spacing[0], map.spacing[1], map.spacing[2], int(o.labelmaps.size()),
+                Seconds(t1));
+  }
   if (!o.verify) return 0;
   const bool ok = ph::VerifyPhantom(phantom, o.out, PrintLine);
   std::printf("verify: %s (%.2f s total)\n", ok ? "all checks passed" : "FAILED", Seconds(t0));
