@@ -178,6 +178,40 @@ expect_error run-scale "--scale and --ras apply to mesh files" -- \
 expect_error run-root-first "--root must follow the --artery (or --artery-label)" -- \
   "$bin" "${R[@]}" --labelmap good.nrrd --root 0,0,0 --artery-label 1
 expect_error run-no-root "good.nrrd#1: no --root given" -- "$bin" "${R[@]}" --labelmap good.nrrd --artery-label 1
+# --- run --aorta-label: an artery rooted at its ostium ---------------------------------------------------
+/usr/bin/python3 - <<'EOF' || { echo "FAIL: could not write aorta.nrrd"; exit 1; }
+import numpy as np
+dims = (60, 30, 30)                                # i, j, k; 0.5 mm voxels, origin (10, 20, 30)
+k, j, i = np.meshgrid(*[np.arange(n) for n in dims[::-1]], indexing="ij")
+labels = np.zeros(dims[::-1], np.uint8)
+labels[3:27, 3:27, 3:15] = 4                                               # the aorta: a block
+labels[((j - 15) ** 2 + (k - 15) ** 2 <= 9) & (i >= 15) & (i < 50)] = 1    # a tube leaving it along +i
+labels[((j - 6) ** 2 + (k - 24) ** 2 <= 4) & (i >= 30) & (i < 50)] = 5     # a tube apart from it
+head = ["NRRD0004", "type: uint8", "dimension: 3", "space: left-posterior-superior", "sizes: 60 30 30",
+        "space directions: (0.5,0,0) (0,0.5,0) (0,0,0.5)", "kinds: domain domain domain", "endian: little",
+        "encoding: raw", "space origin: (10,20,30)"]
+open("aorta.nrrd", "wb").write(("\n".join(head) + "\n\n").encode() + labels.tobytes())
+EOF
+"$bin" run --labelmap aorta.nrrd --artery-label 1 --aorta-label 4 --out aorta.run >stdout 2>stderr
+check "run --aorta-label without --root: exit 0 ($(head -1 stderr))" '[ $? -eq 0 ] && [ -s aorta.run/centerline.vtp ]'
+# the contact: the tube's first slice (i = 15, next to the block's last, 14), centred on j = k = 15
+check "the automatic root is printed: the tube's first slice at 17.5,27.5,37.5" \
+  'grep -q "aorta.nrrd#1: rooted at its ostium on the aorta (label 4) at 17.5,27.5,37.5 (LPS mm)" stdout'
+check "summary.json records the automatic root" '/usr/bin/python3 -c "
+import json, sys
+r = json.load(open(\"aorta.run/summary.json\"))[\"input_labelmaps\"][\"aorta.nrrd#1\"][\"automatic_root\"]
+sys.exit(0 if r[\"point_lps\"] == [17.5, 27.5, 37.5] and r[\"contact_voxels\"] == 29 and r[\"places\"] == 1 else 1)"'
+"$bin" run --labelmap aorta.nrrd --artery-label 1 --root 20,27.5,37.5 --aorta-label 4 --out aorta.run2 >stdout 2>stderr
+check "a --root given wins over the aorta: no automatic root printed" '[ $? -eq 0 ] && ! grep -q "rooted at its ostium" stdout'
+expect_error run-apart-from-aorta "label 5 does not touch the aorta's label 4: give this artery's root point instead" -- \
+  "$bin" "${R[@]}" --labelmap aorta.nrrd --artery-label 5 --aorta-label 4
+expect_error run-absent-aorta "the aorta's label 9 has no voxel" -- \
+  "$bin" "${R[@]}" --labelmap aorta.nrrd --artery-label 1 --aorta-label 9
+expect_error run-aorta-is-artery "the aorta's label 1 is the artery's label 1" -- \
+  "$bin" "${R[@]}" --labelmap aorta.nrrd --artery-label 1 --aorta-label 1
+expect_error run-aorta-without-labelmap "--aorta-label need --labelmap SEG" -- \
+  "$bin" "${R[@]}" --artery a.stl --root 0,0,0 --aorta-label 4
+
 check "no result folder left" '! ls -a | grep -q -e "^out\.run" -e partial'
 
 echo "cli_labelmap_tests: $pass passed, $fail failed"

@@ -12,7 +12,7 @@ gtest_discover_tests(MedialABCCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "
 
 # Labelmaps to surfaces: an asymmetric shape on oblique, anisotropic grids in every labelmap format.
 find_package(ZLIB REQUIRED)
-add_executable(MedialABCLabelmapTests TestLabelmap.cxx)
+add_executable(MedialABCLabelmapTests TestLabelmap.cxx TestLabelmapOstium.cxx)
 target_link_libraries(MedialABCLabelmapTests PRIVATE vtkSlicerMedialABCModuleLogic ZLIB::ZLIB GTest::gtest_main)
 gtest_discover_tests(MedialABCLabelmapTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
 
@@ -47,14 +47,26 @@ target_link_libraries(MedialABCPhantomTests PRIVATE vtkSlicerMedialABCModuleLogi
 gtest_discover_tests(MedialABCPhantomTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
 
-# Issue 16: the phantom of seed 1 rasterized into one labelmap (NRRD LPS, NIfTI RAS), run from its labels.
-# The rasterization: VTK's polydata stencil (for this test only).
-find_package(VTK REQUIRED COMPONENTS ImagingStencil)
+# Issue 16: phantoms written as labelmaps by medialabc-phantom (labels LCA 1, RCA 2, LV 3, aorta 4) in
+# every format, on oblique, anisotropic grids; the pipeline run from their labels, rooted at the aorta.
+set(LABELMAP_FILES --labelmap seg.nii.gz --labelmap seg.nrrd --labelmap seg.seg.nrrd --labelmap seg.mha)
+foreach(spec "seed1|--seed 1 --voxel 0.4 --oblique 25"
+             "seed2|--seed 2 --voxel 0.35,0.45,0.5 --oblique -20"
+             "seed4|--seed 4 --voxel 0.5,0.4,0.3 --oblique 28"
+             "varied3|--seed 3 --anatomy varied --voxel 0.3,0.3,0.45 --oblique 22")
+  string(REPLACE "|" ";" spec "${spec}")
+  list(GET spec 0 name)
+  list(GET spec 1 flags)
+  separate_arguments(flags)
+  add_test(NAME phantom.labelmap.${name}
+           COMMAND medialabc-phantom ${flags} ${LABELMAP_FILES} --out ${PHANTOM_DIR}/labelmap-${name})
+  set_tests_properties(phantom.labelmap.${name} PROPERTIES FIXTURES_SETUP labelmap_phantoms LABELS "phantom")
+endforeach()
 add_executable(MedialABCLabelmapPhantomTests TestLabelmapPhantom.cxx)
-target_link_libraries(MedialABCLabelmapPhantomTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantom VTK::ImagingStencil
+target_link_libraries(MedialABCLabelmapPhantomTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantomTruth
                       GTest::gtest_main)
 gtest_discover_tests(MedialABCLabelmapPhantomTests DISCOVERY_TIMEOUT 60 PROPERTIES
-  LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
+  LABELS "phantom" FIXTURES_REQUIRED labelmap_phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
 
 # Real meshes from ../shared/data (the tests skip with a message where the folder is absent).
 add_executable(MedialABCRealMeshTests TestRealMeshes.cxx)
