@@ -10,6 +10,7 @@
 #include "OutputFolder.h"
 #include "ResultReader.h"
 #include "ResultWriter.h"
+#include "SensitivitySweep.h"
 #include "vtkMRMLMedialABCNodeAdapters.h"
 #include "vtkMRMLMedialABCScene.h"
 #include "vtkSlicerMedialABCLogic.h"
@@ -134,7 +135,7 @@ int Run(const std::vector<std::string>& args)
   std::string sceneDir, fromScene;
   std::vector<Vec3> obstructions; // like --root: in the first artery file's frame and units
   std::set<std::string> given;    // options given, which --from-scene lets replace the scene's
-  bool force = false, quiet = false;
+  bool force = false, quiet = false, sensitivity = false;
   for (std::size_t i = 0; i < args.size(); ++i)
   {
     const std::string& a = args[i];
@@ -218,6 +219,8 @@ int Run(const std::vector<std::string>& args)
       obstructions.push_back(ParsePoint(value(), a));
     else if (a == "--force")
       force = true;
+    else if (a == "--sensitivity")
+      sensitivity = true;
     else if (a == "--quiet")
       quiet = true;
     else
@@ -244,7 +247,11 @@ int Run(const std::vector<std::string>& args)
     throw UsageError("--scale and --ras apply to mesh files; a labelmap's meshes and their roots are LPS mm");
   if (out.empty() && sceneDir.empty())
     throw UsageError("run needs --out DIR (or --scene DIR, or both)");
-  if (!obstructions.empty() && sceneDir.empty())
+  if (sensitivity && (out.empty() || obstructions.empty()))
+    throw UsageError("--sensitivity needs --out DIR and an --obstruction X,Y,Z (the at-risk volume is what it sweeps)");
+  if (sensitivity && lvFile.empty() && lvLabel.empty() && fromScene.empty())
+    throw UsageError("--sensitivity needs --lv or --lv-label (it sweeps the myocardium at risk)");
+  if (!obstructions.empty() && sceneDir.empty() && !sensitivity)
     throw UsageError("--obstruction needs --scene DIR (for a result folder, use medialabc query)");
   if (!obstructions.empty() && fromScene.empty() && lvFile.empty() && lvLabel.empty())
     throw UsageError("--obstruction needs --lv (the myocardium at risk is measured on it)");
@@ -414,6 +421,16 @@ int Run(const std::vector<std::string>& args)
       for (const auto& w : record["automatic_root"].at("warnings"))
         std::cerr << "medialabc: warning: " << name << ": " << w.get<std::string>() << "\n";
   }
+  double sweepMs = 0;
+  std::vector<SensitivitySetting> sweep; // --sensitivity: the run's own setting first
+  if (sensitivity)
+  {
+    if (!logic->GetPipeline().HasLV())
+      throw Error("--sensitivity needs an LV, and the scene has none");
+    const auto sweepStart = std::chrono::steady_clock::now();
+    sweep = SweepSensitivity(*logic, inputs.obstructions);
+    sweepMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - sweepStart).count();
+  }
   const HeartPipeline& heart = logic->GetPipeline();
   for (int a = 0; a < heart.ArteryCount(); ++a)
   {
@@ -435,6 +452,14 @@ int Run(const std::vector<std::string>& args)
     summary["input_scene"] = fromScene;
   if (!logic->GetLabelmapInputs().empty())
     summary["input_labelmaps"] = logic->GetLabelmapInputs();
+  if (sensitivity)
+  {
+    nlohmann::json ranges = nlohmann::json::array();
+    for (std::size_t k = 0; k < inputs.obstructions.size(); ++k)
+      ranges.push_back(SensitivityRange(sweep, int(k)));
+    summary["sensitivity"] = {{"settings", sweep.size()}, {"ms", sweepMs}, {"obstructions_lps", inputs.obstructions},
+                              {"at_risk", ranges}, {"file", "sensitivity.tsv"}};
+  }
   // The scene is complete in memory (an obstruction far from every artery fails here) before anything is written.
   vtkNew<vtkMRMLMedialABCScene> scene;
   if (!sceneDir.empty())
@@ -449,10 +474,16 @@ int Run(const std::vector<std::string>& args)
       [&](const std::string& dir) {
         summary["total_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         WriteResults(dir, heart, summary);
+        if (sensitivity)
+          WriteSensitivity(dir, sweep);
       },
       outPolicy);
     std::cout << "medialabc: results in " << out << " (" << heart.Forest().segmentEnd.size() << " segments"
               << (heart.HasLV() ? ", LV territories" : "") << ")" << std::endl;
+    for (std::size_t k = 0; k < inputs.obstructions.size() && sensitivity; ++k)
+      std::cout << "medialabc: obstruction " << k + 1 << " at risk: " << SensitivityRange(sweep, int(k)) << " ("
+                << sweep.size() << " settings of delta_min x 0.5-2 and the theta_max percentile 90-99, in "
+                << std::lround(sweepMs) << " ms; sensitivity.tsv)" << std::endl;
   }
   if (!sceneDir.empty())
   {

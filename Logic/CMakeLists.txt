@@ -66,6 +66,7 @@ add_library(vtkSlicerMedialABCModuleLogic STATIC
   InputLimits.cxx
   LabelmapOstium.cxx
   LabelmapSurface.cxx
+  SensitivitySweep.cxx
   MedialABCIO.cxx
   OutputFolder.cxx
   ProgressRelay.cxx

@@ -539,6 +539,12 @@ void vtkSlicerMedialABCLogic::SetParameters(const ArteryParameters& common, cons
   this->Modified();
 }
 
+void vtkSlicerMedialABCLogic::GetParameters(ArteryParameters& common, HeartParameters& heart) const
+{
+  common = this->Internal->common;
+  heart = this->Internal->heartParameters;
+}
+
 void vtkSlicerMedialABCLogic::SetProgressFunction(ProgressFunction progress)
 {
   this->Internal->progress = std::move(progress);

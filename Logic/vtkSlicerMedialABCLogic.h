@@ -236,6 +236,12 @@ public:
   vtkPolyData* GetAtRiskSurface();
   /// at_risk.vtu of `medialabc query`: the LV tets with cell data AtRisk (0/1).
   vtkUnstructuredGrid* GetAtRiskTets();
+  /// The sensitivity of the myocardium at risk behind each obstruction (LPS mm) to delta_min (x 0.5-2)
+  /// and the theta_max percentile (90-99), the run's own setting first (SensitivitySweep: columns
+  /// DeltaMinScale, ThetaMaxPercentile, Chosen, DeltaMin_mm_A, ThetaMax_deg_A, Segments, AtRisk_mm3_K,
+  /// AtRiskFraction_K). Null with the reason when there are no results, no LV or no point. The logic
+  /// holds its own results again afterwards (the last query is cleared).
+  vtkTable* ComputeSensitivity(vtkPoints* obstructions);
 
   /// Writes the result folder of `medialabc run` (centerline.vtp, arteries.vtp, lv_territories.vt[up],
   /// segments.tsv + schema, summary.json) atomically: `dir` appears only when everything was written.
@@ -260,6 +266,8 @@ public:
   /// from `common` (its root and split points are ignored: AddRootPoint, AddSplitPoint), the no-territory
   /// segments from `heart`.
   void SetParameters(const medialabc::ArteryParameters& common, const medialabc::HeartParameters& heart);
+  /// The parameters as SetParameters takes them (without root and split points).
+  void GetParameters(medialabc::ArteryParameters& common, medialabc::HeartParameters& heart) const;
   /// Called by Update() before each stage, with the artery's index (-1: the LV) and the stage's name
   /// (docs/DESIGN.md), on the thread that called Update() (before the ProgressEvent); may be empty. One
   /// that throws stops the run before that stage, and Update() fails with its message.

@@ -63,6 +63,7 @@ struct vtkSlicerMedialABCLogic::Internals
   vtkSmartPointer<vtkPolyData> centerline, arterySurfaces, lvSurface, atRiskSurface;
   vtkSmartPointer<vtkUnstructuredGrid> lvTets, atRiskTets;
   vtkSmartPointer<vtkTable> segmentTable;
+  vtkSmartPointer<vtkTable> sensitivityTable; // the last ComputeSensitivity()
 
   // The last query.
   bool hasQuery = false;

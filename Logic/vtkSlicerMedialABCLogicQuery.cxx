@@ -8,12 +8,14 @@
 
 #include "HeartPipeline.h"
 #include "ResultWriter.h"
+#include "SensitivitySweep.h"
 
 #include <vtkCellData.h>
 #include <vtkIntArray.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSmartPointer.h>
+#include <vtkTable.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <cmath>
@@ -164,5 +166,23 @@ vtkUnstructuredGrid* vtkSlicerMedialABCLogic::GetAtRiskTets()
       in.atRiskTets = LVTetGrid(in.heart, &risk);
     }
     return in.atRiskTets;
+  });
+}
+
+vtkTable* vtkSlicerMedialABCLogic::ComputeSensitivity(vtkPoints* obstructions)
+{
+  Internals& in = *this->Internal;
+  in.sensitivityTable = nullptr;
+  return Protected(this->LastErrorMessage, static_cast<vtkTable*>(nullptr), [&]() -> vtkTable* {
+    if (!in.hasResults)
+      throw Error("no results: Update() has not succeeded");
+    std::vector<Vec3> points;
+    for (vtkIdType i = 0; obstructions && i < obstructions->GetNumberOfPoints(); ++i)
+    {
+      points.emplace_back();
+      obstructions->GetPoint(i, points.back().data());
+    }
+    in.sensitivityTable = SensitivityTable(SweepSensitivity(*this, points));
+    return in.sensitivityTable;
   });
 }

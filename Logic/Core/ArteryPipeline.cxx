@@ -49,6 +49,8 @@ void RequireValid(const ArteryParameters& p, const std::string& file)
     RequireSaneCoordinates(s, file + ": split point");
   if (p.deltaMin && !(std::isfinite(*p.deltaMin) && *p.deltaMin >= 0))
     throw Error(file + ": delta_min must be a finite length >= 0 mm");
+  if (!(std::isfinite(p.deltaMinScale) && p.deltaMinScale > 0 && p.deltaMinScale <= 100))
+    throw Error(file + ": the delta_min scale must lie in (0, 100]");
   if (p.thetaMaxDegrees && !(*p.thetaMaxDegrees > 0 && *p.thetaMaxDegrees <= 180))
     throw Error(file + ": theta_max must lie in (0, 180] degrees");
   if (!p.thetaMaxDegrees && !(p.thetaMaxPercentile > 0 && p.thetaMaxPercentile < 100))
@@ -63,7 +65,7 @@ void ArteryPipeline::SetParameters(const ArteryParameters& p)
     stale(Stage::Check);
   if (p.rootPoints != parameters_.rootPoints)
     stale(Stage::Forward);
-  if (p.deltaMin != parameters_.deltaMin)
+  if (p.deltaMin != parameters_.deltaMin || p.deltaMinScale != parameters_.deltaMinScale)
     stale(Stage::Shave);
   if (p.thetaMaxDegrees != parameters_.thetaMaxDegrees || p.thetaMaxPercentile != parameters_.thetaMaxPercentile)
     stale(Stage::Straighten);
@@ -148,7 +150,7 @@ void ArteryPipeline::Run(Stage stage)
       break;
     case Stage::Shave:
       r.contributions = ComputeHairContributions(r.outrageous, LinkLengths(r.outrageous, r.graph.position));
-      r.deltaMin = parameters_.deltaMin.value_or(r.contributions.MeanDelta());
+      r.deltaMin = parameters_.deltaMin.value_or(r.contributions.MeanDelta()) * parameters_.deltaMinScale;
       r.shaved = ShaveHairs(r.outrageous, r.contributions, r.deltaMin);
       size = (long long)r.shaved.Size();
       break;

@@ -55,6 +55,7 @@ struct ArteryParameters
 {
   std::vector<Vec3> rootPoints;             // picked points, mm, in the mesh frame
   std::optional<double> deltaMin;           // mm; unset: the mean of the delta_i (Appendix A)
+  double deltaMinScale = 1.0;               // delta_min used = this x (deltaMin or the mean): the sensitivity sweep
   std::optional<double> thetaMaxDegrees;    // set: used as is; unset: the percentile below
   double thetaMaxPercentile = 95.0;         // of the log-normal fit of the nodal angles (Appendix B)
   bool prune = true;                        // the extra `prune` stage

@@ -317,6 +317,18 @@ class Session:
             out.append(entry)
         return out
 
+    def sensitivity(self, points):
+        """The myocardium at risk behind each obstruction point (LPS mm) at delta_min x 0.5-2 and the
+        theta_max percentile 90-99 (the run's own setting first, Chosen = 1), as {column: numpy array}:
+        DeltaMinScale, ThetaMaxPercentile, Chosen, DeltaMin_mm_A, ThetaMax_deg_A, Segments, AtRisk_mm3_K,
+        AtRiskFraction_K (K from 1). The session keeps its own results."""
+        table = self.logic.ComputeSensitivity(_points(points))
+        self._check(table is not None)
+        return {
+            table.GetColumnName(c): _numpy_support.vtk_to_numpy(table.GetColumn(c)).copy()
+            for c in range(table.GetNumberOfColumns())
+        }
+
     def write_results(self, folder, force=False):
         """The result folder of `medialabc run`, written atomically. An existing folder must be empty
         or one MedialABC wrote; with force=True MedialABC's files go into any other folder, whose

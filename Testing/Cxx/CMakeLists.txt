@@ -125,6 +125,6 @@ set_tests_properties(mrml.scene.slicer_formats PROPERTIES FIXTURES_REQUIRED mrml
 # The vtkObject facade against the core, its stage cache and its bad-input contract.
 add_executable(MedialABCLogicFacadeTests TestLogicFacade.cxx)
 target_link_libraries(MedialABCLogicFacadeTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantom GTest::gtest_main)
-target_sources(MedialABCLogicFacadeTests PRIVATE TestProgressRelay.cxx) # Logic/ProgressRelay
+target_sources(MedialABCLogicFacadeTests PRIVATE TestProgressRelay.cxx TestSensitivitySweep.cxx) # Logic/ProgressRelay, Logic/SensitivitySweep
 gtest_discover_tests(MedialABCLogicFacadeTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
