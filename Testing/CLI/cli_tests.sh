@@ -252,6 +252,34 @@ expect_error obstruction-lv  "needs --lv"           -- run --artery "$lca" --roo
 expect_error obstruction-far "mm from every artery" -- run --artery "$lca" --root "$root" --lv "$lv" --obstruction 500,500,500 --scene "$work/out"
 expect_error obstruction-no-scene "needs --scene"   -- run --artery "$lca" --root "$root" --obstruction "$lad" --out "$work/out"
 
+# run --sensitivity: 25 settings in sensitivity.tsv (+ schema), the run's own first and equal to query's answer
+expect_error sens-no-obstruction "--sensitivity needs --out DIR and an --obstruction" -- \
+  run --artery "$lca" --root "$root" --lv "$lv" --sensitivity --out "$work/out"
+expect_error sens-no-lv "--sensitivity needs --lv or --lv-label" -- \
+  run --artery "$lca" --root "$root" --obstruction "$lad" --sensitivity --out "$work/out"
+if "$bin" run --artery "$lca" --root "$root" --artery "$rca" --root "$rroot" --lv "$lv" --obstruction "$lad" --sensitivity \
+     --out "$work/sens" >"$work/stdout" 2>"$work/stderr" &&
+   grep -q "^medialabc: obstruction 1 at risk: [0-9.]* mL, [0-9.]*-[0-9.]* mL over the sweep (25 settings" "$work/stdout" &&
+   /usr/bin/python3 - "$work" <<'PY'
+import csv, json, sys
+w = sys.argv[1]
+rows = list(csv.DictReader(open(f"{w}/sens/sensitivity.tsv"), delimiter="\t"))
+schema = [r["columnName"] for r in csv.DictReader(open(f"{w}/sens/sensitivity.schema.tsv"), delimiter="\t")]
+q = json.load(open(f"{w}/q-lps.json"))  # query --result heart --obstruction $lad, above
+assert len(rows) == 25 and schema == list(rows[0].keys()), (len(rows), schema)
+assert rows[0]["Chosen"] == "1" and sum(r["Chosen"] == "1" for r in rows) == 1
+grid = {(float(r["DeltaMinScale"]), float(r["ThetaMaxPercentile"])) for r in rows}
+assert grid == {(s, p) for s in (0.5, 0.71, 1, 1.41, 2) for p in (90, 92.5, 95, 97.5, 99)}, grid
+own = float(rows[0]["AtRisk_mm3_1"])
+expected = q["obstructions"][0]["at_risk_volume_mm3"]
+assert abs(own - expected) <= 1e-6 * expected, (own, expected)
+half = [r for r in rows if r["DeltaMinScale"] == "0.5"]
+assert all(abs(float(r["DeltaMin_mm_0"]) - 0.5 * float(rows[0]["DeltaMin_mm_0"])) < 1e-9 for r in half)
+s = json.load(open(f"{w}/sens/summary.json"))["sensitivity"]
+assert s["settings"] == 25 and s["at_risk"][0].endswith("mL over the sweep"), s
+PY
+then ok; else bad "run --sensitivity: $(head -3 "$work/stderr")"; fi
+
 # the progress line: on a terminal, stage and elapsed seconds redrawn with \r and ended by a newline;
 # nothing extra on stderr when it is not a terminal, nor on a terminal with --quiet
 if "$bin" run --artery "$lca" --root "$root" --out "$work/quiet" >/dev/null 2>"$work/stderr" && [ ! -s "$work/stderr" ] &&

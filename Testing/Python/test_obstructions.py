@@ -67,3 +67,20 @@ def test_bifurcation_lesion_next_to_a_diagonal(session, phantom):
     assert near["at_risk_volume_without_side_branch_mm3"] == pytest.approx(near["at_risk_volume_mm3"], rel=1e-12)
     assert not clear["lesion"] and "at_risk_volume_with_side_branch_mm3" not in clear, clear
     assert clear["upstream_branch_point_mm"] > 2.0 and clear["downstream_branch_point_mm"] > 2.0, clear
+
+
+def test_sensitivity_sweeps_both_thresholds_and_keeps_the_session_results(session, lad):
+    point = lad[len(lad) * 3 // 10]
+    own, _ = session.query_at_risk([point])
+    segments = session.GetNumberOfSegments(0)
+    table = session.sensitivity([point])
+    assert len(table["Chosen"]) == 25 and table["Chosen"][0] == 1 and table["Chosen"][1:].sum() == 0
+    assert table["AtRisk_mm3_1"][0] == pytest.approx(own, rel=1e-12)
+    assert sorted(set(table["DeltaMinScale"])) == [0.5, 0.71, 1.0, 1.41, 2.0]
+    assert sorted(set(table["ThetaMaxPercentile"])) == [90, 92.5, 95, 97.5, 99]
+    assert (table["AtRiskFraction_1"] > 0).all() and (table["AtRiskFraction_1"] < 1).all()
+    # The session holds its own results again.
+    assert session.GetNumberOfSegments(0) == segments
+    assert session.query_at_risk([point])[0] == pytest.approx(own, rel=1e-12)
+    with pytest.raises(Exception, match="no obstruction|at least one obstruction"):
+        session.sensitivity([])
