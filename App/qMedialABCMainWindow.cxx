@@ -115,6 +115,8 @@ void qMedialABCMainWindow::createActions()
 {
   QMenu* file = this->menuBar()->addMenu("&File");
   QAction* openMesh = file->addAction("Open &mesh...", this, &qMedialABCMainWindow::onOpenMesh, QKeySequence::Open);
+  file->addAction("Open se&gmentation...", this, &qMedialABCMainWindow::onOpenSegmentation)
+    ->setObjectName("OpenSegmentationAction");
   file->addAction("Open &scene...", this, &qMedialABCMainWindow::onOpenScene);
   file->addAction("Save scene &as...", this, &qMedialABCMainWindow::onSaveScene, QKeySequence::SaveAs);
   file->addSeparator();
@@ -216,6 +218,30 @@ bool qMedialABCMainWindow::openMesh(const QString& path, QString* error)
     this->resetView();
   this->statusBar()->showMessage(QString("Opened %1").arg(path), 5000);
   return true;
+}
+
+bool qMedialABCMainWindow::openSegmentation(const QString& path, QString* error)
+{
+  if (this->Modules.empty())
+  {
+    *error = "no module is loaded to open a segmentation (modules folder " + defaultModulesDirectory() + ")";
+    return false;
+  }
+  // The labelmap is the module's to read: the workbench knows meshes and scenes, the module what its labels are for.
+  for (qMedialABCModuleInterface* m : this->Modules)
+    if (m->opensSegmentations())
+    {
+      if (!m->openSegmentation(path, error))
+        return false;
+      this->sceneModified();
+      this->notifySceneChanged();
+      if (!this->CameraSet)
+        this->resetView();
+      this->statusBar()->showMessage(QString("Opened segmentation %1").arg(path), 5000);
+      return true;
+    }
+  *error = "none of the loaded modules (" + this->moduleTitles().join(", ") + ") opens segmentations";
+  return false;
 }
 
 bool qMedialABCMainWindow::openScene(const QString& dir, QString* error)
@@ -494,6 +520,16 @@ void qMedialABCMainWindow::onOpenMesh()
     if (!this->openMesh(f, &error))
       QMessageBox::warning(this, "Open mesh", error);
   }
+}
+
+void qMedialABCMainWindow::onOpenSegmentation()
+{
+  const QString file = QFileDialog::getOpenFileName(
+    this, "Open segmentation", QString(),
+    "Labelmaps (*.nii *.nii.gz *.nrrd *.seg.nrrd *.mha *.mhd);;All files (*)");
+  QString error;
+  if (!file.isEmpty() && !this->openSegmentation(file, &error) && !error.isEmpty())
+    QMessageBox::warning(this, "Open segmentation", error);
 }
 
 void qMedialABCMainWindow::onOpenScene()

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The workbench window: a 3D view (QVTKOpenGLNativeWidget, trackball camera, surface picking), the
-// module dock filled by the plugins of the modules folder, File > Open mesh / Open scene / Save scene
-// / Export report, and a status bar. It is the qMedialABCHostInterface the modules see.
+// module dock filled by the plugins of the modules folder, File > Open mesh / Open segmentation / Open
+// scene / Save scene / Export report, and a status bar. It is the qMedialABCHostInterface the modules see.
 #pragma once
 
 #include "qMedialABCHostInterface.h"
@@ -41,6 +41,10 @@ public:
 
   /// File > Open mesh without the dialog; false (and a message box unless quiet) on failure.
   bool openMesh(const QString& path, QString* error = nullptr);
+  /// File > Open segmentation without the file dialog: the first module that opens segmentations reads
+  /// the labelmap and asks which label is which (qMedialABCModuleInterface::openSegmentation). False
+  /// with the reason in `error`, or with `error` empty when the user cancelled.
+  bool openSegmentation(const QString& path, QString* error);
   bool openScene(const QString& dir, QString* error = nullptr);
   bool saveScene(const QString& dir, QString* error = nullptr);
   /// BASE.png (the view), BASE.tsv (the modules' tables), BASE.pdf (both).
@@ -70,6 +74,7 @@ public:
 
 private slots:
   void onOpenMesh();
+  void onOpenSegmentation();
   void onOpenScene();
   void onSaveScene();
   void onExportReport();

@@ -72,7 +72,19 @@ public:
   virtual QString lastError() const = 0;
   /// The module's tables for File > Export report, as tab-separated text with a title line per table.
   virtual QString reportTables() const = 0;
+  /// File > Open segmentation (since 2.2; a module that does not read segmentations keeps these
+  /// defaults). Whether the module opens labelmaps:
+  virtual bool opensSegmentations() const { return false; }
+  /// The module reads the labelmap `path`, asks the user which label is which, adds what it makes of
+  /// them to the scene and takes them as its inputs. False when nothing was added: with the reason in
+  /// `error`, or with `error` empty when the user cancelled.
+  virtual bool openSegmentation(const QString& path, QString* error)
+  {
+    (void)path;
+    *error = "this module does not open segmentations";
+    return false;
+  }
 };
 
-#define qMedialABCModuleInterface_iid "org.medialabc.Workbench.ModuleInterface/2.1"
+#define qMedialABCModuleInterface_iid "org.medialabc.Workbench.ModuleInterface/2.2"
 Q_DECLARE_INTERFACE(qMedialABCModuleInterface, qMedialABCModuleInterface_iid)

@@ -28,6 +28,8 @@ add_library(qSlicerMedialABCModuleWidgets STATIC
   qSlicerMedialABCPlotWidgets.h
   qSlicerMedialABCSceneNodes.cxx
   qSlicerMedialABCSceneNodes.h
+  qSlicerMedialABCSegmentationDialog.cxx
+  qSlicerMedialABCSegmentationDialog.h
   qSlicerMedialABCSegmentTreeWidget.cxx
   qSlicerMedialABCSegmentTreeWidget.h
   qSlicerMedialABCThresholdsWidget.cxx

@@ -63,3 +63,13 @@ QString qSlicerMedialABCModule::reportTables() const
 {
   return this->Panel ? this->Panel->reportTables() : QString();
 }
+
+bool qSlicerMedialABCModule::openSegmentation(const QString& path, QString* error)
+{
+  if (!this->Panel)
+  {
+    *error = "the MedialABC panel was not created";
+    return false;
+  }
+  return this->Panel->openSegmentation(path, error);
+}

@@ -56,6 +56,9 @@ public:
   bool isBusy() const override;
   QString lastError() const override;
   QString reportTables() const override;
+  /// The labelmap's labels in a dialog, then the chosen artery, LV (and aorta) meshes made by the logic.
+  bool opensSegmentations() const override { return true; }
+  bool openSegmentation(const QString& path, QString* error) override;
 
 private:
   std::unique_ptr<qMedialABCHost> Host;

@@ -6,18 +6,24 @@
 #include "qSlicerMedialABCModule.h"
 #include "qSlicerMedialABCPipelineRunner.h"
 #include "qSlicerMedialABCSceneNodes.h"
+#include "qSlicerMedialABCSegmentationDialog.h"
+#include "FromPolyData.h"
+#include "HeartPipeline.h"
+#include "IO/LabelmapReader.h"
 #include "vtkMRMLMedialABCNodeAdapters.h"
 #include "vtkMRMLMedialABCScene.h"
 #include "vtkSlicerMedialABCLogic.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
+#include <vtkPolyData.h>
 
 #include <QIcon>
 #include <QStringList>
 #include <QTimer>
 
 #include <algorithm>
+#include <filesystem>
 #include <limits>
 #include <set>
 
@@ -501,6 +507,92 @@ bool qSlicerMedialABCModuleWidget::openSampleCase(const QString& dir, QString* e
   this->Host->sceneModified();
   this->updateGUIFromMRML();
   this->apply();
+  return true;
+}
+
+// --- segmentations in ------------------------------------------------------------------------------------
+
+bool qSlicerMedialABCModuleWidget::openSegmentation(const QString& path, QString* error)
+{
+  std::vector<qSlicerMedialABCLabel> labels;
+  try
+  {
+    labels = ListLabels(ReadLabelmap(path.toStdString())); // the voxels go once they are counted
+  }
+  catch (const std::exception& e)
+  {
+    *error = QString::fromStdString(e.what());
+    return false;
+  }
+  if (labels.empty())
+  {
+    *error = path + ": no voxel has a label other than 0";
+    return false;
+  }
+  qSlicerMedialABCSegmentationDialog dialog(path, std::move(labels), false, this);
+  error->clear();
+  if (dialog.exec() != QDialog::Accepted)
+    return false;
+  return this->loadSegmentation(path, dialog.choice(), error);
+}
+
+bool qSlicerMedialABCModuleWidget::loadSegmentation(const QString& path, const qSlicerMedialABCSegmentationChoice& choice,
+                                                    QString* error)
+{
+  if (this->Runner->isBusy())
+  {
+    *error = "a run is going on: wait for it to end, or cancel it, before opening a segmentation";
+    return false;
+  }
+  if (choice.arteries.empty())
+  {
+    *error = path + ": no label was chosen as an artery";
+    return false;
+  }
+  const std::string file = path.toStdString();
+  vtkNew<vtkSlicerMedialABCLogic> logic;
+  auto refused = [&] { // the logic's line, naming the file where it does not
+    const QString message = QString::fromStdString(logic->GetLastErrorMessage());
+    *error = message.startsWith(path) ? message : path + ": " + message;
+    return false;
+  };
+  for (const std::string& label : choice.arteries)
+    if (logic->AddArteryFromLabelmap(file.c_str(), label.c_str()) < 0)
+      return refused();
+  if (!choice.lv.empty() && !logic->SetLVSurfaceFromLabelmap(file.c_str(), choice.lv.c_str()))
+    return refused();
+
+  // The meshes as the logic made them, as model nodes: the run's inputs are then these very meshes,
+  // so the runner keeps this logic (and what it records of the labelmap) for the next run.
+  vtkMRMLMedialABCScene* scene = this->Host->scene();
+  const HeartPipeline& heart = logic->GetPipeline();
+  const std::string stem = std::filesystem::path(file).stem().string();
+  auto addModel = [scene, &stem](const SurfaceMesh& mesh, const std::string& label) {
+    MRMLModel model;
+    model.name = stem + "#" + label;
+    model.polyData = PolyDataFromSurface(mesh);
+    model.display.color = {0.9, 0.8, 0.7}; // as File > Open mesh shows a mesh
+    return scene->AddModel(std::move(model));
+  };
+  Node* node = this->parameterNode();
+  node->RemoveNodeReferenceIDs(Node::ArteryModelRole());
+  node->RemoveNodeReferenceIDs(Node::ArteryRootsRole());
+  for (std::size_t a = 0; a < choice.arteries.size(); ++a)
+  {
+    const std::string model = addModel(heart.Artery(int(a)).Input(), choice.arteries[a]);
+    node->AddNodeReferenceID(Node::ArteryModelRole(), model);
+    node->AddNodeReferenceID(Node::ArteryRootsRole(), this->rootsNodeFor(model));
+  }
+  node->RemoveNodeReferenceIDs(Node::LVModelRole());
+  if (heart.HasLV())
+    node->SetNodeReferenceID(Node::LVModelRole(), addModel(heart.LVInput(), choice.lv));
+  this->Runner->adopt(logic);
+  this->LastRunError.clear();
+  this->Host->sceneModified();
+  this->updateGUIFromMRML();
+  this->UI->InputsSection->setMessage(
+    QString("%1 made from %2: pick each artery's root, then Apply")
+      .arg(heart.HasLV() ? "the artery and LV meshes" : "the artery meshes", QString::fromStdString(stem)));
   return true;
 }
 

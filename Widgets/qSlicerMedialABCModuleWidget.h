@@ -21,6 +21,7 @@ class QTimer;
 class qMedialABCHost;
 class qSlicerMedialABCPipelineRunner;
 class vtkMRMLMedialABCParameterNode;
+struct qSlicerMedialABCSegmentationChoice;
 namespace Ui {
 class qSlicerMedialABCModuleWidget;
 }
@@ -40,6 +41,14 @@ public:
   /// The sample case of `dir` (truth.json's root clicks; its meshes already in the scene): inputs,
   /// roots, then Apply.
   bool openSampleCase(const QString& dir, QString* error);
+  /// File > Open segmentation: reads the labelmap `path` (the reader's message in `error` on failure), asks
+  /// in qSlicerMedialABCSegmentationDialog which label is which, then loadSegmentation(). False with
+  /// `error` empty when the user cancelled.
+  bool openSegmentation(const QString& path, QString* error);
+  /// The meshes of `choice`'s labels of `path`, made by the logic (which reads the file once for all of
+  /// them), added to the scene as input models named STEM#label and made the inputs, with the logic
+  /// kept for the next run. False with the logic's message when one cannot be made: nothing is added then.
+  bool loadSegmentation(const QString& path, const qSlicerMedialABCSegmentationChoice& choice, QString* error);
   bool isBusy() const;
   QString reportTables() const;
   /// The scene was replaced: a run going on is discarded and the logic dropped, so nothing of the

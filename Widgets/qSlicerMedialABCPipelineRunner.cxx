@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "qSlicerMedialABCPipelineRunner.h"
 
+#include "HeartPipeline.h"
+
 #include <QMetaObject>
 #include <QThread>
 
@@ -105,6 +107,21 @@ bool qSlicerMedialABCPipelineRunner::start(const RunInputs& inputs, const std::v
   });
   connect(this->Thread, &QThread::finished, this, &qSlicerMedialABCPipelineRunner::onThreadFinished);
   this->Thread->start();
+  return true;
+}
+
+bool qSlicerMedialABCPipelineRunner::adopt(vtkSlicerMedialABCLogic* logic)
+{
+  if (this->Thread)
+    return false;
+  this->Logic = logic;
+  this->Results = false;
+  const HeartPipeline& heart = logic->GetPipeline();
+  this->ArteryMeshes.clear();
+  for (const ArteryPipeline* a : heart.Arteries())
+    this->ArteryMeshes.push_back(a->Input());
+  this->HasLV = heart.HasLV();
+  this->LVMesh = heart.HasLV() ? heart.LVInput() : SurfaceMesh{};
   return true;
 }
 

@@ -29,6 +29,10 @@ public:
   /// Starts a run on `inputs`; `splitPoints[a]` are artery a's manual split points (§5.1). False when a
   /// run is going on.
   bool start(const medialabc::RunInputs& inputs, const std::vector<std::vector<medialabc::Vec3>>& splitPoints);
+  /// Takes `logic`, whose inputs were set (from a labelmap: it keeps how they were made), as the logic of
+  /// the next run on the same meshes; its roots, split points and parameters are set by start(). False
+  /// when a run is going on.
+  bool adopt(vtkSlicerMedialABCLogic* logic);
   /// Asks the run to stop before its next stage; its result is then discarded (finished(false, ..., true)).
   void cancel();
   bool isBusy() const { return this->Thread != nullptr; }

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
-# GUI tests (label gui): the workbench's --demo --screenshot, and a QTest-driven session through the
-# panel. They need an X server with OpenGL: under xvfb-run (Mesa's llvmpipe) where it is installed.
+# GUI tests (label gui): the workbench's --demo --screenshot, a QTest-driven session through the
+# panel, and File > Open segmentation. They need an X server with OpenGL: under xvfb-run (Mesa's llvmpipe) where it is installed.
 find_package(Qt5 REQUIRED COMPONENTS Test Widgets)
 set(CMAKE_AUTOMOC ON)
 
@@ -27,4 +27,12 @@ target_compile_definitions(MedialABCWidgetTest PRIVATE
 add_dependencies(MedialABCWidgetTest qSlicerMedialABCModule medialabc-phantom)
 add_test(NAME gui_panel_session COMMAND ${gui_launcher} $<TARGET_FILE:MedialABCWidgetTest>)
 
-set_tests_properties(gui_demo_screenshot gui_panel_session PROPERTIES LABELS gui TIMEOUT 1800 RESOURCE_LOCK gui_sample)
+# File > Open segmentation: a .seg.nrrd written by the test, the label dialog, the meshes, a run.
+add_executable(MedialABCSegmentationTest MedialABCSegmentationTest.cxx)
+target_link_libraries(MedialABCSegmentationTest PRIVATE MedialABCWorkbenchLib Qt5::Test)
+target_compile_definitions(MedialABCSegmentationTest PRIVATE
+  MEDIALABC_MODULES_DIR="${CMAKE_BINARY_DIR}/lib/MedialABCWorkbench/modules" MEDIALABC_TEST_OUTPUT_DIR="${gui_output}")
+add_dependencies(MedialABCSegmentationTest qSlicerMedialABCModule)
+add_test(NAME gui_open_segmentation COMMAND ${gui_launcher} $<TARGET_FILE:MedialABCSegmentationTest>)
+
+set_tests_properties(gui_demo_screenshot gui_panel_session gui_open_segmentation PROPERTIES LABELS gui TIMEOUT 1800 RESOURCE_LOCK gui_sample)
