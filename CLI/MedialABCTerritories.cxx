@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // `MedialABCTerritories`: the 3D Slicer CLI module (SlicerExecutionModel) of docs/DESIGN.md's host integration.
 // Slicer runs it once with --xml to build its panel, then with `--flag value` per parameter: models as
-// LPS .vtp temporary files, points as repeated `--flag x,y,z` in RAS (coordinateSystem="ras"), and
+// LPS .vtp temporary files, a labelmap volume as an image file (NRRD) with the labels of the artery and
+// LV inputs as strings, points as repeated `--flag x,y,z` in RAS (coordinateSystem="ras"), and
 // --returnparameterfile for the scalar results. Progress is reported on stdout as <filter-progress>;
 // a failure is one line on stderr, a non-zero exit status and no output file at all.
 #include "Arguments.h"
@@ -47,11 +48,14 @@ const char* const kName = "MedialABCTerritories";
 const char* const kUsage =
   "usage: MedialABCTerritories --xml\n"
   "       MedialABCTerritories --artery1 A.vtp --root1 R,A,S [--root1 ...] [--artery2 B.vtp --root2 R,A,S ...]\n"
-  "                            [--lv LV.vtp] [--deltaMin MM] [--thetaMaxPercentile P] [--assignment nearest|paper]\n"
+  "                            [--lv LV.vtp] [--labelmap SEG.nrrd] [--artery1Label N|NAME] [--artery2Label N|NAME]\n"
+  "                            [--lvLabel N|NAME] [--deltaMin MM] [--thetaMaxPercentile P] [--assignment nearest|paper]\n"
   "                            [--repair] [--obstruction R,A,S ...] [--centerline OUT.vtp] [--arteryTerritories OUT.vtp]\n"
   "                            [--lvTerritories OUT.vtp] [--atRisk OUT.vtp] [--segmentTable OUT.tsv]\n"
   "                            [--returnparameterfile FILE]\n"
-  "Models are read and written in LPS (a file tagged SPACE=RAS is converted); points are RAS, as Slicer passes them.\n";
+  "Models are read and written in LPS (a file tagged SPACE=RAS is converted); points are RAS, as Slicer passes them.\n"
+  "An artery or the LV is a model or a label of the labelmap (--arteryNLabel, --lvLabel: a value or a .seg.nrrd\n"
+  "segment name), whose mesh is made as `medialabc mesh` makes it.\n";
 
 /// Slicer passes points as R,A,S; the core works in LPS.
 Vec3 ParseRasPointAsLps(const std::string& text, const std::string& option)
@@ -62,6 +66,7 @@ Vec3 ParseRasPointAsLps(const std::string& text, const std::string& option)
 struct Arguments
 {
   std::string artery[2], lv;
+  std::string labelmap, arteryLabel[2], lvLabel; // inputs made from a labelmap's labels
   std::vector<Vec3> roots[2]; // LPS
   double deltaMin = 0.0;      // 0: automatic
   double thetaMaxPercentile = 95.0;
@@ -92,6 +97,14 @@ Arguments Parse(const std::vector<std::string>& args)
       a.roots[1].push_back(ParseRasPointAsLps(value(), flag));
     else if (flag == "--lv")
       a.lv = value();
+    else if (flag == "--labelmap")
+      a.labelmap = value();
+    else if (flag == "--artery1Label")
+      a.arteryLabel[0] = value();
+    else if (flag == "--artery2Label")
+      a.arteryLabel[1] = value();
+    else if (flag == "--lvLabel")
+      a.lvLabel = value();
     else if (flag == "--deltaMin")
     {
       if ((a.deltaMin = ParseNumber(value(), flag)) < 0)
@@ -132,24 +145,38 @@ Arguments Parse(const std::vector<std::string>& args)
       throw UsageError("unknown option '" + flag + "'");
   }
 
-  if (a.artery[0].empty())
-    throw UsageError("--artery1 is required");
+  // Slicer leaves out a string parameter left empty, and an image not chosen: an empty value is no input.
+  for (int k = 0; k < 2; ++k)
+    if (!a.artery[k].empty() && !a.arteryLabel[k].empty())
+      throw UsageError("artery " + std::to_string(k + 1) + ": give a model (--artery" + std::to_string(k + 1) +
+                       ") or a label of the labelmap (--artery" + std::to_string(k + 1) + "Label), not both");
+  if (!a.lv.empty() && !a.lvLabel.empty())
+    throw UsageError("left ventricle: give a model (--lv) or a label of the labelmap (--lvLabel), not both");
+  const bool labelled = !a.arteryLabel[0].empty() || !a.arteryLabel[1].empty() || !a.lvLabel.empty();
+  if (labelled && a.labelmap.empty())
+    throw UsageError("--artery1Label, --artery2Label and --lvLabel are labels of the labelmap: --labelmap is missing");
+  if (!a.labelmap.empty() && !labelled)
+    throw UsageError("--labelmap " + a.labelmap + ": no --artery1Label, --artery2Label or --lvLabel says which label is which");
+  if (a.artery[0].empty() && a.arteryLabel[0].empty())
+    throw UsageError("--artery1 (or --artery1Label) is required");
   for (int k = 0; k < 2; ++k)
   {
     const std::string n = std::to_string(k + 1);
     if (!a.artery[k].empty() && a.roots[k].empty())
       throw UsageError("--artery" + n + " " + a.artery[k] + ": no --root" + n + " point given for this artery");
-    if (a.artery[k].empty() && !a.roots[k].empty())
-      throw UsageError("--root" + n + " given without --artery" + n);
+    if (!a.arteryLabel[k].empty() && a.roots[k].empty())
+      throw UsageError("--artery" + n + "Label " + a.arteryLabel[k] + ": no --root" + n + " point given for this artery");
+    if (a.artery[k].empty() && a.arteryLabel[k].empty() && !a.roots[k].empty())
+      throw UsageError("--root" + n + " given without --artery" + n + " (or --artery" + n + "Label)");
   }
-  if (a.lv.empty())
+  if (a.lv.empty() && a.lvLabel.empty())
   {
     if (!a.obstructions.empty())
-      throw UsageError("--obstruction needs the left-ventricle model (--lv)");
+      throw UsageError("--obstruction needs the left-ventricle model (--lv) or label (--lvLabel)");
     if (!a.lvTerritories.empty())
-      throw UsageError("--lvTerritories needs the left-ventricle model (--lv)");
+      throw UsageError("--lvTerritories needs the left-ventricle model (--lv) or label (--lvLabel)");
     if (!a.atRisk.empty())
-      throw UsageError("--atRisk needs the left-ventricle model (--lv)");
+      throw UsageError("--atRisk needs the left-ventricle model (--lv) or label (--lvLabel)");
   }
   return a;
 }
@@ -247,6 +274,9 @@ std::string ForSlicerUser(std::string message, const Arguments& a)
       message = label + message;
       break;
     }
+  // An input made from the labelmap is named FILE#label.
+  if (!a.labelmap.empty() && message.rfind(a.labelmap + "#", 0) == 0)
+    message = "labelmap " + a.labelmap + ", label " + message.substr(a.labelmap.size() + 1);
   if (message.find("root point (") != std::string::npos || message.find("obstruction point (") != std::string::npos)
     message += " (LPS coordinates: Slicer shows R = -x, A = -y)";
   return message;
@@ -258,41 +288,66 @@ int Run(const Arguments& a)
   std::cout << "<filter-start>\n<filter-name>" << kName << "</filter-name>\n"
             << "<filter-comment>Medial-ABC coronary territories</filter-comment>\n</filter-start>" << std::endl;
 
-  std::vector<std::string> inputs;
+  std::vector<std::string> meshes;
   for (const std::string& f : {a.artery[0], a.artery[1], a.lv})
     if (!f.empty())
-      inputs.push_back(f);
+      meshes.push_back(f);
+  std::vector<std::string> inputs = meshes;
+  if (!a.labelmap.empty())
+    inputs.push_back(a.labelmap);
   for (const auto& [path, option] :
        {std::pair{a.centerline, "--centerline"}, std::pair{a.arteryTerritories, "--arteryTerritories"},
         std::pair{a.lvTerritories, "--lvTerritories"}, std::pair{a.atRisk, "--atRisk"},
         std::pair{a.segmentTable, "--segmentTable"}, std::pair{a.returnParameterFile, "--returnparameterfile"}})
     if (!path.empty())
       RequireWritable(path, option, inputs);
-  for (const std::string& f : inputs)
+  // A labelmap is checked by its reader (readable, and its voxels' memory from the header).
+  for (const std::string& f : meshes)
     (void)RequireReadable(f);
-  RequireMemory(inputs);
+  RequireMemory(meshes);
 
   vtkNew<vtkSlicerMedialABCLogic> logic;
   auto require = [&](bool ok) {
     if (!ok)
       throw Error(logic->GetLastErrorMessage());
   };
+  // The logic's refusal of a label, naming the input it was for (its message may name the file already).
+  auto requireLabel = [&](bool ok, const std::string& input, const std::string& label) {
+    if (ok)
+      return;
+    std::string message = logic->GetLastErrorMessage();
+    if (message.rfind(a.labelmap + ": ", 0) == 0)
+      message.erase(0, a.labelmap.size() + 2);
+    throw Error("labelmap " + a.labelmap + ", " + input + " label '" + label + "': " + message);
+  };
   for (int k = 0; k < 2; ++k)
+  {
+    int artery = -1;
     if (!a.artery[k].empty())
     {
       // Slicer's temporary model files carry SPACE=LPS; a file tagged RAS is turned, an untagged one taken as LPS.
       Frame frame = Frame::LPS;
       SurfaceMesh mesh = ReadSurfaceMeshLPS(a.artery[k], Frame::LPS, &frame);
-      const int artery = logic->AddArtery(std::move(mesh), a.artery[k], FrameName(frame));
-      for (const Vec3& r : a.roots[k])
-        require(logic->AddRootPoint(artery, r[0], r[1], r[2]));
+      artery = logic->AddArtery(std::move(mesh), a.artery[k], FrameName(frame));
     }
+    else if (!a.arteryLabel[k].empty()) // made as `medialabc mesh` makes it, in LPS; the file is read once
+    {
+      artery = logic->AddArteryFromLabelmap(a.labelmap.c_str(), a.arteryLabel[k].c_str());
+      requireLabel(artery >= 0, "artery " + std::to_string(k + 1), a.arteryLabel[k]);
+    }
+    else
+      continue;
+    for (const Vec3& r : a.roots[k])
+      require(logic->AddRootPoint(artery, r[0], r[1], r[2]));
+  }
   if (!a.lv.empty())
   {
     Frame frame = Frame::LPS;
     SurfaceMesh mesh = ReadSurfaceMeshLPS(a.lv, Frame::LPS, &frame);
     logic->SetLVSurface(std::move(mesh), a.lv, FrameName(frame));
   }
+  else if (!a.lvLabel.empty())
+    requireLabel(logic->SetLVSurfaceFromLabelmap(a.labelmap.c_str(), a.lvLabel.c_str()), "left-ventricle", a.lvLabel);
   if (a.deltaMin > 0)
     logic->SetDeltaMin(a.deltaMin);
   logic->SetThetaMaxPercentile(a.thetaMaxPercentile);
@@ -301,7 +356,7 @@ int Run(const Arguments& a)
   Progress(0.1);
 
   // Each stage's start moves the bar from 0.1 to 0.85 (the logic reports on this thread).
-  const int steps = logic->GetNumberOfArteries() * vtkSlicerMedialABCLogic::GetNumberOfStages() + (a.lv.empty() ? 0 : 3);
+  const int steps = logic->GetNumberOfArteries() * vtkSlicerMedialABCLogic::GetNumberOfStages() + (logic->HasLVSurface() ? 3 : 0);
   int started = 0;
   logic->SetProgressFunction([&](int, const char*) { Progress(0.1 + 0.75 * std::min(1.0, double(started++) / steps)); });
   require(logic->Update());

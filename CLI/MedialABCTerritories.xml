@@ -46,6 +46,38 @@
     </geometry>
   </parameters>
   <parameters>
+    <label>Inputs from a segmentation</label>
+    <description><![CDATA[Instead of models: a labelmap volume and which of its labels is each artery and the LV. Each label's surface is made as `medialabc mesh` makes it (discrete flying edges, windowed-sinc smoothing, the largest piece, in LPS). An input is a model or a label, not both.]]></description>
+    <image type="label" fileExtensions=".nrrd,.seg.nrrd,.nii,.nii.gz,.mha,.mhd">
+      <name>labelmap</name>
+      <label>Labelmap</label>
+      <longflag>labelmap</longflag>
+      <channel>input</channel>
+      <description><![CDATA[A segmentation as a labelmap volume (NRRD, Slicer's .seg.nrrd, NIfTI or MetaImage), its geometry honoured.]]></description>
+    </image>
+    <string>
+      <name>artery1Label</name>
+      <label>Artery 1 label</label>
+      <longflag>artery1Label</longflag>
+      <description><![CDATA[The label of artery 1 in the labelmap: its value, or a .seg.nrrd segment name. Its root is given as for a model (Artery 1 root).]]></description>
+      <default></default>
+    </string>
+    <string>
+      <name>artery2Label</name>
+      <label>Artery 2 label</label>
+      <longflag>artery2Label</longflag>
+      <description><![CDATA[The label of artery 2 in the labelmap (value or segment name); optional.]]></description>
+      <default></default>
+    </string>
+    <string>
+      <name>lvLabel</name>
+      <label>Left ventricle label</label>
+      <longflag>lvLabel</longflag>
+      <description><![CDATA[The label of the left-ventricle myocardium in the labelmap (value or segment name); optional.]]></description>
+      <default></default>
+    </string>
+  </parameters>
+  <parameters>
     <label>Medial axis</label>
     <description><![CDATA[Thresholds of hair shaving and straightening (paper appendices A and B).]]></description>
     <double>

@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 """The 3D Slicer CLI module MedialABCTerritories, driven the way Slicer drives it.
 
-usage: test_slicer_cli.py {xml|prepare|phantom|bad_input} BIN_DIR WORK_DIR
+usage: test_slicer_cli.py {xml|prepare|phantom|bad_input|labelmap} BIN_DIR WORK_DIR
 
   xml        --xml is well-formed, uses only elements Slicer's parser knows, and every parameter has
              a name, a label and a flag, longflag or index (return parameters: output, none of them).
@@ -11,6 +11,9 @@ usage: test_slicer_cli.py {xml|prepare|phantom|bad_input} BIN_DIR WORK_DIR
              `medialabc run` and `medialabc query` on the same files.
   bad_input  missing model, mesh defects (empty, open, NaN, two components, self-intersecting, non-manifold),
              root far from the artery, ...: non-zero exit, one stderr line, no output.
+  labelmap   a labelmap volume input (a .seg.nrrd in RAS written here: two tubes, a cup-shaped
+             myocardium, an aorta) with the artery and LV labels: the same results as the module given
+             the meshes `medialabc mesh` makes of those labels, in LPS; and its bad input.
 """
 import json
 import math
@@ -52,6 +55,7 @@ RETURN_TAGS = {
 # whole description on any other): restated from ModuleDescriptionParser.cxx.
 ALLOWED_ATTRIBUTES = {
     "geometry": {"multiple", "aggregate", "type", "fileExtensions"},
+    "image": {"multiple", "type", "fileExtensions", "reference", "hidden"},
     "point": {"multiple", "coordinateSystem"},
     "table": {"multiple", "hidden", "reference", "type", "fileExtensions"},
     "string-enumeration": {"hidden"},
@@ -154,6 +158,9 @@ def test_xml(bin_dir, work):
 
     for name in ("artery1", "artery2", "lv"):
         expect(name, "geometry", "input", type="model")
+    expect("labelmap", "image", "input", type="label")
+    for name in ("artery1Label", "artery2Label", "lvLabel"):
+        expect(name, "string")
     for name in ("root1", "root2", "obstruction"):
         expect(name, "point", multiple="true", coordinateSystem="ras")
     expect("deltaMin", "double")
@@ -496,11 +503,168 @@ def test_bad_input(bin_dir, work):
         check("<filter-end>" not in p.stdout, "%s: reported <filter-end>" % name)
 
 
+# The labelmap of test_labelmap, LPS mm: voxel (i, j, k) at ORIGIN + (i, j, k) * SPACING.
+DIMS, SPACING, ORIGIN = (104, 64, 84), (0.5, 0.5, 0.6), (-26.0, -16.0, -16.0)
+TUBE_X, TUBE_TOP = 16.0, 15.0
+
+
+def segmentation_labels(border=False):
+    """1, 2: tubes along z at x = +16 and -16 (LPS); 3: a cup (the shell of radii 8 and 13 below z = 4);
+    4: an aorta along x at z = 18 that both tubes end in. `border`: label 3 also on the image border."""
+    import numpy as np
+    k, j, i = np.meshgrid(*[np.arange(n) for n in DIMS[::-1]], indexing="ij")
+    x, y, z = ORIGIN[0] + i * SPACING[0], ORIGIN[1] + j * SPACING[1], ORIGIN[2] + k * SPACING[2]
+    labels = np.zeros(k.shape, np.uint8)  # [k, j, i]: i fastest on disk
+    r = np.sqrt(x * x + y * y + z * z)
+    labels[(r >= 8) & (r <= 13) & (z <= 4)] = 3
+    labels[(np.abs(x) <= 22) & (y * y + (z - 18) ** 2 <= 16)] = 4
+    for value, cx in ((1, TUBE_X), (2, -TUBE_X)):
+        labels[((x - cx) ** 2 + y * y <= 4) & (z >= -10) & (z <= TUBE_TOP)] = value
+    if border:
+        labels[(i == 0) & (np.abs(y) < 2) & (np.abs(z) < 2)] = 3
+    return labels
+
+
+def write_segmentation(path, labels, names=()):
+    """A NRRD in RAS, as some tools write them: the same LPS geometry with x and y negated."""
+    head = ["NRRD0004", "type: uint8", "dimension: 3", "space: right-anterior-superior",
+            "sizes: %d %d %d" % DIMS,
+            "space directions: (%r,0,0) (0,%r,0) (0,0,%r)" % (-SPACING[0], -SPACING[1], SPACING[2]),
+            "kinds: domain domain domain", "endian: little", "encoding: raw",
+            "space origin: (%r,%r,%r)" % (-ORIGIN[0], -ORIGIN[1], ORIGIN[2])]
+    for n, name in enumerate(names):
+        head += ["Segment%d_Name:=%s" % (n, name), "Segment%d_LabelValue:=%d" % (n, n + 1), "Segment%d_Layer:=0" % n]
+    with open(path, "wb") as f:
+        f.write(("\n".join(head) + "\n\n").encode() + labels.tobytes())
+
+
+def test_labelmap(bin_dir, work):
+    work = os.path.join(work, "labelmap")
+    shutil.rmtree(work, ignore_errors=True)
+    os.makedirs(work)
+    seg, border = os.path.join(work, "case.seg.nrrd"), os.path.join(work, "border.nrrd")
+    write_segmentation(seg, segmentation_labels(), ("LCA", "RCA", "Myocardium", "Aorta"))
+    write_segmentation(border, segmentation_labels(border=True))
+    roots = [ras((TUBE_X, 0, TUBE_TOP - 1)), ras((-TUBE_X, 0, TUBE_TOP - 1))]
+    obstruction = ras((TUBE_X, 0, 0))
+
+    # The meshes of the labels, as `medialabc mesh` makes them (LPS .vtp), through the model inputs ...
+    meshes = {}
+    for name in ("LCA", "RCA", "Myocardium"):
+        meshes[name] = os.path.join(work, name + ".vtp")
+        p = run([os.path.join(bin_dir, "medialabc"), "mesh", "--labelmap", seg, "--label", name, "--out", meshes[name]])
+        if not check(p.returncode == 0, "medialabc mesh --label %s: %s" % (name, p.stderr.strip())):
+            return
+
+    def outputs(out):
+        os.makedirs(out)
+        return ["--obstruction", obstruction,
+                "--centerline", os.path.join(out, "centerline.vtp"),
+                "--arteryTerritories", os.path.join(out, "arteries.vtp"),
+                "--lvTerritories", os.path.join(out, "lv_territories.vtp"),
+                "--atRisk", os.path.join(out, "at_risk.vtp"),
+                "--segmentTable", os.path.join(out, "segments.tsv"),
+                "--returnparameterfile", os.path.join(out, "return.txt")]
+
+    models, labelled = os.path.join(work, "models"), os.path.join(work, "labelled")
+    p = run([os.path.join(bin_dir, MODULE), "--artery1", meshes["LCA"], "--root1", roots[0], "--artery2", meshes["RCA"],
+             "--root2", roots[1], "--lv", meshes["Myocardium"]] + outputs(models))
+    if not check(p.returncode == 0, "models: exit status %d: %s" % (p.returncode, p.stderr.strip())):
+        return
+    # ... and the labelmap volume with its labels (a segment name, a value, a segment name).
+    p = run([os.path.join(bin_dir, MODULE), "--labelmap", seg, "--artery1Label", "LCA", "--root1", roots[0],
+             "--artery2Label", "2", "--root2", roots[1], "--lvLabel", "Myocardium"] + outputs(labelled))
+    if not check(p.returncode == 0, "labelmap: exit status %d: %s" % (p.returncode, p.stderr.strip())):
+        return
+    check("<filter-end>" in p.stdout, "labelmap: no <filter-end>")
+
+    def returned(out):
+        values = {}
+        for line in open(os.path.join(out, "return.txt")):
+            key, value = [v.strip() for v in line.split("=")]
+            values[key] = value
+        return values
+
+    a, b = returned(models), returned(labelled)
+    check(sorted(a) == sorted(b), "return parameters %s vs %s" % (sorted(a), sorted(b)))
+    for key in a:
+        if a[key] in ("true", "false"):
+            check(a[key] == b.get(key), "%s: models %s, labelmap %s" % (key, a[key], b.get(key)))
+        else:
+            check(close(float(a[key]), float(b.get(key, "nan")), 1e-9), "%s: models %s, labelmap %s" % (key, a[key], b.get(key)))
+    lv_ml = float(b["lvVolumeMl"])
+    cup_ml = (segmentation_labels() == 3).sum() * SPACING[0] * SPACING[1] * SPACING[2] / 1000
+    check(abs(lv_ml - cup_ml) < 0.03 * cup_ml, "LV %.3f mL, its voxels %.3f mL" % (lv_ml, cup_ml))
+    check(float(b["atRiskVolumeMl"]) > 0, "nothing at risk below the obstruction on artery 1")
+    check(read_tsv(os.path.join(models, "segments.tsv")) == read_tsv(os.path.join(labelled, "segments.tsv")),
+          "segments.tsv differs between the model and the labelmap inputs")
+    for name in ("centerline.vtp", "lv_territories.vtp", "at_risk.vtp"):
+        m, l = read_vtp(os.path.join(models, name)), read_vtp(os.path.join(labelled, name))
+        same = m.GetNumberOfPoints() == l.GetNumberOfPoints() and m.GetNumberOfCells() == l.GetNumberOfCells()
+        if check(same, "%s: %d/%d points and cells with models, %d/%d with the labelmap" % (
+                name, m.GetNumberOfPoints(), m.GetNumberOfCells(), l.GetNumberOfPoints(), l.GetNumberOfCells())):
+            check(all(m.GetPoint(q) == l.GetPoint(q) for q in range(m.GetNumberOfPoints())), "%s: points differ" % name)
+    # In LPS, whatever the file's frame: artery 1's axis runs along x = +16, y = 0 (a flip of x or y fails).
+    centerline = read_vtp(os.path.join(labelled, "centerline.vtp"))
+    artery = centerline.GetCellData().GetArray("ArteryId")
+    xs, ys = [], []
+    for c in range(centerline.GetNumberOfCells()):
+        if artery.GetValue(c) == 0:
+            ids = centerline.GetCell(c).GetPointIds()
+            for q in range(ids.GetNumberOfIds()):
+                x, y, _ = centerline.GetPoint(ids.GetId(q))
+                xs.append(x)
+                ys.append(y)
+    check(xs and abs(sum(xs) / len(xs) - TUBE_X) < 0.3 and abs(sum(ys) / len(ys)) < 0.3,
+          "artery 1's centerline is not at LPS x = %g, y = 0 (mean %s, %s)" % (
+              TUBE_X, sum(xs) / len(xs) if xs else None, sum(ys) / len(ys) if ys else None))
+
+    # Bad input: one stderr line, a non-zero exit, no output file.
+    out = os.path.join(work, "bad")
+    text = os.path.join(work, "notes.nrrd")
+    with open(text, "w") as f:
+        f.write("my notes, not an image\n")
+
+    def few_outputs():
+        return ["--centerline", os.path.join(out, "centerline.vtp"), "--segmentTable", os.path.join(out, "segments.tsv"),
+                "--returnparameterfile", os.path.join(out, "return.txt")]
+
+    L = ["--labelmap", seg]
+    cases = [
+        ("model and label for artery 1", "not both", L + ["--artery1", meshes["LCA"], "--artery1Label", "1", "--root1", roots[0]]),
+        ("model and label for the LV", "not both",
+         L + ["--artery1Label", "1", "--root1", roots[0], "--lv", meshes["Myocardium"], "--lvLabel", "3"]),
+        ("label without labelmap", "--labelmap is missing", ["--artery1Label", "1", "--root1", roots[0]]),
+        ("labelmap without labels", "says which label is which", L + ["--artery1", meshes["LCA"], "--root1", roots[0]]),
+        ("no root", "no --root1 point", L + ["--artery1Label", "LCA"]),
+        ("absent label", "no voxel has this label", L + ["--artery1Label", "9", "--root1", roots[0]]),
+        ("unknown segment", "no segment named 'heart'", L + ["--artery1Label", "heart", "--root1", roots[0]]),
+        ("absent LV label", "left-ventricle label '7'", L + ["--artery1Label", "1", "--root1", roots[0], "--lvLabel", "7"]),
+        ("label on the border", "touches the image border",
+         ["--labelmap", border, "--artery1Label", "1", "--root1", roots[0], "--lvLabel", "3"]),
+        ("missing labelmap", "no such file",
+         ["--labelmap", os.path.join(work, "nope.nrrd"), "--artery1Label", "1", "--root1", roots[0]]),
+        ("not an image", "not a NRRD file", ["--labelmap", text, "--artery1Label", "1", "--root1", roots[0]]),
+        ("root in LPS", "mm from the artery", L + ["--artery1Label", "1", "--root1", lps((TUBE_X, 0, TUBE_TOP - 1))]),
+    ]
+    for name, pattern, args in cases:
+        shutil.rmtree(out, ignore_errors=True)
+        os.makedirs(out)
+        p = run([os.path.join(bin_dir, MODULE)] + args + few_outputs())
+        lines = [line for line in p.stderr.splitlines() if line.strip()]
+        check(0 < p.returncode < 128, "%s: exit status %d" % (name, p.returncode))
+        check(len(lines) == 1, "%s: %d stderr lines: %r" % (name, len(lines), p.stderr))
+        check(lines and pattern in lines[0], "%s: stderr %r lacks %r" % (name, lines[0] if lines else "", pattern))
+        check(os.listdir(out) == [], "%s: left %s" % (name, os.listdir(out)))
+
+
 def main():
-    if len(sys.argv) != 4 or sys.argv[1] not in ("xml", "prepare", "phantom", "bad_input"):
+    modes = {"xml": test_xml, "prepare": test_prepare, "phantom": test_phantom, "bad_input": test_bad_input,
+             "labelmap": test_labelmap}
+    if len(sys.argv) != 4 or sys.argv[1] not in modes:
         raise SystemExit(__doc__)
     mode, bin_dir, work = sys.argv[1:]
-    {"xml": test_xml, "prepare": test_prepare, "phantom": test_phantom, "bad_input": test_bad_input}[mode](bin_dir, work)
+    modes[mode](bin_dir, work)
     for f in failures:
         print("FAIL:", f)
     print("%s: %s" % (mode, "%d failure(s)" % len(failures) if failures else "ok"))
