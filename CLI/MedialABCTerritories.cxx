@@ -49,13 +49,14 @@ const char* const kUsage =
   "usage: MedialABCTerritories --xml\n"
   "       MedialABCTerritories --artery1 A.vtp --root1 R,A,S [--root1 ...] [--artery2 B.vtp --root2 R,A,S ...]\n"
   "                            [--lv LV.vtp] [--labelmap SEG.nrrd] [--artery1Label N|NAME] [--artery2Label N|NAME]\n"
-  "                            [--lvLabel N|NAME] [--deltaMin MM] [--thetaMaxPercentile P] [--assignment nearest|paper]\n"
+  "                            [--lvLabel N|NAME] [--aortaLabel N|NAME] [--deltaMin MM] [--thetaMaxPercentile P] [--assignment nearest|paper]\n"
   "                            [--repair] [--obstruction R,A,S ...] [--centerline OUT.vtp] [--arteryTerritories OUT.vtp]\n"
   "                            [--lvTerritories OUT.vtp] [--atRisk OUT.vtp] [--segmentTable OUT.tsv]\n"
   "                            [--returnparameterfile FILE]\n"
   "Models are read and written in LPS (a file tagged SPACE=RAS is converted); points are RAS, as Slicer passes them.\n"
   "An artery or the LV is a model or a label of the labelmap (--arteryNLabel, --lvLabel: a value or a .seg.nrrd\n"
-  "segment name), whose mesh is made as `medialabc mesh` makes it.\n";
+  "segment name), whose mesh is made as `medialabc mesh` makes it. With --aortaLabel, an artery label without\n"
+  "--rootN is rooted where it touches the aorta's label.\n";
 
 /// Slicer passes points as R,A,S; the core works in LPS.
 Vec3 ParseRasPointAsLps(const std::string& text, const std::string& option)
@@ -67,6 +68,7 @@ struct Arguments
 {
   std::string artery[2], lv;
   std::string labelmap, arteryLabel[2], lvLabel; // inputs made from a labelmap's labels
+  std::string aortaLabel;                        // roots at the ostia of the artery labels without --rootN
   std::vector<Vec3> roots[2]; // LPS
   double deltaMin = 0.0;      // 0: automatic
   double thetaMaxPercentile = 95.0;
@@ -105,6 +107,8 @@ Arguments Parse(const std::vector<std::string>& args)
       a.arteryLabel[1] = value();
     else if (flag == "--lvLabel")
       a.lvLabel = value();
+    else if (flag == "--aortaLabel")
+      a.aortaLabel = value();
     else if (flag == "--deltaMin")
     {
       if ((a.deltaMin = ParseNumber(value(), flag)) < 0)
@@ -153,8 +157,8 @@ Arguments Parse(const std::vector<std::string>& args)
   if (!a.lv.empty() && !a.lvLabel.empty())
     throw UsageError("left ventricle: give a model (--lv) or a label of the labelmap (--lvLabel), not both");
   const bool labelled = !a.arteryLabel[0].empty() || !a.arteryLabel[1].empty() || !a.lvLabel.empty();
-  if (labelled && a.labelmap.empty())
-    throw UsageError("--artery1Label, --artery2Label and --lvLabel are labels of the labelmap: --labelmap is missing");
+  if ((labelled || !a.aortaLabel.empty()) && a.labelmap.empty())
+    throw UsageError("--artery1Label, --artery2Label, --lvLabel and --aortaLabel are labels of the labelmap: --labelmap is missing");
   if (!a.labelmap.empty() && !labelled)
     throw UsageError("--labelmap " + a.labelmap + ": no --artery1Label, --artery2Label or --lvLabel says which label is which");
   if (a.artery[0].empty() && a.arteryLabel[0].empty())
@@ -164,8 +168,9 @@ Arguments Parse(const std::vector<std::string>& args)
     const std::string n = std::to_string(k + 1);
     if (!a.artery[k].empty() && a.roots[k].empty())
       throw UsageError("--artery" + n + " " + a.artery[k] + ": no --root" + n + " point given for this artery");
-    if (!a.arteryLabel[k].empty() && a.roots[k].empty())
-      throw UsageError("--artery" + n + "Label " + a.arteryLabel[k] + ": no --root" + n + " point given for this artery");
+    if (!a.arteryLabel[k].empty() && a.roots[k].empty() && a.aortaLabel.empty())
+      throw UsageError("--artery" + n + "Label " + a.arteryLabel[k] + ": no --root" + n +
+                       " point given for this artery (nor --aortaLabel, to root it at its ostium)");
     if (a.artery[k].empty() && a.arteryLabel[k].empty() && !a.roots[k].empty())
       throw UsageError("--root" + n + " given without --artery" + n + " (or --artery" + n + "Label)");
   }
@@ -348,6 +353,27 @@ int Run(const Arguments& a)
   }
   else if (!a.lvLabel.empty())
     requireLabel(logic->SetLVSurfaceFromLabelmap(a.labelmap.c_str(), a.lvLabel.c_str()), "left-ventricle", a.lvLabel);
+  if (!a.aortaLabel.empty())
+  {
+    requireLabel(logic->SetAortaFromLabelmap(a.labelmap.c_str(), a.aortaLabel.c_str()), "aorta", a.aortaLabel);
+    // The ostia chosen, in Slicer's RAS; an artery without one fails in Update() with the reason.
+    for (int k = 0, artery = 0; k < 2; ++k)
+    {
+      if (a.artery[k].empty() && a.arteryLabel[k].empty())
+        continue;
+      Vec3 root;
+      if (!a.arteryLabel[k].empty() && a.roots[k].empty() && logic->GetAutomaticRoot(artery, root.data()))
+      {
+        const Vec3 ras = FlipRasLps(root) + Vec3{0, 0, 0}; // + 0: no "-0" printed
+        std::ostringstream line;
+        line.precision(10); // enough to give the point back as --rootN
+        line << "automatic root of artery " << k + 1 << " (label " << a.arteryLabel[k] << ", at the aorta): " << ras[0]
+             << "," << ras[1] << "," << ras[2] << " RAS";
+        std::cout << line.str() << std::endl;
+      }
+      ++artery;
+    }
+  }
   if (a.deltaMin > 0)
     logic->SetDeltaMin(a.deltaMin);
   logic->SetThetaMaxPercentile(a.thetaMaxPercentile);

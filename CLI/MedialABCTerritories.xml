@@ -59,7 +59,7 @@
       <name>artery1Label</name>
       <label>Artery 1 label</label>
       <longflag>artery1Label</longflag>
-      <description><![CDATA[The label of artery 1 in the labelmap: its value, or a .seg.nrrd segment name. Its root is given as for a model (Artery 1 root).]]></description>
+      <description><![CDATA[The label of artery 1 in the labelmap: its value, or a .seg.nrrd segment name. Its root is given as for a model (Artery 1 root), or found at the aorta (Aorta label).]]></description>
       <default></default>
     </string>
     <string>
@@ -74,6 +74,13 @@
       <label>Left ventricle label</label>
       <longflag>lvLabel</longflag>
       <description><![CDATA[The label of the left-ventricle myocardium in the labelmap (value or segment name); optional.]]></description>
+      <default></default>
+    </string>
+    <string>
+      <name>aortaLabel</name>
+      <label>Aorta label</label>
+      <longflag>aortaLabel</longflag>
+      <description><![CDATA[The label of the aorta in the labelmap (value or segment name); optional. An artery given as a label without a root is then rooted at its ostium, where its label touches the aorta's (the point chosen is printed).]]></description>
       <default></default>
     </string>
   </parameters>

@@ -529,7 +529,7 @@ bool qSlicerMedialABCModuleWidget::openSegmentation(const QString& path, QString
     *error = path + ": no voxel has a label other than 0";
     return false;
   }
-  qSlicerMedialABCSegmentationDialog dialog(path, std::move(labels), false, this);
+  qSlicerMedialABCSegmentationDialog dialog(path, std::move(labels), true, this);
   error->clear();
   if (dialog.exec() != QDialog::Accepted)
     return false;
@@ -561,6 +561,9 @@ bool qSlicerMedialABCModuleWidget::loadSegmentation(const QString& path, const q
       return refused();
   if (!choice.lv.empty() && !logic->SetLVSurfaceFromLabelmap(file.c_str(), choice.lv.c_str()))
     return refused();
+  // With the aorta, the logic finds each artery's ostium now (where its label touches the aorta's).
+  if (!choice.aorta.empty() && !logic->SetAortaFromLabelmap(file.c_str(), choice.aorta.c_str()))
+    return refused();
 
   // The meshes as the logic made them, as model nodes: the run's inputs are then these very meshes,
   // so the runner keeps this logic (and what it records of the labelmap) for the next run.
@@ -577,11 +580,21 @@ bool qSlicerMedialABCModuleWidget::loadSegmentation(const QString& path, const q
   Node* node = this->parameterNode();
   node->RemoveNodeReferenceIDs(Node::ArteryModelRole());
   node->RemoveNodeReferenceIDs(Node::ArteryRootsRole());
+  int automatic = 0;
   for (std::size_t a = 0; a < choice.arteries.size(); ++a)
   {
     const std::string model = addModel(heart.Artery(int(a)).Input(), choice.arteries[a]);
+    const std::string roots = this->rootsNodeFor(model);
     node->AddNodeReferenceID(Node::ArteryModelRole(), model);
-    node->AddNodeReferenceID(Node::ArteryRootsRole(), this->rootsNodeFor(model));
+    node->AddNodeReferenceID(Node::ArteryRootsRole(), roots);
+    // The ostium as the artery's root, shown and movable as a picked one; the run given this point is
+    // the run the logic makes from its automatic root.
+    Vec3 ostium;
+    if (logic->GetAutomaticRoot(int(a), ostium.data()))
+    {
+      SetMarkupsPoints(*scene->GetMarkups(roots), {ostium}, scene->GetModel(model)->name + "-root");
+      ++automatic;
+    }
   }
   node->RemoveNodeReferenceIDs(Node::LVModelRole());
   if (heart.HasLV())
@@ -590,9 +603,18 @@ bool qSlicerMedialABCModuleWidget::loadSegmentation(const QString& path, const q
   this->LastRunError.clear();
   this->Host->sceneModified();
   this->updateGUIFromMRML();
-  this->UI->InputsSection->setMessage(
-    QString("%1 made from %2: pick each artery's root, then Apply")
-      .arg(heart.HasLV() ? "the artery and LV meshes" : "the artery meshes", QString::fromStdString(stem)));
+  const QString made = QString("%1 made from %2")
+                         .arg(heart.HasLV() ? "the artery and LV meshes" : "the artery meshes", QString::fromStdString(stem));
+  const int arteries = int(choice.arteries.size());
+  if (choice.aorta.empty())
+    this->UI->InputsSection->setMessage(made + ": pick each artery's root, then Apply");
+  else if (automatic == arteries)
+    this->UI->InputsSection->setMessage(made + ", the roots found where the arteries touch the aorta: Apply");
+  else
+    this->UI->InputsSection->setMessage(QString("%1; %2 of %3 arteries do not touch the aorta: pick their roots, then Apply")
+                                          .arg(made)
+                                          .arg(arteries - automatic)
+                                          .arg(arteries));
   return true;
 }
 

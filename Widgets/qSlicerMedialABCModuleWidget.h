@@ -47,7 +47,8 @@ public:
   bool openSegmentation(const QString& path, QString* error);
   /// The meshes of `choice`'s labels of `path`, made by the logic (which reads the file once for all of
   /// them), added to the scene as input models named STEM#label and made the inputs, with the logic
-  /// kept for the next run. False with the logic's message when one cannot be made: nothing is added then.
+  /// kept for the next run. With an aorta, each artery that touches it gets its ostium as its root. False
+  /// with the logic's message when one cannot be made: nothing is added then.
   bool loadSegmentation(const QString& path, const qSlicerMedialABCSegmentationChoice& choice, QString* error);
   bool isBusy() const;
   QString reportTables() const;

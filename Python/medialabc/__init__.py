@@ -153,6 +153,13 @@ class Session:
         else:
             self._check(self.logic.SetLVSurface(surface, name or "LV"))
 
+    def set_aorta(self, labelmap=None, label=None):
+        """The aorta: label `label` (a number or a .seg.nrrd segment name) of the labelmap file
+        `labelmap`. Every artery added from the same labelmap, before or after, is then rooted at its
+        ostium (where its label touches the aorta's) while it has no root of its own; the logic's
+        ``GetAutomaticRoot(artery, point)`` gives that point (LPS mm)."""
+        self._check(self.logic.SetAortaFromLabelmap(*_labelmap_label(None, labelmap, label)))
+
     # Parameters <-> the module's parameter node ----------------------------------------------------
     def apply_parameter_node(self, node):
         """Thresholds, assignment, prune / recenter / repair and no-territory segments from a

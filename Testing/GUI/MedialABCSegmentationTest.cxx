@@ -3,10 +3,12 @@
 // (two tubes, a thick cup-shaped shell and an aortic cylinder the tubes end in, with Slicer's segment
 // names) is opened, the dialog lists its labels with their voxel counts and volumes and preselects them
 // by name, the choice is confirmed through the dialog's own controls, and the meshes appear as input
-// models, the very meshes the logic makes of those labels; roots typed in, Apply, results. Bad files
-// and a label the logic refuses leave the scene as it was.
+// models, the very meshes the logic makes of those labels; roots typed in, Apply, results; then with the
+// aorta, roots at the ostia and Apply at once. Bad files and a label the logic refuses leave the scene
+// as it was.
 #include "HeartPipeline.h"
 #include "qMedialABCMainWindow.h"
+#include "vtkMRMLMedialABCParameterNode.h"
 #include "vtkMRMLMedialABCScene.h"
 #include "vtkSlicerMedialABCLogic.h"
 
@@ -104,6 +106,7 @@ private slots:
   void initTestCase();
   void badFiles();
   void openRunAndShow();
+  void aortaGivesTheRoots();
   void refusedLabelLoadsNothing();
 
 private:
@@ -211,12 +214,14 @@ void MedialABCSegmentationTest::openRunAndShow()
       QCOMPARE(table->item(row, 2)->text().toLongLong(), voxels[row + 1]);
       QVERIFY(std::abs(table->item(row, 3)->text().toDouble() - voxels[row + 1] * voxelMl) < 0.06);
     }
-    // Preselected from the names: two arteries and the LV.
+    // Preselected from the names: two arteries, the LV and the aorta. This first time without the aorta:
+    // the roots are picked as for meshes.
     auto role = [dialog](int row) { return dialog->findChild<QComboBox*>(QString("Role%1").arg(row))->currentText(); };
     QCOMPARE(role(0), QString("artery"));
     QCOMPARE(role(1), QString("artery"));
     QCOMPARE(role(2), QString("LV"));
-    QCOMPARE(role(3), QString("ignored"));
+    QCOMPARE(role(3), QString("aorta"));
+    choose(dialog, 3, "ignored");
     // The LV is one label: choosing it for another row takes it from the first.
     choose(dialog, 3, "LV");
     QCOMPARE(role(2), QString("ignored"));
@@ -303,6 +308,48 @@ void MedialABCSegmentationTest::openRunAndShow()
   const std::string centerline = scene->GetParameterNode()->GetNodeReferenceID("centerlineModel");
   QVERIFY(!centerline.empty() && scene->GetModel(centerline) && scene->GetModel(centerline)->polyData->GetNumberOfCells() > 0);
   QVERIFY(!scene->GetParameterNode()->GetNodeReferenceID("lvTerritoriesModel").empty());
+}
+
+void MedialABCSegmentationTest::aortaGivesTheRoots()
+{
+  // The same file with the aorta as preselected: the roots are the ostia, shown in the roots lists.
+  qMedialABCMainWindow& w = *this->Window;
+  vtkMRMLMedialABCScene* scene = w.scene();
+  QString error;
+  QVERIFY2(this->open(this->Case, &error, [](QDialog* dialog) {
+    QCOMPARE(dialog->findChild<QComboBox*>("Role3")->currentText(), QString("aorta"));
+    const QString summary = dialog->findChild<QLabel*>("SegmentationSummary")->text();
+    QVERIFY2(summary.contains("aorta"), qPrintable(summary));
+    dialog->accept();
+  }), qPrintable(error));
+  vtkMRMLMedialABCParameterNode* node = scene->GetParameterNode();
+  QCOMPARE(node->GetNumberOfNodeReferences("arteryRoots"), 2);
+  vtkNew<vtkSlicerMedialABCLogic> reference;
+  const std::string path = this->Case.toStdString();
+  QVERIFY(reference->AddArteryFromLabelmap(path.c_str(), "LCA") == 0);
+  QVERIFY(reference->AddArteryFromLabelmap(path.c_str(), "RCA") == 1);
+  QVERIFY(reference->SetLVSurfaceFromLabelmap(path.c_str(), "Myocardium"));
+  QVERIFY(reference->SetAortaFromLabelmap(path.c_str(), "Aorta"));
+  for (int a = 0; a < 2; ++a)
+  {
+    const MRMLMarkups* roots = scene->GetMarkups(node->GetNthNodeReferenceID("arteryRoots", a));
+    QVERIFY(roots && roots->points.size() == 1);
+    Vec3 ostium;
+    QVERIFY(reference->GetAutomaticRoot(a, ostium.data()));
+    qInfo() << "artery" << a << "root" << roots->points[0][0] << roots->points[0][1] << roots->points[0][2];
+    QCOMPARE(roots->points[0], ostium);
+    QVERIFY(std::abs(ostium[0] - (a == 0 ? kTubeX : -kTubeX)) < 0.5 && ostium[2] > 13 && ostium[2] < kTubeTop + 0.5);
+  }
+  const QString message = child<QLabel>("ProgressLabel")->text();
+  QVERIFY2(message.contains("touch the aorta"), qPrintable(message));
+
+  // Apply at once: the logic's run from its automatic roots.
+  QTest::mouseClick(child<QPushButton>("ApplyButton"), Qt::LeftButton);
+  QVERIFY(w.waitForModules(900000));
+  QVERIFY2(w.moduleErrors().isEmpty(), qPrintable(w.moduleErrors()));
+  QVERIFY2(reference->Update(), reference->GetLastErrorMessage());
+  auto* tree = child<QTreeWidget>("SegmentTree");
+  QCOMPARE(CountItems(tree), reference->GetNumberOfSegments());
   QTest::qWait(50);
   QVERIFY(w.grabWindow().save(QDir(MEDIALABC_TEST_OUTPUT_DIR).filePath("workbench-segmentation.png")));
 }

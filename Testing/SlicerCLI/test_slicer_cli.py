@@ -13,7 +13,8 @@ usage: test_slicer_cli.py {xml|prepare|phantom|bad_input|labelmap} BIN_DIR WORK_
              root far from the artery, ...: non-zero exit, one stderr line, no output.
   labelmap   a labelmap volume input (a .seg.nrrd in RAS written here: two tubes, a cup-shaped
              myocardium, an aorta) with the artery and LV labels: the same results as the module given
-             the meshes `medialabc mesh` makes of those labels, in LPS; and its bad input.
+             the meshes `medialabc mesh` makes of those labels, in LPS; roots at the ostia with the
+             aorta's label; and its bad input.
 """
 import json
 import math
@@ -159,7 +160,7 @@ def test_xml(bin_dir, work):
     for name in ("artery1", "artery2", "lv"):
         expect(name, "geometry", "input", type="model")
     expect("labelmap", "image", "input", type="label")
-    for name in ("artery1Label", "artery2Label", "lvLabel"):
+    for name in ("artery1Label", "artery2Label", "lvLabel", "aortaLabel"):
         expect(name, "string")
     for name in ("root1", "root2", "obstruction"):
         expect(name, "point", multiple="true", coordinateSystem="ras")
@@ -619,6 +620,26 @@ def test_labelmap(bin_dir, work):
           "artery 1's centerline is not at LPS x = %g, y = 0 (mean %s, %s)" % (
               TUBE_X, sum(xs) / len(xs) if xs else None, sum(ys) / len(ys) if ys else None))
 
+    # With the aorta's label the artery labels need no root: each is rooted at its ostium, which is
+    # reported in RAS; the results are those of a run given these points as roots.
+    automatic, given = os.path.join(work, "automatic"), os.path.join(work, "given")
+    labels = ["--labelmap", seg, "--artery1Label", "LCA", "--artery2Label", "RCA", "--lvLabel", "Myocardium"]
+    p = run([os.path.join(bin_dir, MODULE)] + labels + ["--aortaLabel", "Aorta"] + outputs(automatic))
+    if not check(p.returncode == 0, "aorta: exit status %d: %s" % (p.returncode, p.stderr.strip())):
+        return
+    reported = re.findall(r"automatic root of artery (\d) \(label (\w+), at the aorta\): (\S+),(\S+),(\S+) RAS", p.stdout)
+    check([(n, label) for n, label, *_ in reported] == [("1", "LCA"), ("2", "RCA")], "reported roots: %r" % reported)
+    if len(reported) == 2:
+        for (_, _, r, a_, s_), x in zip(reported, (TUBE_X, -TUBE_X)):
+            lps_root = (-float(r), -float(a_), float(s_))  # where the tube enters the aorta's wall, on its axis
+            check(abs(lps_root[0] - x) < 0.5 and abs(lps_root[1]) < 0.5 and 13 <= lps_root[2] <= TUBE_TOP + 0.5,
+                  "automatic root %r is not at the ostium of the tube at x = %g" % (lps_root, x))
+        p = run([os.path.join(bin_dir, MODULE)] + labels + ["--root1", ",".join(reported[0][2:]),
+                                                              "--root2", ",".join(reported[1][2:])] + outputs(given))
+        check(p.returncode == 0, "given roots: exit status %d: %s" % (p.returncode, p.stderr.strip()))
+        check(read_tsv(os.path.join(automatic, "segments.tsv")) == read_tsv(os.path.join(given, "segments.tsv")),
+              "segments.tsv differs between the automatic roots and the same points given")
+
     # Bad input: one stderr line, a non-zero exit, no output file.
     out = os.path.join(work, "bad")
     text = os.path.join(work, "notes.nrrd")
@@ -646,6 +667,10 @@ def test_labelmap(bin_dir, work):
          ["--labelmap", os.path.join(work, "nope.nrrd"), "--artery1Label", "1", "--root1", roots[0]]),
         ("not an image", "not a NRRD file", ["--labelmap", text, "--artery1Label", "1", "--root1", roots[0]]),
         ("root in LPS", "mm from the artery", L + ["--artery1Label", "1", "--root1", lps((TUBE_X, 0, TUBE_TOP - 1))]),
+        ("aorta label without labelmap", "--labelmap is missing",
+         ["--artery1", meshes["LCA"], "--root1", roots[0], "--aortaLabel", "4"]),
+        ("absent aorta label", "aorta label '9'", L + ["--artery1Label", "1", "--aortaLabel", "9"]),
+        ("artery away from the aorta", "label Myocardium:", L + ["--artery1Label", "Myocardium", "--aortaLabel", "Aorta"]),
     ]
     for name, pattern, args in cases:
         shutil.rmtree(out, ignore_errors=True)
