@@ -18,6 +18,7 @@
 #include <vtkNew.h>
 #include <vtkPolyData.h>
 
+#include <QApplication>
 #include <QIcon>
 #include <QStringList>
 #include <QTimer>
@@ -32,6 +33,13 @@ using namespace qSlicerMedialABCSceneNodes;
 using Node = vtkMRMLMedialABCParameterNode;
 
 namespace {
+
+/// The wait cursor while the GUI thread reads a labelmap or makes its meshes (seconds for a CT's).
+struct WaitCursor
+{
+  WaitCursor() { QApplication::setOverrideCursor(Qt::WaitCursor); }
+  ~WaitCursor() { QApplication::restoreOverrideCursor(); }
+};
 
 std::vector<double> Values(vtkDoubleArray* array)
 {
@@ -517,6 +525,7 @@ bool qSlicerMedialABCModuleWidget::openSegmentation(const QString& path, QString
   std::vector<qSlicerMedialABCLabel> labels;
   try
   {
+    const WaitCursor wait;
     labels = ListLabels(ReadLabelmap(path.toStdString())); // the voxels go once they are counted
   }
   catch (const std::exception& e)
@@ -549,6 +558,7 @@ bool qSlicerMedialABCModuleWidget::loadSegmentation(const QString& path, const q
     *error = path + ": no label was chosen as an artery";
     return false;
   }
+  const WaitCursor wait;
   const std::string file = path.toStdString();
   vtkNew<vtkSlicerMedialABCLogic> logic;
   auto refused = [&] { // the logic's line, naming the file where it does not
