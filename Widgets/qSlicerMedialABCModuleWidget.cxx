@@ -520,8 +520,17 @@ bool qSlicerMedialABCModuleWidget::openSampleCase(const QString& dir, QString* e
 
 // --- segmentations in ------------------------------------------------------------------------------------
 
+namespace {
+const char* const kBusyMessage = "a run is going on: wait for it to end, or cancel it, before opening a segmentation";
+}
+
 bool qSlicerMedialABCModuleWidget::openSegmentation(const QString& path, QString* error)
 {
+  if (this->Runner->isBusy())
+  {
+    *error = kBusyMessage; // before the file is read, rather than after the user chose its labels
+    return false;
+  }
   std::vector<qSlicerMedialABCLabel> labels;
   try
   {
@@ -550,7 +559,7 @@ bool qSlicerMedialABCModuleWidget::loadSegmentation(const QString& path, const q
 {
   if (this->Runner->isBusy())
   {
-    *error = "a run is going on: wait for it to end, or cancel it, before opening a segmentation";
+    *error = kBusyMessage;
     return false;
   }
   if (choice.arteries.empty())
