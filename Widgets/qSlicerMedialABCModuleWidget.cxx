@@ -6,18 +6,25 @@
 #include "qSlicerMedialABCModule.h"
 #include "qSlicerMedialABCPipelineRunner.h"
 #include "qSlicerMedialABCSceneNodes.h"
+#include "qSlicerMedialABCSegmentationDialog.h"
+#include "FromPolyData.h"
+#include "HeartPipeline.h"
+#include "IO/LabelmapReader.h"
 #include "vtkMRMLMedialABCNodeAdapters.h"
 #include "vtkMRMLMedialABCScene.h"
 #include "vtkSlicerMedialABCLogic.h"
 
 #include <vtkDoubleArray.h>
 #include <vtkNew.h>
+#include <vtkPolyData.h>
 
+#include <QApplication>
 #include <QIcon>
 #include <QStringList>
 #include <QTimer>
 
 #include <algorithm>
+#include <filesystem>
 #include <limits>
 #include <set>
 
@@ -26,6 +33,13 @@ using namespace qSlicerMedialABCSceneNodes;
 using Node = vtkMRMLMedialABCParameterNode;
 
 namespace {
+
+/// The wait cursor while the GUI thread reads a labelmap or makes its meshes (seconds for a CT's).
+struct WaitCursor
+{
+  WaitCursor() { QApplication::setOverrideCursor(Qt::WaitCursor); }
+  ~WaitCursor() { QApplication::restoreOverrideCursor(); }
+};
 
 std::vector<double> Values(vtkDoubleArray* array)
 {
@@ -501,6 +515,125 @@ bool qSlicerMedialABCModuleWidget::openSampleCase(const QString& dir, QString* e
   this->Host->sceneModified();
   this->updateGUIFromMRML();
   this->apply();
+  return true;
+}
+
+// --- segmentations in ------------------------------------------------------------------------------------
+
+namespace {
+const char* const kBusyMessage = "a run is going on: wait for it to end, or cancel it, before opening a segmentation";
+}
+
+bool qSlicerMedialABCModuleWidget::openSegmentation(const QString& path, QString* error)
+{
+  if (this->Runner->isBusy())
+  {
+    *error = kBusyMessage; // before the file is read, rather than after the user chose its labels
+    return false;
+  }
+  std::vector<qSlicerMedialABCLabel> labels;
+  try
+  {
+    const WaitCursor wait;
+    labels = ListLabels(ReadLabelmap(path.toStdString())); // the voxels go once they are counted
+  }
+  catch (const std::exception& e)
+  {
+    *error = QString::fromStdString(e.what());
+    return false;
+  }
+  if (labels.empty())
+  {
+    *error = path + ": no voxel has a label other than 0";
+    return false;
+  }
+  qSlicerMedialABCSegmentationDialog dialog(path, std::move(labels), true, this);
+  error->clear();
+  if (dialog.exec() != QDialog::Accepted)
+    return false;
+  return this->loadSegmentation(path, dialog.choice(), error);
+}
+
+bool qSlicerMedialABCModuleWidget::loadSegmentation(const QString& path, const qSlicerMedialABCSegmentationChoice& choice,
+                                                    QString* error)
+{
+  if (this->Runner->isBusy())
+  {
+    *error = kBusyMessage;
+    return false;
+  }
+  if (choice.arteries.empty())
+  {
+    *error = path + ": no label was chosen as an artery";
+    return false;
+  }
+  const WaitCursor wait;
+  const std::string file = path.toStdString();
+  vtkNew<vtkSlicerMedialABCLogic> logic;
+  auto refused = [&] { // the logic's line, naming the file where it does not
+    const QString message = QString::fromStdString(logic->GetLastErrorMessage());
+    *error = message.startsWith(path) ? message : path + ": " + message;
+    return false;
+  };
+  for (const std::string& label : choice.arteries)
+    if (logic->AddArteryFromLabelmap(file.c_str(), label.c_str()) < 0)
+      return refused();
+  if (!choice.lv.empty() && !logic->SetLVSurfaceFromLabelmap(file.c_str(), choice.lv.c_str()))
+    return refused();
+  // With the aorta, the logic finds each artery's ostium now (where its label touches the aorta's).
+  if (!choice.aorta.empty() && !logic->SetAortaFromLabelmap(file.c_str(), choice.aorta.c_str()))
+    return refused();
+
+  // The meshes as the logic made them, as model nodes: the run's inputs are then these very meshes,
+  // so the runner keeps this logic (and what it records of the labelmap) for the next run.
+  vtkMRMLMedialABCScene* scene = this->Host->scene();
+  const HeartPipeline& heart = logic->GetPipeline();
+  const std::string stem = std::filesystem::path(file).stem().string();
+  auto addModel = [scene, &stem](const SurfaceMesh& mesh, const std::string& label) {
+    MRMLModel model;
+    model.name = stem + "#" + label;
+    model.polyData = PolyDataFromSurface(mesh);
+    model.display.color = {0.9, 0.8, 0.7}; // as File > Open mesh shows a mesh
+    return scene->AddModel(std::move(model));
+  };
+  Node* node = this->parameterNode();
+  node->RemoveNodeReferenceIDs(Node::ArteryModelRole());
+  node->RemoveNodeReferenceIDs(Node::ArteryRootsRole());
+  int automatic = 0;
+  for (std::size_t a = 0; a < choice.arteries.size(); ++a)
+  {
+    const std::string model = addModel(heart.Artery(int(a)).Input(), choice.arteries[a]);
+    const std::string roots = this->rootsNodeFor(model);
+    node->AddNodeReferenceID(Node::ArteryModelRole(), model);
+    node->AddNodeReferenceID(Node::ArteryRootsRole(), roots);
+    // The ostium as the artery's root, shown and movable as a picked one; the run given this point is
+    // the run the logic makes from its automatic root.
+    Vec3 ostium;
+    if (logic->GetAutomaticRoot(int(a), ostium.data()))
+    {
+      SetMarkupsPoints(*scene->GetMarkups(roots), {ostium}, scene->GetModel(model)->name + "-root");
+      ++automatic;
+    }
+  }
+  node->RemoveNodeReferenceIDs(Node::LVModelRole());
+  if (heart.HasLV())
+    node->SetNodeReferenceID(Node::LVModelRole(), addModel(heart.LVInput(), choice.lv));
+  this->Runner->adopt(logic);
+  this->LastRunError.clear();
+  this->Host->sceneModified();
+  this->updateGUIFromMRML();
+  const QString made = QString("%1 made from %2")
+                         .arg(heart.HasLV() ? "the artery and LV meshes" : "the artery meshes", QString::fromStdString(stem));
+  const int arteries = int(choice.arteries.size());
+  if (choice.aorta.empty())
+    this->UI->InputsSection->setMessage(made + ": pick each artery's root, then Apply");
+  else if (automatic == arteries)
+    this->UI->InputsSection->setMessage(made + ", the roots found where the arteries touch the aorta: Apply");
+  else
+    this->UI->InputsSection->setMessage(QString("%1; %2 of %3 arteries do not touch the aorta: pick their roots, then Apply")
+                                          .arg(made)
+                                          .arg(arteries - automatic)
+                                          .arg(arteries));
   return true;
 }
 
