@@ -79,6 +79,7 @@ if(MEDIALABC_BUILD_TESTING)
   find_package(GTest REQUIRED)
   add_subdirectory(Testing/Cxx)
   add_subdirectory(Testing/SlicerCLI)
+  add_subdirectory(Testing/Workflow)
 endif()
 
 if(MEDIALABC_BUILD_GUI)
