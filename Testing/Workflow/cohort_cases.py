@@ -76,4 +76,4 @@ def jobs_planned(cases, results):
 def read_table(path):
     import csv
     with open(path, newline="") as f:
-        return {r["case"]: r for r in csv.DictReader(f, delimiter="\t")}
+        return {r["case"]: r for r in csv.DictReader(f, delimiter="\t", quoting=csv.QUOTE_NONE)}

@@ -26,13 +26,14 @@ EXPECTED = {  # case: the start of its error line
     "escape": "case.json: '../../etc/passwd' is outside the case folder",
     "absolute": "case.json: '/etc/passwd' is outside the case folder",
     "nan root": "case.json: not valid JSON: NaN is not a number",
-    "infinite root": "case.json: not valid JSON: inf is not a finite number",
+    "infinite root": "case.json: not valid JSON: 1e999 is not a finite number",
     "missing mesh": "case.json: 'nothere.stl' is not a file in the case folder",
-    "not an object": "case.json: (top level): [1, 2] is not of type 'object'",
+    "not an object": "case.json: (top level): not an object",
     "not utf8": "case.json: not UTF-8",
     "unknown option": "case.json: options: Additional properties are not allowed ('sensitivity' was unexpected)",
-    "both thresholds": "case.json: options: ",
-    "obstruction without lv": "case.json: (top level): ",
+    "both thresholds": "case.json: options: theta_max and theta_max_percentile exclude each other",
+    "obstruction without lv": "case.json: obstructions need an LV",
+    "old artery form": "case.json: arteries/0: ",
     "user result folder": "run: ",
 }
 
@@ -50,6 +51,7 @@ def hostile(tmp_path_factory):
     write_case(str(cases / "infinite root"), text='{"arteries": [{"mesh": "lca.stl", "roots": [[1e999, 0, 0]]}]}')
     write_case(str(cases / "missing mesh"), mesh_case(arteries=[{"mesh": "nothere.stl", "roots": [[1, 2, 3]]}]))
     write_case(str(cases / "not an object"), text="[1, 2]")
+    write_case(str(cases / "old artery form"), mesh_case(arteries=[{"file": "lca.stl", "roots": [[1, 2, 3]]}]))
     write_case(str(cases / "not utf8"), text="")
     (cases / "not utf8" / "case.json").write_bytes(b'{"arteries": "\xff\xfe"}')
     phantom_case(str(cases / "unknown option"), "seed1", options={"sensitivity": True})

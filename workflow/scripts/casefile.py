@@ -83,10 +83,22 @@ def validate(case):
         errors = sorted(jsonschema.Draft7Validator(schema).iter_errors(case), key=lambda e: list(e.absolute_path))
     except RecursionError:
         raise CaseError("%s: nested too deeply" % CASE_FILE)
-    if errors:
-        error = errors[0]
-        where = "/".join(str(p) for p in error.absolute_path) or "(top level)"
-        raise CaseError("%s: %s: %s" % (CASE_FILE, where, one_line(error.message, 200)))
+    if not errors:
+        return
+    if not isinstance(case, dict):
+        raise CaseError("%s: (top level): not an object" % CASE_FILE)
+    # The rules across fields, in words rather than as the schema's repr of the whole case.
+    options = case.get("options") if isinstance(case.get("options"), dict) else {}
+    if "theta_max" in options and "theta_max_percentile" in options:
+        raise CaseError("%s: options: theta_max and theta_max_percentile exclude each other" % CASE_FILE)
+    if case.get("obstructions") and "lv" not in case and "lv_label" not in case:
+        raise CaseError("%s: obstructions need an LV (\"lv\" or \"lv_label\")" % CASE_FILE)
+    error = errors[0]
+    where = "/".join(str(p) for p in error.absolute_path) or "(top level)"
+    message = error.message
+    if len(message) > 200:
+        message = "breaks the schema's '%s' rule (%s)" % (error.validator, "/".join(map(str, error.schema_path)))
+    raise CaseError("%s: %s: %s" % (CASE_FILE, where, one_line(message)))
 
 
 def inside(folder, name):
@@ -145,6 +157,8 @@ def run_arguments(folder, case):
             raise CaseError("%s: '%s' is not a file in the case folder" % (CASE_FILE, one_line(name, 200)))
         return path
 
+    for name in named_files(case):  # a path leaving the folder is refused before any missing file
+        inside(folder, name)
     args = ["run"]
     if "labelmap" in case:
         args += ["--labelmap", existing(case["labelmap"])]

@@ -82,7 +82,10 @@ def main(table, reports):
     columns = FIXED + per_obstruction + TAIL
     tmp = table + ".tmp-%d" % os.getpid()
     with open(tmp, "w", newline="") as f:
-        out = csv.DictWriter(f, [c[0] for c in columns], delimiter="\t", restval="", lineterminator="\n")
+        # No quoting: no cell holds a tab or a line break (one_line, printable case names), so a quote
+        # character is text, as in segments.tsv.
+        out = csv.DictWriter(f, [c[0] for c in columns], delimiter="\t", restval="", lineterminator="\n",
+                             quoting=csv.QUOTE_NONE, quotechar=None)
         out.writeheader()
         out.writerows(rows)
     schema = os.path.splitext(table)[0] + ".schema.tsv"

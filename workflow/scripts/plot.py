@@ -18,7 +18,7 @@ def number(text):
 
 def main(table, png):
     with open(table, newline="") as f:
-        rows = list(csv.DictReader(f, delimiter="\t"))
+        rows = list(csv.DictReader(f, delimiter="\t", quoting=csv.QUOTE_NONE))
     names = [r["case"] for r in rows]
     fractions = [number(r["at_risk_fraction"]) for r in rows]
     seconds = [number(r["run_seconds"]) for r in rows]

@@ -21,6 +21,8 @@ def main(folder, out):
                   "run_args": casefile.run_arguments(folder, case)}
     except casefile.CaseError as error:
         record = {"case": name, "error": casefile.one_line(error)}
+    except Exception as error:  # noqa: BLE001 -- untrusted input: a bug here must still cost one row only
+        record = {"case": name, "error": "case.json: unexpected %s: %s" % (type(error).__name__, casefile.one_line(error))}
     casefile.write_json(out, record)
 
 
