@@ -114,3 +114,19 @@ def test_a_labelmap_case_becomes_the_labelmap_options(tmp_path):
     with pytest.raises(casefile.CaseError, match="arteries/0: 'roots' is a required property"):
         casefile.validate(case)
     assert casefile.estimate_mem_mb([]) == 256
+
+
+def test_the_slurm_profile_plans_one_core_per_case_and_memory_from_the_input_size(hostile, tmp_path):
+    """Slurm is not installed here: a dry run through the profile is what can be checked."""
+    cases, _, _ = hostile
+    dry = snakemake(cases, tmp_path / "results", "-n", "--profile", os.path.join(WORKFLOW, "profiles", "slurm"))
+    assert dry.returncode == 0, dry.stderr + dry.stdout
+    jobs = [block for block in (dry.stdout + dry.stderr).split("\n\n") if "rule run:" in block]
+    assert len(jobs) == len(EXPECTED)
+    (job,) = [j for j in jobs if "wildcards: case=user result folder" in j]
+    files = casefile.input_files(str(cases / "user result folder"))
+    assert len(files) == 3 and casefile.estimate_mem_mb(files) > 256
+    resources = dict(item.split("=", 1) for item in job.split("resources: ")[1].splitlines()[0].split(", "))
+    assert int(resources["mem_mb"]) == casefile.estimate_mem_mb(files)
+    assert resources["cpus_per_task"] == "1" and int(resources["runtime"]) >= 10
+    assert "localrule validate:" in dry.stdout + dry.stderr and "localrule collect:" in dry.stdout + dry.stderr
