@@ -130,3 +130,34 @@ def test_the_slurm_profile_plans_one_core_per_case_and_memory_from_the_input_siz
     assert int(resources["mem_mb"]) == casefile.estimate_mem_mb(files)
     assert resources["cpus_per_task"] == "1" and int(resources["runtime"]) >= 10
     assert "localrule validate:" in dry.stdout + dry.stderr and "localrule collect:" in dry.stdout + dry.stderr
+
+
+def test_the_report_step_runs_where_medialabc_has_a_report_command(tmp_path):
+    """`medialabc report` is not in every build: a medialabc on PATH that has one (here a wrapper of the
+    real one whose report writes its arguments) gets it called, with the case's obstructions."""
+    import shutil
+    import stat
+    real = shutil.which("medialabc")
+    fake_bin = tmp_path / "bin"
+    fake_bin.mkdir()
+    wrapper = fake_bin / "medialabc"
+    wrapper.write_text('#!/bin/sh\nif [ "$1" = report ]; then\n  [ "$2" = --help ] && exit 0\n'
+                       '  for a; do last=$a; done; mkdir -p "$last" && printf "%%s\\n" "$@" > "$last/args.txt"; exit 0\n'
+                       'fi\nexec "%s" "$@"\n' % real)
+    wrapper.chmod(wrapper.stat().st_mode | stat.S_IXUSR)
+    cases, results = tmp_path / "cases", tmp_path / "results"
+    truth = truth_of("seed1")
+    point = truth["arteries"][0]["branches"][1]["points"][5]
+    phantom_case(str(cases / "seed1"), "seed1", [point])
+    env = dict(os.environ, PATH=str(fake_bin) + os.pathsep + os.environ["PATH"])
+    import subprocess
+    ran = subprocess.run(["snakemake", "--snakefile", os.path.join(WORKFLOW, "Snakefile"), "--cores", "1",
+                          "--config", "cases=%s" % cases, "results=%s" % results],
+                         capture_output=True, text=True, timeout=600, env=env)
+    assert ran.returncode == 0, ran.stderr
+    row = read_table(results / "cohort.tsv")["seed1"]
+    report = results / "cases" / "seed1" / "report"
+    assert row["error"] == "" and row["report"] == str(report)
+    args = (report / "args.txt").read_text().split()
+    assert args == ["report", "--result", str(results / "cases" / "seed1" / "result"),
+                    "--obstruction", casefile.point_arg(point), "--out", str(report)]

@@ -34,13 +34,14 @@ def main(validated, run, report_dir, out):
         args += ["--obstruction", casefile.point_arg(point)]
     if case["spec"].get("options", {}).get("ras"):
         args.append("--ras")
+    report_dir = os.path.abspath(report_dir)
     answer = subprocess.run(["medialabc"] + args + ["--out", report_dir], capture_output=True, text=True,
                             stdin=subprocess.DEVNULL)
     if answer.returncode != 0:
         message = casefile.one_line(answer.stderr) or "medialabc report exited with status %d" % answer.returncode
         casefile.write_json(out, {"error": "report: " + message})
     else:
-        casefile.write_json(out, {"report": os.path.abspath(report_dir)})
+        casefile.write_json(out, {"report": report_dir})
 
 
 if __name__ == "__main__":
