@@ -156,8 +156,9 @@ def test_the_report_step_runs_where_medialabc_has_a_report_command(tmp_path):
                          capture_output=True, text=True, timeout=600, env=env)
     assert ran.returncode == 0, ran.stderr
     row = read_table(results / "cohort.tsv")["seed1"]
-    report = results / "cases" / "seed1" / "report"
-    assert row["error"] == "" and row["report"] == str(report)
-    args = (report / "args.txt").read_text().split()
-    assert args == ["report", "--result", str(results / "cases" / "seed1" / "result"),
-                    "--obstruction", casefile.point_arg(point), "--out", str(report)]
+    report = os.path.realpath(results / "cases" / "seed1" / "report")
+    assert row["error"] == "" and row["report"] == report
+    with open(os.path.join(report, "args.txt")) as f:
+        args = f.read().split()
+    assert args == ["report", "--result", os.path.realpath(results / "cases" / "seed1" / "result"),
+                    "--obstruction", casefile.point_arg(point), "--out", report]
