@@ -2,6 +2,7 @@
 # The Medial-ABC core: plain C++17 on CGAL, TetGen and Eigen, one pipeline stage per file, no VTK.
 add_library(MedialABCCore STATIC
   Core/AdjacencyGraph.cxx
+  Core/AhaSegments.cxx
   Core/ArteryPipeline.cxx
   Core/ArterySegmentation.cxx
   Core/AxisSegmentation.cxx

@@ -116,3 +116,9 @@ target_link_libraries(MedialABCLogicFacadeTests PRIVATE vtkSlicerMedialABCModule
 target_sources(MedialABCLogicFacadeTests PRIVATE TestProgressRelay.cxx) # Logic/ProgressRelay
 gtest_discover_tests(MedialABCLogicFacadeTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
+
+# The AHA 17-segment model: hand-made LVs with a known frame, then the phantoms' LVs and LADs.
+add_executable(MedialABCAhaTests TestAhaSegments.cxx)
+target_link_libraries(MedialABCAhaTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantom GTest::gtest_main)
+gtest_discover_tests(MedialABCAhaTests DISCOVERY_TIMEOUT 60 PROPERTIES
+  LABELS "cxx;phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
