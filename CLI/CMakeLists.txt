@@ -6,9 +6,25 @@ add_executable(medialabc medialabc.cxx
   MeshOptions.cxx
   MeshOptions.h
   QueryCommand.cxx
+  ReportCommand.cxx
   RunCommand.cxx
 )
 target_link_libraries(medialabc PRIVATE vtkSlicerMedialABCModuleLogic)
+target_compile_definitions(medialabc PRIVATE MEDIALABC_VERSION="${PROJECT_VERSION}")
+# `medialabc report` draws its PNG and PDF with QtGui (QPainter, QPdfWriter) and its 3D view with VTK, whose
+# X11 render window needs a display: Xlib tells first whether one can be opened (VTK aborts when it cannot).
+find_package(Qt5 QUIET COMPONENTS Gui)
+find_package(X11 QUIET)
+find_package(VTK REQUIRED COMPONENTS FiltersGeometry)
+if(Qt5Gui_FOUND)
+  target_compile_definitions(medialabc PRIVATE MEDIALABC_REPORT_QT)
+  target_link_libraries(medialabc PRIVATE Qt5::Gui VTK::FiltersGeometry)
+  vtk_module_autoinit(TARGETS medialabc MODULES VTK::RenderingOpenGL2)
+  if(X11_FOUND)
+    target_compile_definitions(medialabc PRIVATE MEDIALABC_REPORT_X11)
+    target_link_libraries(medialabc PRIVATE X11::X11)
+  endif()
+endif()
 
 # The 3D Slicer CLI module (SlicerExecutionModel: --xml, LPS .vtp models, RAS points, return parameters).
 # Its XML description lives in MedialABCTerritories.xml and is embedded at build time.

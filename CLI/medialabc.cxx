@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// `medialabc run | query | check | mesh`: the batch command line of docs/DESIGN.md. Exit status 0 only on success;
+// `medialabc run | query | report | check | mesh`: the batch command line of docs/DESIGN.md. Exit status 0 only on success;
 // every failure is one line on stderr.
 #include "Arguments.h"
 #include "Commands.h"
@@ -39,6 +39,12 @@ const char* kUsage =
   "      On a terminal, the stage in progress and the elapsed time are shown on stderr; --quiet hides them\n"
   "      (nothing is shown when stderr is not a terminal).\n"
   "  medialabc query --result DIR --obstruction X,Y,Z [--obstruction ...] [--out QDIR] [--ras] [--force]\n"
+  "  medialabc report --result DIR [--obstruction X,Y,Z ...] [--apex X,Y,Z] [--base X,Y,Z] [--rv-insertion X,Y,Z]\n"
+  "                   [--ras] --out REPORTDIR [--force]\n"
+  "      the AHA 17-segment report of a result with an LV: aha17.tsv + aha17.schema.tsv (per segment its volume,\n"
+  "      the share of each artery and main branch, the share at risk), bullseye.png and a one-page report.pdf.\n"
+  "      --apex, --base (the base plane's centre) and --rv-insertion (the anterior RV insertion) replace what is\n"
+  "      found from the LV and the LAD; points in LPS mm (RAS with --ras). The 3D view needs an X display.\n"
   "  medialabc check MESH [--repair] [--scale S|SX,SY,SZ]\n"
   "  medialabc mesh --labelmap SEG --label N|NAME --out MESH.vtp|.stl [--smoothing K] [--edge-length MM] [--force]\n"
   "      the surface of one label of a labelmap (.nii, .nii.gz, .nrrd, .seg.nrrd, .mha, .mhd; NAME picks a\n"
@@ -65,6 +71,8 @@ int main(int argc, char** argv)
       return cli::Check(args);
     if (command == "query")
       return cli::Query(args);
+    if (command == "report")
+      return cli::Report(args);
     if (command == "mesh")
       return cli::Mesh(args);
     throw UsageError("unknown command '" + command + "'");

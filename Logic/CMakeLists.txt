@@ -64,6 +64,7 @@ add_library(vtkSlicerMedialABCModuleLogic STATIC
   IO/PlyReader.cxx
   IO/StlReader.cxx
   IO/VtpReader.cxx
+  AhaReport.cxx
   InputLimits.cxx
   LabelmapSurface.cxx
   MedialABCIO.cxx

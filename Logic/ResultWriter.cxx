@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "ResultWriter.h"
 
+#include "AhaSegments.h"
 #include "Tetrahedralization.h"
 
 #include <vtkCellArray.h>
@@ -168,6 +169,18 @@ vtkSmartPointer<vtkPolyData> ArterySurfacesPolyData(const std::vector<const Arte
   return poly;
 }
 
+std::vector<int> LVAhaSegments(const HeartPipeline& heart)
+{
+  try
+  {
+    return AhaSegments(heart.LV().tets, FindAhaFrame(heart.LV().tets, heart.Forest()));
+  }
+  catch (const Error&)
+  {
+    return {};
+  }
+}
+
 vtkSmartPointer<vtkUnstructuredGrid> LVTetGrid(const HeartPipeline& heart, const std::vector<int>* atRisk)
 {
   const LVResult& lv = heart.LV();
@@ -197,6 +210,18 @@ vtkSmartPointer<vtkUnstructuredGrid> LVTetGrid(const HeartPipeline& heart, const
   grid->GetCellData()->AddArray(segmentId);
   grid->GetCellData()->AddArray(nodeId);
   grid->GetCellData()->AddArray(arteryId);
+  if (!atRisk)
+  {
+    const std::vector<int> aha = LVAhaSegments(heart);
+    if (!aha.empty())
+    {
+      auto ahaSegment = IntArray("AHASegment");
+      ahaSegment->SetNumberOfValues(vtkIdType(aha.size()));
+      for (std::size_t t = 0; t < aha.size(); ++t)
+        ahaSegment->SetValue(vtkIdType(t), aha[t]);
+      grid->GetCellData()->AddArray(ahaSegment);
+    }
+  }
   if (atRisk)
   {
     grid->GetCellData()->AddArray(risk);
@@ -226,6 +251,14 @@ vtkSmartPointer<vtkPolyData> LVSurfacePolyData(const HeartPipeline& heart)
   poly->SetPoints(points);
   poly->SetPolys(polys);
   poly->GetCellData()->AddArray(segmentId);
+  const std::vector<int> aha = LVAhaSegments(heart);
+  if (!aha.empty())
+  {
+    auto ahaSegment = IntArray("AHASegment");
+    for (int t : lv.faceTet)
+      ahaSegment->InsertNextValue(t < 0 ? 0 : aha[t]);
+    poly->GetCellData()->AddArray(ahaSegment);
+  }
   poly->GetCellData()->SetActiveScalars("SegmentId");
   return poly;
 }

@@ -39,12 +39,17 @@ vtkSmartPointer<vtkPolyData> CenterlinePolyData(const std::vector<const ArteryPi
 /// The artery surfaces with cell data SegmentId (of the tet behind each face) and ArteryId.
 vtkSmartPointer<vtkPolyData> ArterySurfacesPolyData(const std::vector<const ArteryPipeline*>& arteries);
 
-/// The LV tets with cell data SegmentId, NodeId (within its artery), ArteryId, and AtRisk when
-/// `atRisk` (0/1 per tet) is given. Points are stored in double precision so that volumes read back
+/// Per LV tet its AHA segment 1-17 (Logic/Core/AhaSegments) in the frame found from the LV and the
+/// arteries alone; empty when none is found (`medialabc report` then says why).
+std::vector<int> LVAhaSegments(const HeartPipeline& heart);
+
+/// The LV tets with cell data SegmentId, NodeId (within its artery), ArteryId, AHASegment (without
+/// `atRisk`, where LVAhaSegments finds them), and AtRisk when `atRisk` (0/1 per tet) is given. Points are stored in double precision so that volumes read back
 /// equal the ones computed here.
 vtkSmartPointer<vtkUnstructuredGrid> LVTetGrid(const HeartPipeline& heart, const std::vector<int>* atRisk = nullptr);
 
-/// The LV surface with cell data SegmentId (of the tet behind each face).
+/// The LV surface with cell data SegmentId and AHASegment (where LVAhaSegments finds them) of the tet
+/// behind each face.
 vtkSmartPointer<vtkPolyData> LVSurfacePolyData(const HeartPipeline& heart);
 
 /// The `check` diagnostics as printed by `medialabc check` and stored in summary.json.
