@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libvtk9-dev libcgal-dev libtet1.5-dev libeigen3-dev
           libgmp-dev libmpfr-dev libboost-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
-          python3-vtk9 python3-numpy python3-pytest python3-jsonschema python3-matplotlib xvfb xauth
+          python3-vtk9 python3-numpy python3-pytest python3-jsonschema python3-matplotlib xvfb xauth poppler-utils
           qtbase5-dev libqt5opengl5-dev libvtk9-qt-dev libgl1-mesa-dri libinsighttoolkit5-dev
           libopenmesh-dev)
 missing=()

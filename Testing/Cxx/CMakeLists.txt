@@ -122,3 +122,9 @@ add_executable(MedialABCAhaTests TestAhaSegments.cxx)
 target_link_libraries(MedialABCAhaTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantom GTest::gtest_main)
 gtest_discover_tests(MedialABCAhaTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "cxx;phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
+
+# `medialabc report`: the AHA table, bullseye.png and report.pdf, with and without an X display.
+add_test(NAME cli.report
+         COMMAND bash ${PROJECT_SOURCE_DIR}/Testing/CLI/cli_report_tests.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PHANTOM_DIR}/seed1 ${CMAKE_BINARY_DIR}/Testing/cli-report)
+set_tests_properties(cli.report PROPERTIES FIXTURES_REQUIRED phantoms LABELS "cli")
