@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "vtkMRMLMedialABCNodeAdapters.h"
 
+#include "AhaReport.h"
 #include "MedialABCIO.h"
 #include "vtkSlicerMedialABCLogic.h"
 
@@ -282,9 +283,41 @@ MRMLTable SegmentTable(const std::vector<SegmentRow>& rows, bool withLV)
   return t;
 }
 
+namespace {
+
+/// The parameter node's reference to the AHA table (`medialabc report`'s aha17.tsv as a table node).
+const char* const kAhaTableRole = "ahaTable";
+
+/// The AHA 17-segment table, with the share at risk when there are obstructions; none when the LV's
+/// frame cannot be found from the anatomy (the report says why).
+void AddAhaTable(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, const std::vector<Vec3>& obstructions)
+{
+  std::vector<int> risk;
+  if (!obstructions.empty())
+    risk = heart.Index().MarkAtRisk(heart.Index().QueryAll(obstructions).all, heart.LV().tetNode);
+  AhaTable aha;
+  try
+  {
+    aha = BuildAhaTable(heart, obstructions.empty() ? nullptr : &risk);
+  }
+  catch (const Error&)
+  {
+    return;
+  }
+  MRMLTable t;
+  t.name = "MedialABC AHA segments";
+  t.table = AhaVtkTable(aha);
+  for (const AhaColumn& c : AhaColumns(aha))
+    t.columns.push_back({c.name, c.unit, c.description});
+  scene->GetParameterNode()->SetNodeReferenceID(kAhaTableRole, scene->AddTable(std::move(t)));
+}
+
+} // namespace
+
 void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, const std::vector<Vec3>& obstructions)
 {
   Node* node = scene->GetParameterNode();
+  RemoveReferenced(scene, kAhaTableRole);
   for (const char* role : {Node::CenterlineModelRole(), Node::ArteryTerritoriesModelRole(), Node::LVTerritoriesModelRole(),
                            Node::AtRiskModelRole(), Node::SegmentTableRole(), Node::AtRiskTableRole(),
                            Node::SegmentColorTableRole()})
@@ -324,6 +357,8 @@ void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, c
   if (heart.HasLV())
     addModel(LVSurfacePolyData(heart), "MedialABC LV territories", Node::LVTerritoriesModelRole(), "SegmentId", !atRisk);
   node->SetNodeReferenceID(Node::SegmentTableRole(), scene->AddTable(SegmentTable(BuildSegmentRows(heart), heart.HasLV())));
+  if (heart.HasLV())
+    AddAhaTable(scene, heart, obstructions);
   if (!atRisk)
     return;
 

@@ -168,6 +168,10 @@ public:
   vtkUnstructuredGrid* GetLVTets();
   /// segments.tsv as a table, the same columns.
   vtkTable* GetSegmentTable();
+  /// `medialabc report`'s aha17.tsv as a table (Logic/AhaReport), in the frame found from the LV and the
+  /// LAD; with the share at risk of the last Query(). Null (GetLastErrorMessage says why) without an LV
+  /// or when the LV has no frame.
+  vtkTable* GetAhaTable();
   /// All arteries; SegmentIds are global, in artery order.
   int GetNumberOfSegments();
   int GetNumberOfSegments(int artery);

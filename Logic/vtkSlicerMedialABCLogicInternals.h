@@ -48,6 +48,7 @@ struct vtkSlicerMedialABCLogic::Internals
   vtkSmartPointer<vtkPolyData> centerline, arterySurfaces, lvSurface, atRiskSurface;
   vtkSmartPointer<vtkUnstructuredGrid> lvTets, atRiskTets;
   vtkSmartPointer<vtkTable> segmentTable;
+  vtkSmartPointer<vtkTable> ahaTable; // the last GetAhaTable(), rebuilt by each call
 
   // The last query.
   bool hasQuery = false;

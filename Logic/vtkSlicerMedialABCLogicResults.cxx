@@ -2,8 +2,10 @@
 // vtkSlicerMedialABCLogic: the results of the last Update() as VTK data (built on first request) and as
 // per-artery numbers, stage records and axis-node arrays.
 #include "vtkSlicerMedialABCLogic.h"
+
 #include "vtkSlicerMedialABCLogicInternals.h"
 
+#include "AhaReport.h"
 #include "Guarded.h"
 
 #include "HeartPipeline.h"
@@ -97,6 +99,22 @@ vtkTable* vtkSlicerMedialABCLogic::GetSegmentTable()
       return in.segmentTable;
     in.segmentTable = SegmentVtkTable(BuildSegmentRows(in.heart), in.heart.HasLV());
     return in.segmentTable;
+  });
+}
+
+vtkTable* vtkSlicerMedialABCLogic::GetAhaTable()
+{
+  return Protected(this->LastErrorMessage, static_cast<vtkTable*>(nullptr), [&]() -> vtkTable* {
+    Internals& in = *this->Internal;
+    if (!in.hasResults)
+      throw Error("no results yet: Update() (Python: run()) has not succeeded");
+    if (!in.heart.HasLV())
+      throw Error("no LV: the AHA segments need one");
+    std::vector<int> risk;
+    if (in.hasQuery)
+      risk = in.heart.Index().MarkAtRisk(in.all, in.heart.LV().tetNode);
+    in.ahaTable = AhaVtkTable(BuildAhaTable(in.heart, in.hasQuery ? &risk : nullptr));
+    return in.ahaTable;
   });
 }
 

@@ -293,6 +293,21 @@ class Session:
             for c in range(table.GetNumberOfColumns())
         }
 
+    def aha_table(self):
+        """The AHA 17-segment table of `medialabc report` (aha17.tsv) as {column: numpy array, or a list of
+        str for Name, Ring and SupplyingBranch}: one row per segment 1-17, its volume and the share supplied
+        by each artery and main branch; after query_at_risk() also AtRisk_mL and AtRiskFraction."""
+        table = self.logic.GetAhaTable()
+        self._check(table is not None)
+        columns = {}
+        for c in range(table.GetNumberOfColumns()):
+            column = table.GetColumn(c)
+            if column.IsA("vtkStringArray"):
+                columns[table.GetColumnName(c)] = [column.GetValue(i) for i in range(column.GetNumberOfValues())]
+            else:
+                columns[table.GetColumnName(c)] = _numpy_support.vtk_to_numpy(column)
+        return columns
+
     # Obstructions ---------------------------------------------------------------------------------
     def query_at_risk(self, points):
         """Obstruction points (LPS mm); returns (at-risk volume mm^3, fraction of the LV) of their union."""

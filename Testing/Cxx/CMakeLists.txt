@@ -121,7 +121,7 @@ gtest_discover_tests(MedialABCLogicFacadeTests DISCOVERY_TIMEOUT 60 PROPERTIES
 add_executable(MedialABCAhaTests TestAhaSegments.cxx)
 target_link_libraries(MedialABCAhaTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantom GTest::gtest_main)
 gtest_discover_tests(MedialABCAhaTests DISCOVERY_TIMEOUT 60 PROPERTIES
-  LABELS "cxx;phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
+  LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
 
 # `medialabc report`: the AHA table, bullseye.png and report.pdf, with and without an X display.
 add_test(NAME cli.report

@@ -7,7 +7,7 @@ set(_medialabc_python_test_env
   "MEDIALABC_PHANTOM_DIR=${CMAKE_BINARY_DIR}/Testing/phantoms"
   "MEDIALABC_BIN_DIR=${CMAKE_BINARY_DIR}/bin"
   "MEDIALABC_EXAMPLES_DIR=${PROJECT_SOURCE_DIR}/Examples")
-foreach(name session tuning obstructions bad_input hostile_input parameter_node scene examples labelmap)
+foreach(name session tuning obstructions bad_input hostile_input parameter_node scene examples labelmap aha)
   add_test(NAME python.${name}
            COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
                    --basetemp=${CMAKE_CURRENT_BINARY_DIR}/pytest-${name}
