@@ -87,6 +87,8 @@ struct ReportData
 
 std::string Fixed(double v, int decimals)
 {
+  if (std::abs(v) < 0.5 * std::pow(10.0, -decimals))
+    v = 0.0; // no "-0.0"
   std::ostringstream s;
   s.setf(std::ios::fixed);
   s.precision(decimals);

@@ -210,7 +210,10 @@ TEST_P(AhaBases, FrameAndRingsFromTheMesh)
   ExpectPlausibleSegments(c, "base " + std::to_string(int(base)));
 }
 
-INSTANTIATE_TEST_SUITE_P(OpenLidDome, AhaBases, ::testing::Values(Base::Open, Base::Lid, Base::Dome));
+INSTANTIATE_TEST_SUITE_P(OpenLidDome, AhaBases, ::testing::Values(Base::Open, Base::Lid, Base::Dome),
+                         [](const ::testing::TestParamInfo<Base>& info) {
+                           return std::string(info.param == Base::Open ? "open" : info.param == Base::Lid ? "lid" : "dome");
+                         });
 
 TEST(AhaSegments, NumberingAndHandednessOfTheStandard)
 {
