@@ -64,6 +64,7 @@ struct vtkSlicerMedialABCLogic::Internals
   vtkSmartPointer<vtkUnstructuredGrid> lvTets, atRiskTets;
   vtkSmartPointer<vtkTable> segmentTable;
   vtkSmartPointer<vtkTable> sensitivityTable; // the last ComputeSensitivity()
+  vtkSmartPointer<vtkTable> ahaTable;         // the last GetAhaTable(), rebuilt by each call
 
   // The last query.
   bool hasQuery = false;

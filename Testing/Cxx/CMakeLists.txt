@@ -128,3 +128,15 @@ target_link_libraries(MedialABCLogicFacadeTests PRIVATE vtkSlicerMedialABCModule
 target_sources(MedialABCLogicFacadeTests PRIVATE TestProgressRelay.cxx TestSensitivitySweep.cxx) # Logic/ProgressRelay, Logic/SensitivitySweep
 gtest_discover_tests(MedialABCLogicFacadeTests DISCOVERY_TIMEOUT 60 PROPERTIES
   LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
+
+# The AHA 17-segment model: hand-made LVs with a known frame, then the phantoms' LVs and LADs.
+add_executable(MedialABCAhaTests TestAhaSegments.cxx)
+target_link_libraries(MedialABCAhaTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantom GTest::gtest_main)
+gtest_discover_tests(MedialABCAhaTests DISCOVERY_TIMEOUT 60 PROPERTIES
+  LABELS "phantom" FIXTURES_REQUIRED phantoms ENVIRONMENT "MEDIALABC_PHANTOM_DIR=${PHANTOM_DIR}")
+
+# `medialabc report`: the AHA table, bullseye.png and report.pdf, with and without an X display.
+add_test(NAME cli.report
+         COMMAND bash ${PROJECT_SOURCE_DIR}/Testing/CLI/cli_report_tests.sh ${CMAKE_BINARY_DIR}/bin
+                 ${PHANTOM_DIR}/seed1 ${CMAKE_BINARY_DIR}/Testing/cli-report)
+set_tests_properties(cli.report PROPERTIES FIXTURES_REQUIRED phantoms LABELS "cli")
