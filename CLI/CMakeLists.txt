@@ -18,6 +18,7 @@ find_package(X11 QUIET)
 find_package(VTK REQUIRED COMPONENTS FiltersGeometry)
 if(Qt5Gui_FOUND)
   target_compile_definitions(medialabc PRIVATE MEDIALABC_REPORT_QT)
+  target_sources(medialabc PRIVATE OffscreenGui.cxx SensitivityPlot.cxx) # also run --sensitivity's heat map
   target_link_libraries(medialabc PRIVATE Qt5::Gui VTK::FiltersGeometry)
   vtk_module_autoinit(TARGETS medialabc MODULES VTK::RenderingOpenGL2)
   if(X11_FOUND)

@@ -31,7 +31,8 @@
 #include <vector>
 
 #ifdef MEDIALABC_REPORT_QT
-#include <QGuiApplication>
+#include "OffscreenGui.h"
+
 #include <QImage>
 #include <QPainter>
 #include <QPainterPath>
@@ -136,6 +137,36 @@ std::vector<std::string> ArteryNames(const nlohmann::json& summary, int count)
     names.push_back(name.empty() ? "artery" + std::to_string(a) : name);
   }
   return names;
+}
+
+/// The report's line on the sensitivity of the at-risk volume: the sweep `run --sensitivity` stored in
+/// summary.json, when it was made for the report's obstruction points.
+[[maybe_unused]] std::string SensitivityLine(const ReportData& d)
+{
+  const std::string what = "Sensitivity of the at-risk volume to delta_min (x 0.5-2) and the theta_max percentile (90-99): ";
+  if (d.obstructions.empty())
+    return what + "no obstruction given";
+  if (!d.summary.contains("sensitivity"))
+    return what + "not computed (medialabc run --sensitivity with these obstruction points computes it)";
+  const nlohmann::json& s = d.summary["sensitivity"];
+  bool same = s.contains("obstructions_lps") && s["obstructions_lps"].is_array() &&
+              s["obstructions_lps"].size() == d.obstructions.size() && s.contains("at_risk") &&
+              s["at_risk"].is_array() && s["at_risk"].size() == d.obstructions.size();
+  for (std::size_t k = 0; same && k < d.obstructions.size(); ++k)
+    for (int c = 0; same && c < 3; ++c)
+    {
+      const nlohmann::json& v = s["obstructions_lps"][k];
+      same = v.is_array() && v.size() == 3 && v[c].is_number() && std::abs(v[c].get<double>() - d.obstructions[k][c]) < 1e-6;
+    }
+  if (!same)
+    return what + "the run's sweep was for other obstruction points (medialabc run --sensitivity with these computes it)";
+  std::string line = what;
+  for (std::size_t k = 0; k < d.obstructions.size(); ++k)
+    line += (k ? "; " : "") + std::string("obstruction ") + std::to_string(k + 1) + ": " +
+            (s["at_risk"][k].is_string() ? s["at_risk"][k].get<std::string>() : "?");
+  if (s.contains("settings") && s["settings"].is_number())
+    line += " (" + std::to_string(s["settings"].get<int>()) + " settings)";
+  return line;
 }
 
 ReportData Gather(const std::string& result, const std::vector<Vec3>& obstructions, const AhaLandmarks& landmarks)
@@ -665,10 +696,13 @@ void WritePdf(const ReportData& d, const QImage& view, const std::string& noView
       y += line;
     }
   }
-  p.drawText(QRectF(margin, y, right - margin, line), Qt::AlignLeft | Qt::AlignVCenter,
-             "Sensitivity of the at-risk volume to delta_min and theta_max: not computed (the sweep, "
-             "medialabc run --sensitivity, is not implemented yet)");
-  y += line + 24;
+  {
+    const QRectF box(margin, y, right - margin, 200);
+    const QString text = QString::fromStdString(SensitivityLine(d));
+    const QRectF used = p.boundingRect(box, Qt::AlignLeft | Qt::TextWordWrap, text);
+    p.drawText(box, Qt::AlignLeft | Qt::TextWordWrap, text);
+    y += used.height() + 24;
+  }
 
   // Inputs, parameters, version.
   setFont(34, true);
@@ -746,16 +780,7 @@ int Report(const std::vector<std::string>& args)
   RequireOutputFolder(out, policy);
   const ReportData d = Gather(result, points, landmarks);
 
-  static int argc = 1;
-  static char name[] = "medialabc";
-  static char* argv[] = {name, nullptr};
-  qputenv("QT_QPA_PLATFORM", "offscreen"); // nothing is shown: no display needed
-  qInstallMessageHandler([](QtMsgType type, const QMessageLogContext&, const QString& message) {
-    if (type == QtCriticalMsg || type == QtFatalMsg) // not Qt's notes on XDG_RUNTIME_DIR and the like
-      std::cerr << "medialabc report: Qt: " << message.toStdString() << std::endl;
-  });
-  if (!QGuiApplication::instance())
-    new QGuiApplication(argc, argv); // lives until exit, as the fonts it loads
+  EnsureOffscreenGui("medialabc report");
   std::string noView;
   const QImage view = Render3D(d, noView, 1120, 1040);
   if (view.isNull())

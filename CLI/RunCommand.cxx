@@ -11,6 +11,10 @@
 #include "ResultReader.h"
 #include "ResultWriter.h"
 #include "SensitivitySweep.h"
+#ifdef MEDIALABC_REPORT_QT
+#include "OffscreenGui.h"
+#include "SensitivityPlot.h"
+#endif
 #include "vtkMRMLMedialABCNodeAdapters.h"
 #include "vtkMRMLMedialABCScene.h"
 #include "vtkSlicerMedialABCLogic.h"
@@ -443,6 +447,7 @@ int Run(const std::vector<std::string>& args)
   if (heart.HasLV())
     PrintNotes(heart.LVFile(), heart.LV().diagnostics);
   nlohmann::json summary = {{"generator", "medialabc run"},
+                            {"version", MEDIALABC_VERSION},
                             {"units", "mm"},
                             {"scale", {scale[0], scale[1], scale[2]}},
                             {"frame", "LPS"},
@@ -475,7 +480,13 @@ int Run(const std::vector<std::string>& args)
         summary["total_ms"] = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         WriteResults(dir, heart, summary);
         if (sensitivity)
+        {
           WriteSensitivity(dir, sweep);
+#ifdef MEDIALABC_REPORT_QT
+          EnsureOffscreenGui("medialabc run");
+          WriteSensitivityPng(sweep, dir + "/sensitivity.png");
+#endif
+        }
       },
       outPolicy);
     std::cout << "medialabc: results in " << out << " (" << heart.Forest().segmentEnd.size() << " segments"

@@ -54,7 +54,8 @@ const char* kUsage =
   "  medialabc mesh --labelmap SEG --label N|NAME --out MESH.vtp|.stl [--smoothing K] [--edge-length MM] [--force]\n"
   "      the surface of one label of a labelmap (.nii, .nii.gz, .nrrd, .seg.nrrd, .mha, .mhd; NAME picks a\n"
   "      .seg.nrrd segment by its name): closed, outward, the largest piece, in LPS mm; K windowed-sinc\n"
-  "      smoothing iterations (default 20, 0 = the voxel staircase). An existing MESH needs --force.\n";
+  "      smoothing iterations (default 20, 0 = the voxel staircase). An existing MESH needs --force.\n"
+  "  medialabc --version\n";
 
 } // namespace
 
@@ -67,6 +68,11 @@ int main(int argc, char** argv)
     {
       std::cout << kUsage;
       return args.empty() ? 2 : 0;
+    }
+    if (args[0] == "--version" && args.size() == 1)
+    {
+      std::cout << "medialabc " MEDIALABC_VERSION << std::endl;
+      return 0;
     }
     const std::string command = args[0];
     args.erase(args.begin());

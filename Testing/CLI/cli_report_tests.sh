@@ -100,7 +100,7 @@ if env -u DISPLAY "$bin" report --result "$work/heart" --out "$work/plain" >"$wo
    [ -f "$work/plain/.medialabc-output.json" ] &&
    [ "$(pdfinfo "$work/plain/report.pdf" | awk '/^Pages:/ {print $2}')" = 1 ] &&
    pdftotext "$work/plain/report.pdf" - | tr '\n' ' ' | grep -q "3D view not rendered: no X display" &&
-   pdftotext "$work/plain/report.pdf" - | grep -q "not computed" &&
+   pdftotext "$work/plain/report.pdf" - | tr '\n' ' ' | grep -q "no obstruction given" &&
    pdftotext "$work/plain/report.pdf" - | grep -q "medialabc 0\." &&
    pdftoppm -r 40 "$work/plain/report.pdf" "$work/plain-page" &&
    [ "$(view_ink "$work/plain-page-1.ppm" | awk '{print ($1 < 0.05)}')" = 1 ]

@@ -279,6 +279,13 @@ s = json.load(open(f"{w}/sens/summary.json"))["sensitivity"]
 assert s["settings"] == 25 and s["at_risk"][0].endswith("mL over the sweep"), s
 PY
 then ok; else bad "run --sensitivity: $(head -3 "$work/stderr")"; fi
+check_png() { [ "$(head -c 8 "$1" | od -An -tx1 | tr -d ' ')" = "89504e470d0a1a0a" ]; }
+if check_png "$work/sens/sensitivity.png" &&
+   env -u DISPLAY "$bin" report --result "$work/sens" --obstruction "$lad" --out "$work/sens-report" >/dev/null 2>&1 &&
+   pdftotext "$work/sens-report/report.pdf" - | tr '\n' ' ' | grep -q "obstruction 1: [0-9.]* mL, [0-9.]*-[0-9.]* mL over the sweep" &&
+   env -u DISPLAY "$bin" report --result "$work/sens" --obstruction "$root" --out "$work/sens-report2" >/dev/null 2>&1 &&
+   pdftotext "$work/sens-report2/report.pdf" - | tr '\n' ' ' | grep -q "the run's sweep was for other obstruction points"
+then ok; else bad "sensitivity.png and the report's sensitivity line"; fi
 
 # the progress line: on a terminal, stage and elapsed seconds redrawn with \r and ended by a newline;
 # nothing extra on stderr when it is not a terminal, nor on a terminal with --quiet
