@@ -17,6 +17,7 @@
 #pragma GCC diagnostic pop
 
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkCleanPolyData.h>
 #include <vtkDataArray.h>
 #include <vtkDiscreteFlyingEdges3D.h>
@@ -34,9 +35,14 @@
 #include <vtkWindowedSincPolyDataFilter.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <exception>
+#include <limits>
+#include <numeric>
 #include <sstream>
+#include <thread>
 
 namespace medialabc {
 namespace {
@@ -173,25 +179,112 @@ LabelmapSegment ResolveLabel(const Labelmap& map, const std::string& label, cons
                              : " (its segments: " + names + ")"));
 }
 
-LabelSurface ExtractLabelSurface(const Labelmap& map, const LabelmapSegment& segment, const std::string& name,
-                                 const LabelSurfaceOptions& options)
+namespace {
+
+/// Where a label's voxels are: the index box holding them all and their count.
+struct LabelBox
+{
+  std::array<int, 3> lo{std::numeric_limits<int>::max(), std::numeric_limits<int>::max(), std::numeric_limits<int>::max()};
+  std::array<int, 3> hi{-1, -1, -1};
+  std::int64_t voxels = 0;
+
+  void Add(const LabelBox& other)
+  {
+    for (int a = 0; a < 3; ++a)
+      lo[a] = std::min(lo[a], other.lo[a]), hi[a] = std::max(hi[a], other.hi[a]);
+    voxels += other.voxels;
+  }
+};
+
+/// The boxes of `segments` in one pass over `labels` (the map's voxels, either storage), its slabs of
+/// slices on the machine's cores. Each image row is counted per segment (a loop the compiler
+/// vectorizes); only rows holding the label are searched for their first and last voxel.
+template <typename T>
+std::vector<LabelBox> Boxes(const T* labels, const Labelmap& map, const std::vector<LabelmapSegment>& segments)
+{
+  const std::array<int, 3>& n = map.dims;
+  const int layers = map.layers;
+  const int threads = std::max(1, std::min<int>(int(std::thread::hardware_concurrency()), n[2]));
+  std::vector<std::vector<LabelBox>> partial(std::size_t(threads), std::vector<LabelBox>(segments.size()));
+  auto scan = [&](int t) {
+    std::vector<LabelBox>& boxes = partial[std::size_t(t)];
+    for (int k = int(std::int64_t(n[2]) * t / threads); k < int(std::int64_t(n[2]) * (t + 1) / threads); ++k)
+      for (int j = 0; j < n[1]; ++j)
+      {
+        const T* row = labels + (std::size_t(k) * n[1] + j) * n[0] * layers;
+        for (std::size_t s = 0; s < segments.size(); ++s)
+        {
+          const T* values = row + segments[s].layer;
+          const T label = T(segments[s].label);
+          if (std::int64_t(label) != segments[s].label)
+            continue; // a label this storage cannot hold
+          std::int64_t count = 0;
+          if (layers == 1)
+            for (int i = 0; i < n[0]; ++i)
+              count += values[i] == label;
+          else
+            for (int i = 0; i < n[0]; ++i)
+              count += values[std::size_t(i) * layers] == label;
+          if (count == 0)
+            continue;
+          int first = 0, last = n[0] - 1;
+          while (values[std::size_t(first) * layers] != label)
+            ++first;
+          while (values[std::size_t(last) * layers] != label)
+            --last;
+          LabelBox& b = boxes[s];
+          b.Add({{first, j, k}, {last, j, k}, count});
+        }
+      }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t)
+    pool.emplace_back(scan, t);
+  scan(0);
+  for (auto& thread : pool)
+    thread.join();
+  std::vector<LabelBox> boxes(segments.size());
+  for (const auto& p : partial)
+    for (std::size_t s = 0; s < segments.size(); ++s)
+      boxes[s].Add(p[s]);
+  return boxes;
+}
+
+std::vector<LabelBox> Boxes(const Labelmap& map, const std::vector<LabelmapSegment>& segments)
+{
+  return map.smallLabels.empty() ? Boxes(map.labels.data(), map, segments)
+                                 : Boxes(map.smallLabels.data(), map, segments);
+}
+
+/// A binary mask of `box` and a ring of background (inside the image: the box does not touch its border).
+template <typename T>
+void FillMask(const T* labels, const Labelmap& map, const LabelmapSegment& segment, const LabelBox& box,
+              unsigned char* mask)
+{
+  const T label = T(segment.label);
+  const int layers = map.layers;
+  for (int k = box.lo[2] - 1; k <= box.hi[2] + 1; ++k)
+    for (int j = box.lo[1] - 1; j <= box.hi[1] + 1; ++j)
+    {
+      const T* values = labels + ((std::size_t(k) * map.dims[1] + j) * map.dims[0] + box.lo[0] - 1) * layers + segment.layer;
+      const int width = box.hi[0] - box.lo[0] + 3;
+      for (int i = 0; i < width; ++i)
+        mask[i] = values[std::size_t(i) * layers] == label ? 1 : 0;
+      mask += width;
+    }
+}
+
+/// ExtractLabelSurface once the label's box is known; VTK's warnings are the caller's to silence.
+LabelSurface SurfaceInBox(const Labelmap& map, const LabelmapSegment& segment, const std::string& name,
+                          const LabelBox& box, const LabelSurfaceOptions& options)
 {
   const std::string what = "label " + name;
-  // The label's bounding box; a voxel on the image border would leave the surface open there.
-  std::array<int, 3> lo{map.dims}, hi{-1, -1, -1};
+  const std::array<int, 3> &lo = box.lo, &hi = box.hi;
   LabelSurface result;
-  for (int k = 0; k < map.dims[2]; ++k)
-    for (int j = 0; j < map.dims[1]; ++j)
-      for (int i = 0; i < map.dims[0]; ++i)
-        if (map.At(i, j, k, segment.layer) == segment.label)
-        {
-          const int ijk[3] = {i, j, k};
-          for (int a = 0; a < 3; ++a)
-            lo[a] = std::min(lo[a], ijk[a]), hi[a] = std::max(hi[a], ijk[a]);
-          ++result.voxels;
-        }
+  result.voxels = box.voxels;
   if (result.voxels == 0)
     throw Error(what + ": no voxel has this label (absent or empty)");
+  // A voxel on the image border would leave the surface open there.
   for (int a = 0; a < 3; ++a)
     if (lo[a] == 0 || hi[a] == map.dims[a] - 1)
       throw Error(what + " touches the image border (index " + std::to_string(lo[a] == 0 ? 0 : hi[a]) + " of axis " +
@@ -203,14 +296,12 @@ LabelSurface ExtractLabelSurface(const Labelmap& map, const LabelmapSegment& seg
   mask->SetDimensions(hi[0] - lo[0] + 3, hi[1] - lo[1] + 3, hi[2] - lo[2] + 3);
   vtkNew<vtkUnsignedCharArray> inside;
   inside->SetNumberOfTuples(vtkIdType(hi[0] - lo[0] + 3) * (hi[1] - lo[1] + 3) * (hi[2] - lo[2] + 3));
-  unsigned char* m = inside->GetPointer(0);
-  for (int k = lo[2] - 1; k <= hi[2] + 1; ++k)
-    for (int j = lo[1] - 1; j <= hi[1] + 1; ++j)
-      for (int i = lo[0] - 1; i <= hi[0] + 1; ++i)
-        *m++ = map.At(i, j, k, segment.layer) == segment.label ? 1 : 0;
+  if (map.smallLabels.empty())
+    FillMask(map.labels.data(), map, segment, box, inside->GetPointer(0));
+  else
+    FillMask(map.smallLabels.data(), map, segment, box, inside->GetPointer(0));
   mask->GetPointData()->SetScalars(inside);
 
-  QuietVtkWarnings quiet;
   vtkNew<vtkDiscreteFlyingEdges3D> contour;
   contour->SetInputData(mask);
   contour->SetValue(0, 1);
@@ -225,15 +316,23 @@ LabelSurface ExtractLabelSurface(const Labelmap& map, const LabelmapSegment& seg
   components->ColorRegionsOn();
   components->Update();
   const int regions = components->GetNumberOfExtractedRegions();
-  const std::vector<double> volumes = RegionVolumes(
-    components->GetOutput(), components->GetOutput()->GetPointData()->GetArray("RegionId"), regions);
-  const double voxelVolume = std::abs(vtkMatrix4x4::Determinant(map.indexToLPS.data()));
-  int largest = 0;
-  for (int r = 1; r < regions; ++r)
-    if (std::abs(volumes[r]) > std::abs(volumes[largest]))
-      largest = r;
-  if (regions > 1)
+  vtkSmartPointer<vtkPolyData> largestPiece;
+  if (regions <= 1) // the usual case: all of it, without the region ids
   {
+    largestPiece = vtkSmartPointer<vtkPolyData>::New();
+    largestPiece->ShallowCopy(components->GetOutput());
+    largestPiece->GetPointData()->Initialize();
+    largestPiece->GetCellData()->Initialize();
+  }
+  else
+  {
+    const std::vector<double> volumes = RegionVolumes(
+      components->GetOutput(), components->GetOutput()->GetPointData()->GetArray("RegionId"), regions);
+    const double voxelVolume = std::abs(vtkMatrix4x4::Determinant(map.indexToLPS.data()));
+    int largest = 0;
+    for (int r = 1; r < regions; ++r)
+      if (std::abs(volumes[r]) > std::abs(volumes[largest]))
+        largest = r;
     std::vector<double> others;
     for (int r = 0; r < regions; ++r)
       if (r != largest)
@@ -247,18 +346,20 @@ LabelSurface ExtractLabelSurface(const Labelmap& map, const LabelmapSegment& seg
     result.warnings.push_back(what + ": kept the largest of " + std::to_string(regions) + " connected pieces (" +
                               Mm3(std::abs(volumes[largest]) * voxelVolume) + "), dropped " +
                               std::to_string(others.size()) + ": " + list);
+    components->SetExtractionModeToSpecifiedRegions();
+    components->InitializeSpecifiedRegionList();
+    components->AddSpecifiedRegion(largest);
+    components->ColorRegionsOff();
+    vtkNew<vtkCleanPolyData> clean;
+    clean->SetInputConnection(components->GetOutputPort());
+    clean->PointMergingOff();
+    clean->Update();
+    largestPiece = clean->GetOutput();
   }
-  components->SetExtractionModeToSpecifiedRegions();
-  components->InitializeSpecifiedRegionList();
-  components->AddSpecifiedRegion(largest);
-  components->ColorRegionsOff();
-  vtkNew<vtkCleanPolyData> clean;
-  clean->SetInputConnection(components->GetOutputPort());
-  clean->PointMergingOff();
 
   // Smoothing in index space (the staircase is a voxel's size in every index direction).
   vtkNew<vtkWindowedSincPolyDataFilter> smooth;
-  smooth->SetInputConnection(clean->GetOutputPort());
+  smooth->SetInputData(largestPiece);
   smooth->SetNumberOfIterations(options.smoothingIterations);
   smooth->SetPassBand(options.passBand);
   smooth->NormalizeCoordinatesOn();
@@ -273,7 +374,7 @@ LabelSurface ExtractLabelSurface(const Labelmap& map, const LabelmapSegment& seg
   if (options.smoothingIterations > 0)
     transform->SetInputConnection(smooth->GetOutputPort());
   else
-    transform->SetInputConnection(clean->GetOutputPort());
+    transform->SetInputData(largestPiece);
   transform->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
   transform->Update();
   vtkSmartPointer<vtkPolyData> surface = transform->GetOutput();
@@ -301,6 +402,60 @@ LabelSurface ExtractLabelSurface(const Labelmap& map, const LabelmapSegment& seg
     throw Error(what + ": the surface is not a closed 2-manifold (" +
                 (problem.empty() ? std::string("several components") : problem) + ")");
   return result;
+}
+
+} // namespace
+
+LabelSurface ExtractLabelSurface(const Labelmap& map, const LabelmapSegment& segment, const std::string& name,
+                                 const LabelSurfaceOptions& options)
+{
+  QuietVtkWarnings quiet;
+  return SurfaceInBox(map, segment, name, Boxes(map, {segment})[0], options);
+}
+
+std::vector<LabelSurface> ExtractLabelSurfaces(const Labelmap& map,
+                                               const std::vector<std::pair<LabelmapSegment, std::string>>& labels,
+                                               const LabelSurfaceOptions& options)
+{
+  std::vector<LabelmapSegment> segments;
+  for (const auto& label : labels)
+    segments.push_back(label.first);
+  const std::vector<LabelBox> boxes = Boxes(map, segments);
+
+  // The largest first, so that the small ones fill in beside it.
+  std::vector<std::size_t> order(labels.size());
+  std::iota(order.begin(), order.end(), std::size_t(0));
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return boxes[a].voxels > boxes[b].voxels; });
+  std::vector<LabelSurface> surfaces(labels.size());
+  std::vector<std::exception_ptr> errors(labels.size());
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t t; (t = next++) < order.size();)
+    {
+      const std::size_t l = order[t];
+      try
+      {
+        surfaces[l] = SurfaceInBox(map, labels[l].first, labels[l].second, boxes[l], options);
+      }
+      catch (...)
+      {
+        errors[l] = std::current_exception();
+      }
+    }
+  };
+  QuietVtkWarnings quiet; // once for all threads: it sets and restores a global flag
+  const int threads = std::max(1, std::min<int>(int(std::thread::hardware_concurrency()), int(labels.size())));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t)
+    pool.emplace_back(work);
+  work();
+  for (auto& thread : pool)
+    thread.join();
+  for (const std::exception_ptr& error : errors)
+    if (error)
+      std::rethrow_exception(error);
+  return surfaces;
 }
 
 } // namespace medialabc

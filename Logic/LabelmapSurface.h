@@ -11,6 +11,7 @@
 #include <vtkSmartPointer.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 class vtkPolyData;
@@ -45,8 +46,16 @@ LabelmapSegment ResolveLabel(const Labelmap& map, const std::string& label, cons
 /// The surface of the voxels equal to `segment.label` in `segment.layer`. Throws Error (naming `name`,
 /// the label as the user gave it) when no voxel has the label, when one touches the image border (the
 /// surface would be open) or when the result is not a closed 2-manifold. Keeps the largest connected
-/// component, with a warning giving the others' volumes. O(voxels of the label's bounding box).
+/// component, with a warning giving the others' volumes. One pass over the image for the label's
+/// bounding box, then O(voxels of the box).
 LabelSurface ExtractLabelSurface(const Labelmap& map, const LabelmapSegment& segment, const std::string& name,
                                  const LabelSurfaceOptions& options = {});
+
+/// ExtractLabelSurface of each (segment, name) of `labels`, the results in that order: one pass over the
+/// image for all the bounding boxes, then the surfaces on the machine's cores (the largest label first).
+/// Throws the Error ExtractLabelSurface would throw for the first label that fails, in `labels`' order.
+std::vector<LabelSurface> ExtractLabelSurfaces(const Labelmap& map,
+                                               const std::vector<std::pair<LabelmapSegment, std::string>>& labels,
+                                               const LabelSurfaceOptions& options = {});
 
 } // namespace medialabc

@@ -17,8 +17,12 @@
 #include <vtkPointData.h>
 #include <vtkDataArray.h>
 
+#include <sys/mman.h>
+
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -115,18 +119,85 @@ void RequireGeometry(const std::string& path, const std::array<double, 16>& m, c
   }
 }
 
+/// `v` holding `n` zeros, on transparent huge pages where the kernel gives them on request (madvise):
+/// filling a fresh image page by 4 KiB page costs a page fault each, which on this project's machines
+/// took longer than reading and inflating the file.
 template <typename T>
-void ToLabels(const T* values, std::size_t n, const std::string& path, std::vector<std::int32_t>& out)
+void ResizeFresh(std::vector<T>& v, std::size_t n)
 {
-  out.resize(n);
+  std::vector<T>().swap(v);
+  v.reserve(n);
+#ifdef MADV_HUGEPAGE
+  const std::uintptr_t huge = std::uintptr_t(1) << 21;
+  const std::uintptr_t begin = (reinterpret_cast<std::uintptr_t>(v.data()) + huge - 1) & ~(huge - 1);
+  const std::uintptr_t end = (reinterpret_cast<std::uintptr_t>(v.data()) + n * sizeof(T)) & ~(huge - 1);
+  if (end > begin)
+    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE); // advice only: no error to handle
+#endif
+  v.resize(n);
+}
+
+/// The labels as `map.smallLabels` when all are in 0..255, else as `map.labels`; refuses values beyond
+/// the 32-bit range.
+template <typename T>
+void ToLabels(const T* values, std::size_t n, const std::string& path, Labelmap& map)
+{
+  T lo = n ? values[0] : T(0), hi = lo;
   for (std::size_t v = 0; v < n; ++v)
+    lo = std::min(lo, values[v]), hi = std::max(hi, values[v]);
+  if constexpr (sizeof(T) >= 4)
+    for (const T value : {hi, lo})
+      if (value > T(std::numeric_limits<std::int32_t>::max()) ||
+          (std::numeric_limits<T>::is_signed && value < T(std::numeric_limits<std::int32_t>::min())))
+        throw Error(path + ": label " + std::to_string(value) + " is beyond the 32-bit range");
+  if (lo >= T(0) && hi <= T(255))
   {
-    if constexpr (sizeof(T) >= 4)
-      if (values[v] > T(std::numeric_limits<std::int32_t>::max()) ||
-          (std::numeric_limits<T>::is_signed && values[v] < T(std::numeric_limits<std::int32_t>::min())))
-        throw Error(path + ": label " + std::to_string(values[v]) + " is beyond the 32-bit range");
-    out[v] = std::int32_t(values[v]);
+    map.labels.clear();
+    ResizeFresh(map.smallLabels, n);
+    std::copy(values, values + n, map.smallLabels.begin());
   }
+  else
+  {
+    map.smallLabels.clear();
+    ResizeFresh(map.labels, n);
+    std::copy(values, values + n, map.labels.begin());
+  }
+}
+
+/// Refuses, before the voxels are allocated, a header promising more bytes of voxels than the file can
+/// hold (a truncated file or a corrupt size field): raw data needs its bytes, text at least one
+/// character a value, hex two a byte, and deflate (gzip) expands at most 1032-fold. `encoding` "" is
+/// one with no such bound (bzip2, a detached data file).
+void RequireData(const std::string& path, double values, double valueBytes, const std::string& encoding)
+{
+  std::error_code ec;
+  const double fileBytes = double(std::filesystem::file_size(path, ec));
+  if (ec || encoding.empty())
+    return;
+  double most = fileBytes; // raw
+  if (encoding == "gzip")
+    most = 1032.0 * fileBytes + 65536.0;
+  else if (encoding == "text")
+    most = fileBytes * valueBytes;
+  else if (encoding == "hex")
+    most = fileBytes / 2.0;
+  if (values * valueBytes > most)
+  {
+    std::ostringstream msg;
+    msg.precision(3);
+    msg << path << ": corrupt or truncated: the header promises " << values * valueBytes / 1e6
+        << " MB of voxels, more than its " << fileBytes / 1e6 << " MB can hold";
+    throw Error(msg.str());
+  }
+}
+
+/// Whether `path` starts as a gzip stream does.
+bool Gzipped(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  unsigned char magic[2] = {0, 0};
+  in.read(reinterpret_cast<char*>(magic), 2);
+  return in && magic[0] == 0x1f && magic[1] == 0x8b;
 }
 
 /// NIfTI with VTK's reader: the transform is sform when its code is set, else qform, else the
@@ -183,6 +254,8 @@ Labelmap ReadNifti(const std::string& path)
   map.indexToLPS[15] = 1.0;
   RequireGeometry(path, map.indexToLPS, map.dims);
   RequireMemory(path, map.dims, 1, vtkDataArray::GetDataTypeSize(type));
+  RequireData(path, double(map.dims[0]) * map.dims[1] * map.dims[2], vtkDataArray::GetDataTypeSize(type),
+              Gzipped(path) ? "gzip" : "raw");
 
   reader->Update();
   vtkImageData* image = reader->GetOutput();
@@ -192,7 +265,7 @@ Labelmap ReadNifti(const std::string& path)
     throw Error(path + ": corrupt or truncated image data");
   switch (scalars->GetDataType())
   {
-    vtkTemplateMacro(ToLabels(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), voxels, path, map.labels));
+    vtkTemplateMacro(ToLabels(static_cast<const VTK_TT*>(scalars->GetVoidPointer(0)), voxels, path, map));
     default:
       throw Error(path + ": unsupported voxel type");
   }
@@ -230,7 +303,9 @@ std::map<std::string, std::string> HeaderFields(const std::string& path, const s
   return fields;
 }
 
-void RequireHeader(const std::string& path, bool nrrd)
+/// Refuses what the header says wrongly for teem and MetaIO (see HeaderFields); returns the data's
+/// encoding for RequireData: "raw", "gzip", "text", "hex", or "" (bzip2, a detached data file).
+std::string RequireHeader(const std::string& path, bool nrrd)
 {
   const auto fields = HeaderFields(path, nrrd ? ": " : " = ");
   const auto dimension = fields.find(nrrd ? "dimension" : "NDims");
@@ -251,6 +326,30 @@ void RequireHeader(const std::string& path, bool nrrd)
     if (value.find("nan") != std::string::npos || value.find("inf") != std::string::npos)
       throw Error(path + ": the image geometry (" + key + ") is not finite");
   }
+  auto field = [&](const char* key) {
+    const auto f = fields.find(key);
+    std::string value = f == fields.end() ? std::string() : f->second;
+    std::transform(value.begin(), value.end(), value.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    while (!value.empty() && std::isspace(static_cast<unsigned char>(value.back())))
+      value.pop_back();
+    return value;
+  };
+  if (nrrd)
+  {
+    if (fields.count("data file") || fields.count("datafile") || EndsWith(path, ".nhdr"))
+      return "";
+    const std::string encoding = field("encoding");
+    if (encoding == "raw")
+      return "raw";
+    if (encoding == "gzip" || encoding == "gz")
+      return "gzip";
+    if (encoding == "ascii" || encoding == "text" || encoding == "txt")
+      return "text";
+    return encoding == "hex" ? "hex" : "";
+  }
+  if (field("ElementDataFile") != "local")
+    return "";
+  return field("CompressedData") == "true" ? "gzip" : "raw";
 }
 
 std::string MetaData(const itk::MetaDataDictionary& dict, const std::string& key)
@@ -313,7 +412,7 @@ Labelmap ReadWithItk(const std::string& path, bool nrrd)
   const std::string format = nrrd ? "NRRD" : "MetaImage";
   if (!io->CanReadFile(path.c_str()))
     throw Error(path + ": not a " + format + " file");
-  RequireHeader(path, nrrd);
+  const std::string encoding = RequireHeader(path, nrrd);
   QuietStderr quiet; // MetaIO prints its parse errors to std::cerr
   io->SetFileName(path);
   try
@@ -347,12 +446,13 @@ Labelmap ReadWithItk(const std::string& path, bool nrrd)
   map.indexToLPS[15] = 1.0;
   RequireGeometry(path, map.indexToLPS, map.dims);
   RequireMemory(path, map.dims, map.layers, double(io->GetComponentSize()));
+  RequireData(path, double(map.dims[0]) * map.dims[1] * map.dims[2] * map.layers, double(io->GetComponentSize()),
+              encoding);
   if (segmentation)
     ReadSegments(io->GetMetaDataDictionary(), map, path);
 
   const std::size_t values = std::size_t(map.dims[0]) * map.dims[1] * map.dims[2] * map.layers;
-  std::vector<char> buffer(io->GetImageSizeInBytes());
-  if (buffer.size() != values * io->GetComponentSize())
+  if (std::size_t(io->GetImageSizeInBytes()) != values * io->GetComponentSize())
     throw Error(path + ": unsupported voxel layout");
   itk::ImageIORegion region(3);
   for (int a = 0; a < 3; ++a)
@@ -361,9 +461,16 @@ Labelmap ReadWithItk(const std::string& path, bool nrrd)
     region.SetSize(a, itk::SizeValueType(map.dims[a]));
   }
   io->SetIORegion(region);
+  // Bytes straight into the labels; wider voxels through a buffer.
+  std::vector<char> buffer;
+  void* target = nullptr;
+  if (component == itk::IOComponentEnum::UCHAR)
+    ResizeFresh(map.smallLabels, values), target = map.smallLabels.data();
+  else
+    ResizeFresh(buffer, values * io->GetComponentSize()), target = buffer.data();
   try
   {
-    io->Read(buffer.data());
+    io->Read(target);
   }
   catch (const itk::ExceptionObject& e)
   {
@@ -372,16 +479,16 @@ Labelmap ReadWithItk(const std::string& path, bool nrrd)
   const char* data = buffer.data();
   switch (component)
   {
-    case itk::IOComponentEnum::UCHAR: ToLabels(reinterpret_cast<const std::uint8_t*>(data), values, path, map.labels); break;
-    case itk::IOComponentEnum::CHAR: ToLabels(reinterpret_cast<const std::int8_t*>(data), values, path, map.labels); break;
-    case itk::IOComponentEnum::USHORT: ToLabels(reinterpret_cast<const std::uint16_t*>(data), values, path, map.labels); break;
-    case itk::IOComponentEnum::SHORT: ToLabels(reinterpret_cast<const std::int16_t*>(data), values, path, map.labels); break;
-    case itk::IOComponentEnum::UINT: ToLabels(reinterpret_cast<const std::uint32_t*>(data), values, path, map.labels); break;
-    case itk::IOComponentEnum::INT: ToLabels(reinterpret_cast<const std::int32_t*>(data), values, path, map.labels); break;
-    case itk::IOComponentEnum::ULONG: ToLabels(reinterpret_cast<const unsigned long*>(data), values, path, map.labels); break;
-    case itk::IOComponentEnum::LONG: ToLabels(reinterpret_cast<const long*>(data), values, path, map.labels); break;
-    case itk::IOComponentEnum::ULONGLONG: ToLabels(reinterpret_cast<const unsigned long long*>(data), values, path, map.labels); break;
-    case itk::IOComponentEnum::LONGLONG: ToLabels(reinterpret_cast<const long long*>(data), values, path, map.labels); break;
+    case itk::IOComponentEnum::UCHAR: break;
+    case itk::IOComponentEnum::CHAR: ToLabels(reinterpret_cast<const std::int8_t*>(data), values, path, map); break;
+    case itk::IOComponentEnum::USHORT: ToLabels(reinterpret_cast<const std::uint16_t*>(data), values, path, map); break;
+    case itk::IOComponentEnum::SHORT: ToLabels(reinterpret_cast<const std::int16_t*>(data), values, path, map); break;
+    case itk::IOComponentEnum::UINT: ToLabels(reinterpret_cast<const std::uint32_t*>(data), values, path, map); break;
+    case itk::IOComponentEnum::INT: ToLabels(reinterpret_cast<const std::int32_t*>(data), values, path, map); break;
+    case itk::IOComponentEnum::ULONG: ToLabels(reinterpret_cast<const unsigned long*>(data), values, path, map); break;
+    case itk::IOComponentEnum::LONG: ToLabels(reinterpret_cast<const long*>(data), values, path, map); break;
+    case itk::IOComponentEnum::ULONGLONG: ToLabels(reinterpret_cast<const unsigned long long*>(data), values, path, map); break;
+    case itk::IOComponentEnum::LONGLONG: ToLabels(reinterpret_cast<const long long*>(data), values, path, map); break;
     default: throw Error(path + ": unsupported voxel type");
   }
   return map;

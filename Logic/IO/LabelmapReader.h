@@ -24,14 +24,17 @@ struct Labelmap
 {
   std::array<int, 3> dims{0, 0, 0};
   int layers = 1;                           // a .seg.nrrd with overlapping segments has several
-  std::vector<std::int32_t> labels;         // layer fastest, then i, then j, then k
+  std::vector<std::int32_t> labels;         // layer fastest, then i, then j, then k; empty when `smallLabels` holds them
+  std::vector<std::uint8_t> smallLabels;    // the same when every label is in 0..255 (ReadLabelmap's choice then:
+                                            // a quarter of the memory and of the time to fill it)
   std::array<double, 16> indexToLPS{};      // row-major 4x4: voxel index (i, j, k, 1) -> LPS mm
   std::map<std::string, LabelmapSegment> segments;  // .seg.nrrd segment names
   std::vector<std::string> warnings;
 
   std::int32_t At(int i, int j, int k, int layer = 0) const
   {
-    return labels[((std::size_t(k) * dims[1] + j) * dims[0] + i) * layers + layer];
+    const std::size_t v = ((std::size_t(k) * dims[1] + j) * dims[0] + i) * layers + layer;
+    return smallLabels.empty() ? labels[v] : std::int32_t(smallLabels[v]);
   }
   /// The length in mm of one step along index axis `axis`.
   double Spacing(int axis) const;
