@@ -17,6 +17,8 @@
 #include <vtkPointData.h>
 #include <vtkDataArray.h>
 
+#include <zlib.h>
+
 #include <sys/mman.h>
 
 #include <algorithm>
@@ -200,6 +202,39 @@ bool Gzipped(const std::string& path)
   return in && magic[0] == 0x1f && magic[1] == 0x8b;
 }
 
+/// The voxels of a one-file NIfTI of bytes, read with zlib (gzip and plain files alike) straight into
+/// `map.smallLabels` at the header's vox_offset, in vtkNIFTIImageReader's slice order (reversed when its
+/// qfac is -1): what the reader would give, without a buffer of its own to fault in and copy. False for
+/// any other voxel type or a header/image pair (the reader's path then).
+bool ReadNiftiBytes(const std::string& path, vtkNIFTIImageHeader* header, bool reversed, Labelmap& map)
+{
+  const std::string magic = header->GetMagic() ? header->GetMagic() : "";
+  if (header->GetDataType() != 2 || header->GetBitPix() != 8 || (magic != "n+1" && magic != "n+2")) // DT_UNSIGNED_CHAR
+    return false;
+  const std::size_t slice = std::size_t(map.dims[0]) * map.dims[1], voxels = slice * map.dims[2];
+  gzFile file = gzopen(path.c_str(), "rb");
+  if (!file)
+    throw Error(path + ": cannot be opened");
+  gzbuffer(file, 1u << 17);
+  ResizeFresh(map.smallLabels, voxels);
+  const vtkTypeInt64 offset = header->GetVoxOffset();
+  bool complete = offset >= 0 && gzseek(file, z_off_t(offset), SEEK_SET) == z_off_t(offset);
+  for (std::size_t done = 0; complete && done < voxels;)
+  {
+    const unsigned chunk = unsigned(std::min<std::size_t>(voxels - done, std::size_t(1) << 30));
+    complete = gzread(file, map.smallLabels.data() + done, chunk) == int(chunk);
+    done += chunk;
+  }
+  gzclose(file);
+  if (!complete)
+    throw Error(path + ": corrupt or truncated image data");
+  if (reversed)
+    for (int k = 0; k < map.dims[2] / 2; ++k)
+      std::swap_ranges(map.smallLabels.begin() + std::ptrdiff_t(k * slice), map.smallLabels.begin() + std::ptrdiff_t((k + 1) * slice),
+                       map.smallLabels.begin() + std::ptrdiff_t((map.dims[2] - 1 - k) * slice));
+  return true;
+}
+
 /// NIfTI with VTK's reader: the transform is sform when its code is set, else qform, else the
 /// voxel size alone (Analyze); VTK hands the image over with its slices possibly reversed (qfac)
 /// and the matrices adjusted to match, so index -> RAS is matrix * (origin + spacing * index).
@@ -256,6 +291,8 @@ Labelmap ReadNifti(const std::string& path)
   RequireMemory(path, map.dims, 1, vtkDataArray::GetDataTypeSize(type));
   RequireData(path, double(map.dims[0]) * map.dims[1] * map.dims[2], vtkDataArray::GetDataTypeSize(type),
               Gzipped(path) ? "gzip" : "raw");
+  if (ReadNiftiBytes(path, header, reader->GetQFac() < 0, map))
+    return map;
 
   reader->Update();
   vtkImageData* image = reader->GetOutput();

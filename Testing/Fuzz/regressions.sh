@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: AGPL-3.0-or-later
-# Runs every input under regressions/ through the command line: each file with `medialabc check FILE`,
+# Runs every input under regressions/ through the command line: each mesh file with `medialabc check FILE`,
+# each labelmap (.nii, .nii.gz, .nrrd, .seg.nrrd, .mha) with `medialabc mesh --labelmap FILE --label 1`,
 # each folder (a result folder) with `medialabc query --result DIR`. Each must be refused with exit
 # status 1 or 2 and exactly one line on stderr -- never a crash, a signal or a hang.
 # Usage: regressions.sh BIN_DIR
@@ -8,6 +9,8 @@ set -uo pipefail
 BIN=${1:?usage: regressions.sh BIN_DIR}
 HERE=$(cd "$(dirname "$0")" && pwd)
 failed=0
+SCRATCH=$(mktemp -d)
+trap 'rm -rf "$SCRATCH"' EXIT
 
 # Runs the command in "$@" (at most 120 s) and checks the refusal contract for case $CASE.
 expect_refusal() {
@@ -28,6 +31,8 @@ for input in "$HERE"/regressions/*; do
   CASE=$(basename "$input")
   if [[ -d "$input" ]]; then
     expect_refusal "$BIN/medialabc" query --result "$input" --obstruction 0,0,0
+  elif [[ "$input" =~ \.(nii|nii\.gz|nrrd|mha)$ ]]; then
+    expect_refusal "$BIN/medialabc" mesh --labelmap "$input" --label 1 --out "$SCRATCH/surface.vtp" --force
   else
     expect_refusal "$BIN/medialabc" check "$input"
   fi

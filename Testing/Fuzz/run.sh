@@ -8,8 +8,9 @@ SECONDS_TOTAL=${1:-60}
 HERE=$(cd "$(dirname "$0")" && pwd)
 ROOT=$(cd "$HERE/../.." && pwd)
 BUILD=${MEDIALABC_FUZZ_BUILD:-$ROOT/build-fuzz}
-TARGETS=(FuzzMeshReader FuzzTruthReader FuzzSavedResult FuzzSceneReader)
-PACKAGES=(clang libclang-rt-14-dev cmake make libvtk9-dev libcgal-dev libeigen3-dev nlohmann-json3-dev libtet1.5-dev)
+TARGETS=(FuzzMeshReader FuzzLabelmapReader FuzzTruthReader FuzzSavedResult FuzzSceneReader)
+PACKAGES=(clang libclang-rt-14-dev cmake make libvtk9-dev libcgal-dev libeigen3-dev nlohmann-json3-dev libtet1.5-dev
+          libinsighttoolkit5-dev libopenmesh-dev)
 
 # Installs the Debian packages that are missing (apt-get update only when one is).
 install_missing() {
@@ -29,7 +30,7 @@ build() {
   cmake --build "$BUILD" -j"${JOBS:-1}"
 }
 
-# Seeds: each target's own valid files, the phantom's truth.json, the mesh regressions.
+# Seeds: each target's own valid files, the phantom's truth.json, the mesh and labelmap regressions.
 make_corpora() {
   for t in "${TARGETS[@]}"; do "$BUILD/bin/$t" --make-corpus "$BUILD/corpus/$t"; done
   if [[ -x "$ROOT/build/bin/medialabc-phantom" ]]; then
@@ -42,6 +43,12 @@ make_corpora() {
       [[ "${f##*.}" == "${exts[$i]}" ]] || continue
       { printf "\\x$(printf %02x "$i")"; cat "$f"; } >"$BUILD/corpus/FuzzMeshReader/regression-$(basename "$f")"
     done
+    local format=-1 # the first byte FuzzLabelmapReader reads as the extension
+    case "$f" in
+      *.nii) format=0 ;; *.nii.gz) format=1 ;; *.seg.nrrd) format=3 ;; *.nrrd) format=2 ;; *.mha) format=4 ;;
+    esac
+    ((format < 0)) ||
+      { printf "\\x$(printf %02x "$format")"; cat "$f"; } >"$BUILD/corpus/FuzzLabelmapReader/regression-$(basename "$f")"
   done
 }
 
