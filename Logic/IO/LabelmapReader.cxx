@@ -26,9 +26,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 
@@ -235,11 +237,45 @@ bool ReadNiftiBytes(const std::string& path, vtkNIFTIImageHeader* header, bool r
   return true;
 }
 
+/// Refuses, before VTK's reader parses it, a file without the magic of a one-file NIfTI-1 or NIfTI-2 header
+/// (gzip or not) or with a datatype and bitpix that are not one of NIfTI's scalar types: VTK 9.1 reads any
+/// other 348 bytes as an Analyze 7.5 header, and fuzzing found such headers crashing it (a bus error in
+/// vtkNIFTIImageReader::RequestInformation).
+void RequireNiftiHeader(const std::string& path)
+{
+  gzFile file = gzopen(path.c_str(), "rb");
+  if (!file)
+    throw Error(path + ": cannot be opened");
+  unsigned char header[540] = {};
+  const int read = gzread(file, header, sizeof header);
+  gzclose(file);
+  const bool nifti1 = read >= 348 && std::memcmp(header + 344, "n+1", 4) == 0;
+  const bool nifti2 = read >= 540 && std::memcmp(header + 4, "n+2", 4) == 0;
+  if (!nifti1 && !nifti2)
+    throw Error(path + ": not a NIfTI file (or a corrupt or truncated one)");
+  // sizeof_hdr (348 or 540) tells the byte order.
+  std::int32_t size = 0;
+  std::memcpy(&size, header, 4);
+  const bool swapped = size != (nifti1 ? 348 : 540);
+  auto int16At = [&](int at) {
+    const unsigned char* b = header + at;
+    return std::int16_t(swapped ? (b[0] << 8) | b[1] : (b[1] << 8) | b[0]);
+  };
+  const int datatype = int16At(nifti1 ? 70 : 12), bitpix = int16At(nifti1 ? 72 : 14);
+  const std::map<int, int> bits{{2, 8},    {4, 16},   {8, 32},   {16, 32},   {64, 64},  {256, 8},
+                                {512, 16}, {768, 32}, {1024, 64}, {1280, 64}, {1536, 128}};
+  const auto expected = bits.find(datatype);
+  if (expected == bits.end() || expected->second != bitpix)
+    throw Error(path + ": unsupported voxel type (NIfTI datatype " + std::to_string(datatype) + ", " +
+                std::to_string(bitpix) + " bits); a labelmap has one integer label per voxel");
+}
+
 /// NIfTI with VTK's reader: the transform is sform when its code is set, else qform, else the
 /// voxel size alone (Analyze); VTK hands the image over with its slices possibly reversed (qfac)
 /// and the matrices adjusted to match, so index -> RAS is matrix * (origin + spacing * index).
 Labelmap ReadNifti(const std::string& path)
 {
+  RequireNiftiHeader(path);
   QuietVtkWarnings quiet;
   vtkNew<vtkNIFTIImageReader> reader;
   if (!reader->CanReadFile(path.c_str()))
@@ -260,6 +296,12 @@ Labelmap ReadNifti(const std::string& path)
   const int type = reader->GetDataScalarType();
   if (type == VTK_FLOAT || type == VTK_DOUBLE)
     throw Error(path + ": a floating-point image, not a labelmap (labels are integers)");
+  // NIfTI's integer types; VTK makes others (RGB, complex, unknown codes) vectors, some of absurd length.
+  const int niftiTypes[] = {2, 4, 8, 256, 512, 768, 1024, 1280};
+  if (std::find(std::begin(niftiTypes), std::end(niftiTypes), int(header->GetDataType())) == std::end(niftiTypes) ||
+      reader->GetNumberOfScalarComponents() != 1)
+    throw Error(path + ": unsupported voxel type (NIfTI datatype " + std::to_string(header->GetDataType()) +
+                "); a labelmap has one integer label per voxel");
   const double slope = header->GetSclSlope(), inter = header->GetSclInter();
   if ((std::isfinite(slope) && slope != 0.0 && slope != 1.0) || (std::isfinite(inter) && slope != 0.0 && inter != 0.0))
     throw Error(path + ": its values are scaled (scl_slope/scl_inter), not labels");
@@ -472,6 +514,8 @@ Labelmap ReadWithItk(const std::string& path, bool nrrd)
   if (map.layers > 1 && !segmentation)
     throw Error(path + ": " + std::to_string(map.layers) + " values per voxel; a labelmap has one label per voxel");
   const auto component = io->GetComponentType();
+  if (component == itk::IOComponentEnum::UNKNOWNCOMPONENTTYPE) // ITK would throw on asking its size
+    throw Error(path + ": unknown voxel type");
   if (component == itk::IOComponentEnum::FLOAT || component == itk::IOComponentEnum::DOUBLE)
     throw Error(path + ": a floating-point image, not a labelmap (labels are integers)");
   for (int r = 0; r < 3; ++r)
@@ -543,11 +587,28 @@ Labelmap ReadLabelmap(const std::string& path)
 {
   RequireFile(path);
   if (EndsWith(path, ".nii") || EndsWith(path, ".nii.gz"))
-    return ReadNifti(path);
-  if (EndsWith(path, ".nrrd") || EndsWith(path, ".nhdr"))
-    return ReadWithItk(path, true);
-  if (EndsWith(path, ".mha") || EndsWith(path, ".mhd"))
-    return ReadWithItk(path, false);
+    try
+    {
+      return ReadNifti(path);
+    }
+    catch (const Error&)
+    {
+      throw;
+    }
+    catch (const std::exception& e) // VTK's allocation for a header its checks let through (length_error)
+    {
+      throw Error(path + ": corrupt or truncated NIfTI file (" + FirstLine(e.what()) + ")");
+    }
+  const bool nrrd = EndsWith(path, ".nrrd") || EndsWith(path, ".nhdr");
+  if (nrrd || EndsWith(path, ".mha") || EndsWith(path, ".mhd"))
+    try
+    {
+      return ReadWithItk(path, nrrd);
+    }
+    catch (const itk::ExceptionObject& e) // what the checks before each ITK call did not foresee
+    {
+      throw Error(path + ": not a valid " + (nrrd ? "NRRD" : "MetaImage") + " file (" + FirstLine(e.GetDescription()) + ")");
+    }
   throw Error(path + ": not a labelmap file (.nii, .nii.gz, .nrrd, .seg.nrrd, .nhdr, .mha or .mhd)");
 }
 

@@ -55,6 +55,7 @@ target_link_libraries(FuzzLogic PUBLIC CGAL::CGAL Eigen3::Eigen Threads::Threads
 add_library(FuzzLabelmap STATIC ${ROOT}/Logic/IO/LabelmapReader.cxx ${ROOT}/Logic/LabelmapSurface.cxx)
 target_link_libraries(FuzzLabelmap PUBLIC FuzzLogic ${ITK_LIBRARIES} PRIVATE OpenMeshCore OpenMeshTools)
 target_include_directories(FuzzLabelmap SYSTEM PUBLIC ${ITK_INCLUDE_DIRS})
+target_compile_options(FuzzLabelmap PUBLIC -include ${CMAKE_CURRENT_SOURCE_DIR}/ItkUnderClang.h) # see its header
 
 foreach(target FuzzMeshReader FuzzLabelmapReader FuzzTruthReader FuzzSavedResult FuzzSceneReader)
   add_executable(${target} ${target}.cxx)
