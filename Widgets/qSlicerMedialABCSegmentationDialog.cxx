@@ -33,16 +33,17 @@ std::vector<qSlicerMedialABCLabel> ListLabels(const medialabc::Labelmap& map)
   {
     std::int32_t run = 0; // labels come in runs along i: count a run, then look it up once
     std::int64_t length = 0;
-    for (std::size_t v = layer; v < map.labels.size(); v += layers)
+    for (std::size_t v = layer; v < map.Size(); v += layers)
     {
-      if (map.labels[v] == run)
+      const std::int32_t value = map.Value(v);
+      if (value == run)
       {
         ++length;
         continue;
       }
       if (run != 0)
         counts[{int(layer), run}] += length;
-      run = map.labels[v];
+      run = value;
       length = 1;
     }
     if (run != 0)

@@ -33,9 +33,11 @@ struct Labelmap
 
   std::int32_t At(int i, int j, int k, int layer = 0) const
   {
-    const std::size_t v = ((std::size_t(k) * dims[1] + j) * dims[0] + i) * layers + layer;
-    return smallLabels.empty() ? labels[v] : std::int32_t(smallLabels[v]);
+    return Value(((std::size_t(k) * dims[1] + j) * dims[0] + i) * layers + layer);
   }
+  /// Value `v` of the flat array (layer fastest, then i, j, k), whichever of the two holds them.
+  std::int32_t Value(std::size_t v) const { return smallLabels.empty() ? labels[v] : std::int32_t(smallLabels[v]); }
+  std::size_t Size() const { return smallLabels.empty() ? labels.size() : smallLabels.size(); }
   /// The length in mm of one step along index axis `axis`.
   double Spacing(int axis) const;
 };

@@ -129,7 +129,7 @@ TEST_P(LabelmapPhantom, EveryFormatReadsTheSameLabelsAndGeometry)
   const auto origin = described.at("origin_lps").get<std::array<double, 3>>();
   const auto direction = described.at("direction_lps").get<std::array<std::array<double, 3>, 3>>();
   const auto dims = described.at("dims").get<std::array<int, 3>>();
-  std::vector<std::int32_t> first;
+  std::vector<std::int32_t> first; // the first file's labels
   for (const std::string file : described.at("files"))
   {
     SCOPED_TRACE(file);
@@ -141,10 +141,15 @@ TEST_P(LabelmapPhantom, EveryFormatReadsTheSameLabelsAndGeometry)
         EXPECT_NEAR(map.indexToLPS[4 * r + c], direction[r][c] * spacing[c], 1e-5) << "row " << r << " column " << c;
       EXPECT_NEAR(map.indexToLPS[4 * r + 3], origin[r], 1e-4) << "origin row " << r;
     }
+    std::vector<std::int32_t> labels(map.Size());
+    for (std::size_t v = 0; v < labels.size(); ++v)
+      labels[v] = map.Value(v);
+    ASSERT_EQ(labels.size(), std::size_t(dims[0]) * dims[1] * dims[2]);
+    EXPECT_EQ(*std::max_element(labels.begin(), labels.end()), 4); // LCA 1, RCA 2, LV 3, aorta 4
     if (first.empty())
-      first = map.labels;
+      first = labels;
     else
-      EXPECT_TRUE(map.labels == first) << "the labels differ from " << described.at("files")[0];
+      EXPECT_TRUE(labels == first) << "the labels differ from " << described.at("files")[0];
     if (file.size() > 9 && file.compare(file.size() - 9, 9, ".seg.nrrd") == 0)
     {
       for (const auto& [name, value] : described.at("labels").items())
