@@ -76,6 +76,12 @@ int main(int argc, char** argv)
     }
     const std::string command = args[0];
     args.erase(args.begin());
+    const bool known = command == "run" || command == "check" || command == "query" || command == "report" || command == "mesh";
+    if (known && args.size() == 1 && (args[0] == "--help" || args[0] == "-h"))
+    {
+      std::cout << kUsage;
+      return 0;
+    }
     if (command == "run")
       return cli::Run(args);
     if (command == "check")
