@@ -388,6 +388,17 @@ std::string RequireHeader(const std::string& path, bool nrrd)
 {
   const auto fields = HeaderFields(path, nrrd ? ": " : " = ");
   const auto dimension = fields.find(nrrd ? "dimension" : "NDims");
+  if (dimension != fields.end()) // MetaIO reads NDims numbers per geometry field: a huge one hangs it
+  {
+    std::string value = dimension->second;
+    while (!value.empty() && std::isspace(static_cast<unsigned char>(value.back())))
+      value.pop_back();
+    const bool digits = !value.empty() && value.size() <= 2 &&
+                        std::all_of(value.begin(), value.end(), [](unsigned char c) { return std::isdigit(c); });
+    if (!digits || std::atoi(value.c_str()) < 1 || std::atoi(value.c_str()) > 16)
+      throw Error(path + ": the header's " + dimension->first + " '" + value.substr(0, 24) +
+                  (value.size() > 24 ? "..." : "") + "' is not a number of dimensions; a labelmap must be 3-D");
+  }
   if (dimension != fields.end() && std::atoi(dimension->second.c_str()) > 0 && std::atoi(dimension->second.c_str()) < 3)
   {
     const auto sizes = fields.find(nrrd ? "sizes" : "DimSize");
