@@ -382,23 +382,44 @@ std::map<std::string, std::string> HeaderFields(const std::string& path, const s
   return fields;
 }
 
+/// Every line of the header whose key (before `separator`, trimmed, any case) is `key` must give a number
+/// of dimensions from 1 to 16: MetaIO reads NDims numbers for each geometry field, and a huge NDims
+/// (anywhere: a later line does not undo an earlier one) hangs it.
+void RequireDimensionFields(const std::string& path, char separator, const std::string& key)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  auto trim = [](std::string s) {
+    const auto space = [](unsigned char c) { return std::isspace(c) != 0; };
+    s.erase(s.begin(), std::find_if_not(s.begin(), s.end(), space));
+    s.erase(std::find_if_not(s.rbegin(), s.rend(), space).base(), s.end());
+    return s;
+  };
+  for (int n = 0; n < 1000 && std::getline(in, line); ++n)
+  {
+    const std::size_t at = line.find(separator);
+    if (at == std::string::npos || line[0] == '#')
+      continue;
+    std::string name = trim(line.substr(0, at));
+    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    if (name != key)
+      continue;
+    const std::string value = trim(line.substr(at + 1));
+    const bool digits = !value.empty() && value.size() <= 2 &&
+                        std::all_of(value.begin(), value.end(), [](unsigned char c) { return std::isdigit(c); });
+    if (!digits || std::atoi(value.c_str()) < 1 || std::atoi(value.c_str()) > 16)
+      throw Error(path + ": the header's " + trim(line.substr(0, at)).substr(0, 24) + " '" + value.substr(0, 24) +
+                  (value.size() > 24 ? "..." : "") + "' is not a number of dimensions; a labelmap must be 3-D");
+  }
+}
+
 /// Refuses what the header says wrongly for teem and MetaIO (see HeaderFields); returns the data's
 /// encoding for RequireData: "raw", "gzip", "text", "hex", or "" (bzip2, a detached data file).
 std::string RequireHeader(const std::string& path, bool nrrd)
 {
   const auto fields = HeaderFields(path, nrrd ? ": " : " = ");
   const auto dimension = fields.find(nrrd ? "dimension" : "NDims");
-  if (dimension != fields.end()) // MetaIO reads NDims numbers per geometry field: a huge one hangs it
-  {
-    std::string value = dimension->second;
-    while (!value.empty() && std::isspace(static_cast<unsigned char>(value.back())))
-      value.pop_back();
-    const bool digits = !value.empty() && value.size() <= 2 &&
-                        std::all_of(value.begin(), value.end(), [](unsigned char c) { return std::isdigit(c); });
-    if (!digits || std::atoi(value.c_str()) < 1 || std::atoi(value.c_str()) > 16)
-      throw Error(path + ": the header's " + dimension->first + " '" + value.substr(0, 24) +
-                  (value.size() > 24 ? "..." : "") + "' is not a number of dimensions; a labelmap must be 3-D");
-  }
+  RequireDimensionFields(path, nrrd ? ':' : '=', nrrd ? "dimension" : "ndims");
   if (dimension != fields.end() && std::atoi(dimension->second.c_str()) > 0 && std::atoi(dimension->second.c_str()) < 3)
   {
     const auto sizes = fields.find(nrrd ? "sizes" : "DimSize");
