@@ -384,7 +384,8 @@ std::map<std::string, std::string> HeaderFields(const std::string& path, const s
 
 /// Every line of the header whose key (before `separator`, trimmed, any case) is `key` must give a number
 /// of dimensions from 1 to 16: MetaIO reads NDims numbers for each geometry field, and a huge NDims
-/// (anywhere: a later line does not undo an earlier one) hangs it.
+/// (anywhere: a later line does not undo an earlier one) hangs it. A MetaImage's ElementDataFile must
+/// name one file.
 void RequireDimensionFields(const std::string& path, char separator, const std::string& key)
 {
   std::ifstream in(path, std::ios::binary);
@@ -402,9 +403,15 @@ void RequireDimensionFields(const std::string& path, char separator, const std::
       continue;
     std::string name = trim(line.substr(0, at));
     std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    const std::string value = trim(line.substr(at + 1));
+    // A MetaImage's data split over a list of files (a '%d' pattern or LIST): MetaIO divided by zero on a
+    // malformed pattern (the fuzzer's FPE), and a labelmap is one file.
+    if (separator == '=' && name == "elementdatafile" &&
+        (value.find('%') != std::string::npos || value == "LIST" || value == "list"))
+      throw Error(path + ": the image data is split over several files (ElementDataFile '" + value.substr(0, 24) +
+                  "'); a labelmap must be one file or one data file");
     if (name != key)
       continue;
-    const std::string value = trim(line.substr(at + 1));
     const bool digits = !value.empty() && value.size() <= 2 &&
                         std::all_of(value.begin(), value.end(), [](unsigned char c) { return std::isdigit(c); });
     if (!digits || std::atoi(value.c_str()) < 1 || std::atoi(value.c_str()) > 16)
