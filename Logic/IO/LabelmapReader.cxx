@@ -399,6 +399,14 @@ void RequireDimensionFields(const std::string& path, char separator, const std::
   for (int n = 0; n < 1000 && std::getline(in, line); ++n)
   {
     const std::size_t at = line.find(separator);
+    if (separator == '=' && !trim(line).empty()) // MetaIO copies keys into fixed buffers: only plain lines
+    {
+      const std::string key = at == std::string::npos ? std::string() : trim(line.substr(0, at));
+      const bool plain = !key.empty() && key.size() <= 64 && line.size() <= 4096 &&
+                         std::all_of(key.begin(), key.end(), [](unsigned char c) { return std::isalnum(c) || c == '_'; });
+      if (!plain)
+        throw Error(path + ": line " + std::to_string(n + 1) + " of the header is not a 'Key = value' line of a MetaImage");
+    }
     if (at == std::string::npos || line[0] == '#')
       continue;
     std::string name = trim(line.substr(0, at));
@@ -410,6 +418,8 @@ void RequireDimensionFields(const std::string& path, char separator, const std::
         (value.find('%') != std::string::npos || value == "LIST" || value == "list"))
       throw Error(path + ": the image data is split over several files (ElementDataFile '" + value.substr(0, 24) +
                   "'); a labelmap must be one file or one data file");
+    if (separator == '=' && name == "elementdatafile")
+      break; // the data follow
     if (name != key)
       continue;
     const bool digits = !value.empty() && value.size() <= 2 &&
