@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -103,6 +104,10 @@ std::optional<Options> ParseOptions(int argc, char** argv) {
       const std::string name = value();
       if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..")
         throw UsageError("--labelmap expects a file name (no folder), got '" + name + "'");
+      bool known = false;
+      for (const char* e : {".nii", ".nii.gz", ".nrrd", ".mha", ".mhd"})
+        known = known || (name.size() > std::strlen(e) && name.compare(name.size() - std::strlen(e), std::strlen(e), e) == 0);
+      if (!known) throw UsageError("--labelmap NAME must end in .nii, .nii.gz, .nrrd, .seg.nrrd, .mha or .mhd, got '" + name + "'");
       o.labelmaps.push_back(name);
     }
     else if (a == "--voxel") {
