@@ -41,6 +41,7 @@ find_path(TETGEN_INCLUDE_DIR tetgen.h REQUIRED)
 
 add_subdirectory(Logic)
 add_subdirectory(MRML)
+add_subdirectory(Report)
 add_subdirectory(CLI)
 # Python bindings with VTK's own wrapping (Python/): on where Python 3, VTK's wrapping tools and VTK's Python
 # modules are found (Debian: /usr/bin/python3; pass -DPython3_EXECUTABLE=/usr/bin/python3 beside a pyenv).

@@ -21,7 +21,6 @@
 
 #include <QAction>
 #include <QApplication>
-#include <QDateTime>
 #include <QDir>
 #include <QDockWidget>
 #include <QElapsedTimer>
@@ -33,9 +32,7 @@
 #include <QMouseEvent>
 #include <QMenuBar>
 #include <QMessageBox>
-#include <QPageSize>
 #include <QPainter>
-#include <QPdfWriter>
 #include <QPluginLoader>
 #include <QScrollArea>
 #include <QStatusBar>
@@ -284,65 +281,50 @@ bool qMedialABCMainWindow::saveScene(const QString& dir, QString* error)
   return true;
 }
 
-bool qMedialABCMainWindow::exportReport(const QString& basePath, QString* error)
+bool qMedialABCMainWindow::exportReport(const QString& dir, QString* error)
 {
+  for (const qMedialABCModuleInterface* m : this->Modules)
+    if (m->isBusy())
+    {
+      if (error)
+        *error = m->title() + " is computing: export the report when it is done";
+      return false;
+    }
   this->render();
   const QImage view = this->View->grabFramebuffer();
-  if (!view.save(basePath + ".png"))
-  {
-    if (error)
-      *error = basePath + ".png: cannot write the image";
-    return false;
-  }
   QString tables;
   for (const qMedialABCModuleInterface* m : this->Modules)
     tables += m->reportTables();
-  QFile tsv(basePath + ".tsv");
-  if (!tsv.open(QIODevice::WriteOnly | QIODevice::Text))
+  QStringList notes;
+  try
+  {
+    // Assembled in a fresh sibling and put in place when complete: a failure leaves no half report, and
+    // a folder of the user's is never written into.
+    WriteOutputFolder(dir.toStdString(), "medialabc workbench", [&](const std::string& tmp) {
+      const QString folder = QString::fromStdString(tmp);
+      if (!view.save(folder + "/view.png"))
+        throw Error(dir.toStdString() + "/view.png: cannot write the image");
+      QFile tsv(folder + "/tables.tsv");
+      if (!tsv.open(QIODevice::WriteOnly | QIODevice::Text) || tsv.write(tables.toUtf8()) < 0 || !tsv.flush())
+        throw Error(dir.toStdString() + "/tables.tsv: " + tsv.errorString().toStdString());
+      for (qMedialABCModuleInterface* m : this->Modules)
+      {
+        QString note;
+        if (!m->writeReport(folder, dir, &note))
+          throw Error(note.toStdString());
+        if (!note.isEmpty())
+          notes << note;
+      }
+    });
+  }
+  catch (const std::exception& e)
   {
     if (error)
-      *error = basePath + ".tsv: " + tsv.errorString();
+      *error = QString::fromStdString(e.what());
     return false;
   }
-  tsv.write(tables.toUtf8());
-  tsv.close();
-
-  QPdfWriter pdf(basePath + ".pdf");
-  pdf.setPageSize(QPageSize(QPageSize::A4));
-  pdf.setResolution(150);
-  pdf.setTitle("MedialABC report");
-  QPainter painter(&pdf);
-  if (!painter.isActive())
-  {
-    if (error)
-      *error = basePath + ".pdf: cannot write the PDF";
-    return false;
-  }
-  const QRect page = painter.viewport();
-  QFont font = painter.font();
-  font.setPointSizeF(12);
-  painter.setFont(font);
-  painter.drawText(QRect(0, 0, page.width(), 60), Qt::AlignLeft | Qt::AlignVCenter,
-                   "MedialABC report, " + QDateTime::currentDateTime().toString(Qt::ISODate));
-  const QImage scaled = view.scaled(page.width(), page.height() / 2, Qt::KeepAspectRatio, Qt::SmoothTransformation);
-  painter.drawImage(QPoint(0, 70), scaled);
-  font.setPointSizeF(7);
-  font.setFamily("monospace");
-  painter.setFont(font);
-  int y = 90 + scaled.height();
-  const int lineHeight = painter.fontMetrics().lineSpacing();
-  for (const QString& line : tables.split('\n'))
-  {
-    if (y + lineHeight > page.height())
-    {
-      pdf.newPage();
-      y = 0;
-    }
-    painter.drawText(0, y + painter.fontMetrics().ascent(), QString(line).replace('\t', "  "));
-    y += lineHeight;
-  }
-  painter.end();
-  this->statusBar()->showMessage(QString("Report written: %1.png, .tsv, .pdf").arg(basePath), 5000);
+  this->statusBar()->showMessage(QString("Report written in %1%2").arg(dir, notes.isEmpty() ? QString() : "; " + notes.join("; ")),
+                                 10000);
   return true;
 }
 
@@ -551,14 +533,10 @@ void qMedialABCMainWindow::onSaveScene()
 
 void qMedialABCMainWindow::onExportReport()
 {
-  QString base = QFileDialog::getSaveFileName(this, "Export report (PNG, TSV, PDF)", "MedialABC-report", "Report (*.png *.tsv *.pdf)");
-  if (base.isEmpty())
-    return;
-  for (const char* ext : {".png", ".tsv", ".pdf"})
-    if (base.endsWith(ext))
-      base.chop(4);
+  const QString dir = QFileDialog::getSaveFileName(this, "Export report folder", "MedialABC-report", QString(), nullptr,
+                                                   QFileDialog::ShowDirsOnly);
   QString error;
-  if (!this->exportReport(base, &error))
+  if (!dir.isEmpty() && !this->exportReport(dir, &error))
     QMessageBox::warning(this, "Export report", error);
 }
 

@@ -47,8 +47,10 @@ public:
   bool openSegmentation(const QString& path, QString* error);
   bool openScene(const QString& dir, QString* error = nullptr);
   bool saveScene(const QString& dir, QString* error = nullptr);
-  /// BASE.png (the view), BASE.tsv (the modules' tables), BASE.pdf (both).
-  bool exportReport(const QString& basePath, QString* error = nullptr);
+  /// The folder `dir` (new, empty, or an earlier export): view.png (the 3D view), tables.tsv (the
+  /// modules' tables) and each module's report files (MedialABC's: report.pdf, bullseye.png, aha17.tsv,
+  /// result/), written in a sibling and put in place when complete. False with the reason in `error`.
+  bool exportReport(const QString& dir, QString* error = nullptr);
 
   /// The sample case (phantom seed 1) in `cacheDir`, made with the phantom library when absent, loaded
   /// and handed to the modules. False with the reason in `error`.

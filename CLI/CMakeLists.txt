@@ -11,20 +11,11 @@ add_executable(medialabc medialabc.cxx
 )
 target_link_libraries(medialabc PRIVATE vtkSlicerMedialABCModuleLogic)
 target_compile_definitions(medialabc PRIVATE MEDIALABC_VERSION="${PROJECT_VERSION}")
-# `medialabc report` draws its PNG and PDF with QtGui (QPainter, QPdfWriter) and its 3D view with VTK, whose
-# X11 render window needs a display: Xlib tells first whether one can be opened (VTK aborts when it cannot).
-find_package(Qt5 QUIET COMPONENTS Gui)
-find_package(X11 QUIET)
-find_package(VTK REQUIRED COMPONENTS FiltersGeometry)
-if(Qt5Gui_FOUND)
+# `medialabc report` and run --sensitivity draw with the report library (Report/: QtGui and VTK's rendering).
+if(TARGET MedialABCReport)
   target_compile_definitions(medialabc PRIVATE MEDIALABC_REPORT_QT)
-  target_sources(medialabc PRIVATE OffscreenGui.cxx SensitivityPlot.cxx) # also run --sensitivity's heat map
-  target_link_libraries(medialabc PRIVATE Qt5::Gui VTK::FiltersGeometry)
-  vtk_module_autoinit(TARGETS medialabc MODULES VTK::RenderingOpenGL2)
-  if(X11_FOUND)
-    target_compile_definitions(medialabc PRIVATE MEDIALABC_REPORT_X11)
-    target_link_libraries(medialabc PRIVATE X11::X11)
-  endif()
+  target_sources(medialabc PRIVATE OffscreenGui.cxx)
+  target_link_libraries(medialabc PRIVATE MedialABCReport)
 endif()
 
 # The 3D Slicer CLI module (SlicerExecutionModel: --xml, LPS .vtp models, RAS points, return parameters).

@@ -84,7 +84,17 @@ public:
     *error = "this module does not open segmentations";
     return false;
   }
+  /// File > Export report (since 2.3): the module writes its report files into the existing folder `dir`
+  /// (the one the export is assembled in), naming it `shownAs` (where it will be) inside them. True with
+  /// `note` empty when it wrote them, true with the reason in `note` when it has nothing to report (the
+  /// export goes on without), false with the reason in `note` when writing failed (the export fails).
+  virtual bool writeReport(const QString& dir, const QString& shownAs, QString* note)
+  {
+    (void)dir, (void)shownAs;
+    note->clear();
+    return true;
+  }
 };
 
-#define qMedialABCModuleInterface_iid "org.medialabc.Workbench.ModuleInterface/2.2"
+#define qMedialABCModuleInterface_iid "org.medialabc.Workbench.ModuleInterface/2.3"
 Q_DECLARE_INTERFACE(qMedialABCModuleInterface, qMedialABCModuleInterface_iid)

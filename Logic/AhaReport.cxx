@@ -8,6 +8,7 @@
 #include <vtkVariant.h>
 
 #include <cctype>
+#include <filesystem>
 #include <fstream>
 
 namespace medialabc {
@@ -28,6 +29,16 @@ const char* RingName(int segment)
 }
 
 } // namespace
+
+std::string AhaArteryName(const std::string& file, int index)
+{
+  const std::string model = "model '", scene = "' of the scene"; // how a scene's model is named as an input
+  std::string name = std::filesystem::path(file).stem().string();
+  if (file.size() > model.size() + scene.size() && file.rfind(model, 0) == 0 &&
+      file.compare(file.size() - scene.size(), scene.size(), scene) == 0)
+    name = file.substr(model.size(), file.size() - model.size() - scene.size());
+  return name.empty() ? "artery" + std::to_string(index) : name;
+}
 
 std::vector<AhaBranch> MainBranches(const AxisForest& forest, const std::vector<std::string>& arteries,
                                     const std::vector<int>& ladPath, std::vector<int>& segmentBranch)
@@ -134,10 +145,10 @@ AhaTable BuildAhaTable(const AxisForest& forest, const std::vector<std::string>&
 AhaTable BuildAhaTable(const HeartPipeline& heart, const std::vector<int>* atRisk)
 {
   const LVResult& lv = heart.LV();
-  const AhaFrame frame = FindAhaFrame(lv.tets, heart.Forest());
+  const AhaFrame frame = FindAhaFrame(lv.tets, heart.Forest(), heart.Parameters().aha);
   std::vector<std::string> names;
   for (int a = 0; a < heart.ArteryCount(); ++a)
-    names.push_back("artery" + std::to_string(a));
+    names.push_back(AhaArteryName(heart.Artery(a).File(), a));
   return BuildAhaTable(heart.Forest(), names, frame, lv.tetNode, lv.tetVolume, AhaSegments(lv.tets, frame), atRisk);
 }
 
@@ -241,6 +252,14 @@ void WriteAhaTable(const AhaTable& table, const std::string& tsvPath, const std:
   schema.close();
   if (!tsv || !schema)
     throw Error(tsvPath + ": could not be written");
+}
+
+AhaTable BuildAhaTable(const HeartPipeline& heart, const std::vector<Vec3>& obstructions)
+{
+  if (obstructions.empty())
+    return BuildAhaTable(heart);
+  const std::vector<int> risk = heart.Index().MarkAtRisk(heart.Index().QueryAll(obstructions).all, heart.LV().tetNode);
+  return BuildAhaTable(heart, &risk);
 }
 
 } // namespace medialabc

@@ -51,6 +51,10 @@ struct AhaTable
   AhaFrame frame;
 };
 
+/// An artery's name in the AHA table: its file's stem ("lca"), the model's name for a scene model
+/// ("model 'lca' of the scene"), "artery<index>" when that is empty.
+std::string AhaArteryName(const std::string& file, int index);
+
 /// Per global segment of the forest: the main branch (index into the returned branches) it belongs to.
 std::vector<AhaBranch> MainBranches(const AxisForest& forest, const std::vector<std::string>& arteries,
                                     const std::vector<int>& ladPath, std::vector<int>& segmentBranch);
@@ -60,9 +64,14 @@ AhaTable BuildAhaTable(const AxisForest& forest, const std::vector<std::string>&
                        const std::vector<int>& tetNode, const std::vector<double>& tetVolume,
                        const std::vector<int>& tetSegment, const std::vector<int>* atRisk = nullptr);
 
-/// The same from a pipeline that ran with an LV, the frame found from it alone (throws Error as
-/// FindAhaFrame does); arteries named as the run names them (artery0, ...).
+/// The same from a pipeline that ran with an LV, the frame found from it and the landmarks of its
+/// parameters (throws Error as FindAhaFrame does); arteries named by AhaArteryName.
 AhaTable BuildAhaTable(const HeartPipeline& heart, const std::vector<int>* atRisk = nullptr);
+
+/// The same with the share at risk behind the obstruction points (LPS mm; none: without it), as the
+/// scene's AHA table and the workbench's bull's-eye show it. Throws Error as above, or for a point far
+/// from every artery.
+AhaTable BuildAhaTable(const HeartPipeline& heart, const std::vector<Vec3>& obstructions);
 
 /// A column of aha17.tsv: name, type (int | double | string), unit, description.
 struct AhaColumn

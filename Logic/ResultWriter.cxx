@@ -171,12 +171,15 @@ vtkSmartPointer<vtkPolyData> ArterySurfacesPolyData(const std::vector<const Arte
 
 std::vector<int> LVAhaSegments(const HeartPipeline& heart)
 {
+  const AhaLandmarks& given = heart.Parameters().aha;
   try
   {
-    return AhaSegments(heart.LV().tets, FindAhaFrame(heart.LV().tets, heart.Forest()));
+    return AhaSegments(heart.LV().tets, FindAhaFrame(heart.LV().tets, heart.Forest(), given));
   }
-  catch (const Error&)
+  catch (const Error& e)
   {
+    if (given.apex || given.base || given.rvInsertion) // the user's landmarks: the user hears why
+      throw Error(std::string("the AHA segments: ") + e.what());
     return {};
   }
 }
@@ -453,6 +456,14 @@ void WriteResults(const std::string& dir, const HeartPipeline& heart, nlohmann::
                      {"assignment", AssignmentAsString(heart.Parameters().lvAssignment)},
                      {"no_territory_segments", heart.Parameters().noTerritorySegments},
                      {"stages", stages}};
+    // The landmarks given for the AHA frame: `medialabc report` finds the same frame from them.
+    const AhaLandmarks& aha = heart.Parameters().aha;
+    nlohmann::json landmarks = nlohmann::json::object();
+    for (const auto& [name, point] : {std::pair{"apex", &aha.apex}, {"base", &aha.base}, {"rv_insertion", &aha.rvInsertion}})
+      if (*point)
+        landmarks[name] = **point;
+    if (!landmarks.empty())
+      summary["lv"]["aha_landmarks_lps"] = landmarks;
   }
   std::ofstream json(dir + "/summary.json");
   json << summary.dump(2) << '\n';

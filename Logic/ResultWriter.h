@@ -39,8 +39,9 @@ vtkSmartPointer<vtkPolyData> CenterlinePolyData(const std::vector<const ArteryPi
 /// The artery surfaces with cell data SegmentId (of the tet behind each face) and ArteryId.
 vtkSmartPointer<vtkPolyData> ArterySurfacesPolyData(const std::vector<const ArteryPipeline*>& arteries);
 
-/// Per LV tet its AHA segment 1-17 (Logic/Core/AhaSegments) in the frame found from the LV and the
-/// arteries alone; empty when none is found (`medialabc report` then says why).
+/// Per LV tet its AHA segment 1-17 (Logic/Core/AhaSegments) in the frame found from the LV, the
+/// arteries and the landmarks of the heart's parameters; empty when the anatomy gives none (`medialabc
+/// report` then says why). Throws Error when the landmarks given make no frame.
 std::vector<int> LVAhaSegments(const HeartPipeline& heart);
 
 /// The LV tets with cell data SegmentId, NodeId (within its artery), ArteryId, AHASegment (without

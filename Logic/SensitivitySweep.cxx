@@ -205,4 +205,14 @@ std::string SensitivityRange(const std::vector<SensitivitySetting>& settings, in
   return text;
 }
 
+nlohmann::json SensitivitySummary(const std::vector<SensitivitySetting>& settings, const std::vector<Vec3>& obstructions,
+                                  double milliseconds)
+{
+  nlohmann::json ranges = nlohmann::json::array();
+  for (std::size_t k = 0; k < obstructions.size(); ++k)
+    ranges.push_back(SensitivityRange(settings, int(k)));
+  return {{"settings", settings.size()}, {"ms", milliseconds}, {"obstructions_lps", obstructions},
+          {"at_risk", ranges}, {"file", "sensitivity.tsv"}};
+}
+
 } // namespace medialabc

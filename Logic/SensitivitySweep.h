@@ -7,6 +7,7 @@
 
 #include "Types.h"
 
+#include <nlohmann/json.hpp>
 #include <vtkSmartPointer.h>
 
 #include <string>
@@ -50,5 +51,10 @@ void WriteSensitivity(const std::string& dir, const std::vector<SensitivitySetti
 
 /// "17.0 mL, 15.8-18.1 mL over the sweep" for obstruction `k` (0-based).
 std::string SensitivityRange(const std::vector<SensitivitySetting>& settings, int k);
+
+/// summary.json's "sensitivity": the number of settings, the sweep's wall time, the obstruction points
+/// it was made for (LPS mm), per obstruction its SensitivityRange, and the file holding it.
+nlohmann::json SensitivitySummary(const std::vector<SensitivitySetting>& settings, const std::vector<Vec3>& obstructions,
+                                  double milliseconds);
 
 } // namespace medialabc

@@ -292,13 +292,10 @@ const char* const kAhaTableRole = "ahaTable";
 /// frame cannot be found from the anatomy (the report says why).
 void AddAhaTable(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, const std::vector<Vec3>& obstructions)
 {
-  std::vector<int> risk;
-  if (!obstructions.empty())
-    risk = heart.Index().MarkAtRisk(heart.Index().QueryAll(obstructions).all, heart.LV().tetNode);
   AhaTable aha;
   try
   {
-    aha = BuildAhaTable(heart, obstructions.empty() ? nullptr : &risk);
+    aha = BuildAhaTable(heart, obstructions);
   }
   catch (const Error&)
   {

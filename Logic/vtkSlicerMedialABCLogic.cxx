@@ -571,6 +571,8 @@ bool vtkSlicerMedialABCLogic::Update()
   in.cancelled = false;
   in.cancelRequested = false;
   in.ClearOutputs();
+  in.sweep.clear(); // a sweep is of the results it was made on
+  in.sweepPoints.clear();
   in.hasResults = Guarded(this->LastErrorMessage, [&] {
     if (in.arteries.empty())
       throw Error("no artery surface given");
@@ -679,8 +681,15 @@ bool vtkSlicerMedialABCLogic::WriteResults(const char* dir, bool force)
                                     {"input_frames", in.frames}};
     if (!in.labelmaps.empty())
       summary["input_labelmaps"] = in.labelmaps;
+    if (!in.sweep.empty())
+      summary["sensitivity"] = SensitivitySummary(in.sweep, in.sweepPoints, in.sweepMs);
     WriteOutputFolder(
-      dir, "medialabc logic", [&](const std::string& tmp) { medialabc::WriteResults(tmp, in.heart, summary); },
+      dir, "medialabc logic",
+      [&](const std::string& tmp) {
+        medialabc::WriteResults(tmp, in.heart, summary);
+        if (!in.sweep.empty())
+          WriteSensitivity(tmp, in.sweep);
+      },
       OutputPolicy{force, in.heart.InputFiles(), {}});
   });
 }

@@ -18,6 +18,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 class vtkDoubleArray;
 class vtkIntArray;
@@ -31,6 +32,7 @@ namespace medialabc {
 class HeartPipeline;
 struct ArteryParameters;
 struct HeartParameters;
+struct SensitivitySetting;
 struct SurfaceMesh;
 }
 #endif
@@ -246,6 +248,10 @@ public:
   /// AtRiskFraction_K). Null with the reason when there are no results, no LV or no point. The logic
   /// holds its own results again afterwards (the last query is cleared).
   vtkTable* ComputeSensitivity(vtkPoints* obstructions);
+  /// Of the last ComputeSensitivity() since Update(): "17.0 mL, 15.8-18.1 mL over the sweep" for an
+  /// obstruction (0-based) of the points it was given; "" without one. WriteResults() writes that sweep
+  /// too (summary.json's "sensitivity", sensitivity.tsv + schema), as `medialabc run --sensitivity` does.
+  const char* GetSensitivityRange(int obstruction);
 
   /// Writes the result folder of `medialabc run` (centerline.vtp, arteries.vtp, lv_territories.vt[up],
   /// segments.tsv + schema, summary.json) atomically: `dir` appears only when everything was written.
@@ -282,6 +288,8 @@ public:
   /// How each input made from a labelmap was made (input name -> file, label, value, voxel size,
   /// smoothing, faces, warnings), for summary.json's "input_labelmaps"; an empty object when none.
   const nlohmann::json& GetLabelmapInputs() const;
+  /// The last ComputeSensitivity()'s settings (empty without one since the last Update()).
+  const std::vector<medialabc::SensitivitySetting>& GetSensitivitySweep() const;
 #endif
 
   // The medial axes between runs (the panel's re-runs and split-point picking) ----------------------------

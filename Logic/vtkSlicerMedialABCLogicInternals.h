@@ -8,6 +8,7 @@
 
 #include "HeartPipeline.h"
 #include "IO/LabelmapReader.h"
+#include "SensitivitySweep.h"
 
 #include <nlohmann/json.hpp>
 #include <vtkPolyData.h>
@@ -64,6 +65,12 @@ struct vtkSlicerMedialABCLogic::Internals
   vtkSmartPointer<vtkUnstructuredGrid> lvTets, atRiskTets;
   vtkSmartPointer<vtkTable> segmentTable;
   vtkSmartPointer<vtkTable> sensitivityTable; // the last ComputeSensitivity()
+  // The last ComputeSensitivity()'s sweep and the points it was made for, until the next Update():
+  // WriteResults() writes it (summary.json's "sensitivity", sensitivity.tsv) as `run --sensitivity` does.
+  std::vector<medialabc::SensitivitySetting> sweep;
+  std::vector<medialabc::Vec3> sweepPoints;
+  double sweepMs = 0;
+  std::string sweepRange; // GetSensitivityRange()'s text
   vtkSmartPointer<vtkTable> ahaTable;         // the last GetAhaTable(), rebuilt by each call
 
   // The last query.

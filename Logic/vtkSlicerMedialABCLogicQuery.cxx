@@ -10,6 +10,7 @@
 #include "ResultWriter.h"
 #include "SensitivitySweep.h"
 
+#include <chrono>
 #include <vtkCellData.h>
 #include <vtkIntArray.h>
 #include <vtkPoints.h>
@@ -169,6 +170,20 @@ vtkUnstructuredGrid* vtkSlicerMedialABCLogic::GetAtRiskTets()
   });
 }
 
+const std::vector<SensitivitySetting>& vtkSlicerMedialABCLogic::GetSensitivitySweep() const
+{
+  return this->Internal->sweep;
+}
+
+const char* vtkSlicerMedialABCLogic::GetSensitivityRange(int obstruction)
+{
+  Internals& in = *this->Internal;
+  in.sweepRange.clear();
+  if (obstruction >= 0 && obstruction < int(in.sweepPoints.size()) && !in.sweep.empty())
+    in.sweepRange = SensitivityRange(in.sweep, obstruction);
+  return in.sweepRange.c_str();
+}
+
 vtkTable* vtkSlicerMedialABCLogic::ComputeSensitivity(vtkPoints* obstructions)
 {
   Internals& in = *this->Internal;
@@ -182,7 +197,12 @@ vtkTable* vtkSlicerMedialABCLogic::ComputeSensitivity(vtkPoints* obstructions)
       points.emplace_back();
       obstructions->GetPoint(i, points.back().data());
     }
-    in.sensitivityTable = SensitivityTable(SweepSensitivity(*this, points));
+    const auto start = std::chrono::steady_clock::now();
+    std::vector<SensitivitySetting> sweep = SweepSensitivity(*this, points); // its Update()s clear the last one
+    in.sweepMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    in.sweep = std::move(sweep);
+    in.sweepPoints = points;
+    in.sensitivityTable = SensitivityTable(in.sweep);
     return in.sensitivityTable;
   });
 }

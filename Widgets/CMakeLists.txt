@@ -11,6 +11,8 @@ set(CMAKE_AUTOUIC_SEARCH_PATHS ${CMAKE_CURRENT_SOURCE_DIR}/Resources/UI)
 set(CMAKE_AUTORCC ON)
 
 add_library(qSlicerMedialABCModuleWidgets STATIC
+  qSlicerMedialABCBullseyeView.cxx
+  qSlicerMedialABCBullseyeView.h
   qSlicerMedialABCCollapsibleSection.cxx
   qSlicerMedialABCCollapsibleSection.h
   qSlicerMedialABCDemoCase.cxx
@@ -20,12 +22,15 @@ add_library(qSlicerMedialABCModuleWidgets STATIC
   qSlicerMedialABCModuleWidget.cxx
   qSlicerMedialABCModuleWidget.h
   qSlicerMedialABCModuleWidgetPicking.cxx
+  qSlicerMedialABCModuleWidgetReport.cxx
   qSlicerMedialABCObstructionsWidget.cxx
   qSlicerMedialABCObstructionsWidget.h
   qSlicerMedialABCPipelineRunner.cxx
   qSlicerMedialABCPipelineRunner.h
   qSlicerMedialABCPlotWidgets.cxx
   qSlicerMedialABCPlotWidgets.h
+  qSlicerMedialABCReportWidget.cxx
+  qSlicerMedialABCReportWidget.h
   qSlicerMedialABCSceneNodes.cxx
   qSlicerMedialABCSceneNodes.h
   qSlicerMedialABCSegmentationDialog.cxx
@@ -39,6 +44,7 @@ add_library(qSlicerMedialABCModuleWidgets STATIC
   Resources/UI/qSlicerMedialABCInputsWidget.ui
   Resources/UI/qSlicerMedialABCModuleWidget.ui
   Resources/UI/qSlicerMedialABCObstructionsWidget.ui
+  Resources/UI/qSlicerMedialABCReportWidget.ui
   Resources/UI/qSlicerMedialABCSegmentTreeWidget.ui
   Resources/UI/qSlicerMedialABCThresholdsWidget.ui
   Resources/UI/qSlicerMedialABCViewWidget.ui
@@ -47,7 +53,7 @@ add_library(qSlicerMedialABCModuleWidgets STATIC
 # The host's module interface (header only).
 target_include_directories(qSlicerMedialABCModuleWidgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(qSlicerMedialABCModuleWidgets PUBLIC MedialABCHostInterface)
-target_link_libraries(qSlicerMedialABCModuleWidgets PUBLIC vtkSlicerMedialABCModuleLogic vtkSlicerMedialABCModuleMRML Qt5::Widgets VTK::FiltersGeneral
+target_link_libraries(qSlicerMedialABCModuleWidgets PUBLIC vtkSlicerMedialABCModuleLogic vtkSlicerMedialABCModuleMRML MedialABCReport Qt5::Widgets VTK::FiltersGeneral
   VTK::FiltersGeometry VTK::RenderingCore)
 set_target_properties(qSlicerMedialABCModuleWidgets PROPERTIES POSITION_INDEPENDENT_CODE ON)
 

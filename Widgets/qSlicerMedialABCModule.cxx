@@ -73,3 +73,27 @@ bool qSlicerMedialABCModule::openSegmentation(const QString& path, QString* erro
   }
   return this->Panel->openSegmentation(path, error);
 }
+
+bool qSlicerMedialABCModule::writeReport(const QString& dir, const QString& shownAs, QString* note)
+{
+  note->clear();
+  if (!this->Panel)
+    return true;
+  if (this->Panel->isBusy())
+  {
+    *note = "MedialABC: a run is going on: wait for it to end before exporting the report";
+    return false;
+  }
+  const QString why = this->Panel->whyNoReport();
+  if (!why.isEmpty())
+  {
+    *note = "MedialABC: no AHA report: " + why;
+    return true;
+  }
+  if (!this->Panel->writeReport(dir, shownAs, note))
+  {
+    *note = "MedialABC: " + *note;
+    return false;
+  }
+  return true;
+}

@@ -59,6 +59,9 @@ public:
   /// The labelmap's labels in a dialog, then the chosen artery, LV (and aorta) meshes made by the logic.
   bool opensSegmentations() const override { return true; }
   bool openSegmentation(const QString& path, QString* error) override;
+  /// The AHA report (report.pdf, bullseye.png, aha17.tsv, the result it was made from), as the panel's
+  /// Export report writes it; nothing, with the reason, without results with an LV.
+  bool writeReport(const QString& dir, const QString& shownAs, QString* note) override;
 
 private:
   std::unique_ptr<qMedialABCHost> Host;

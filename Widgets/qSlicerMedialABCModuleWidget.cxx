@@ -19,7 +19,9 @@
 #include <vtkPolyData.h>
 
 #include <QApplication>
+#include <QFileDialog>
 #include <QIcon>
+#include <QMessageBox>
 #include <QStringList>
 #include <QTimer>
 
@@ -118,6 +120,20 @@ void qSlicerMedialABCModuleWidget::connectSections()
     this->Host->scene()->RemoveNode(id);
     this->Host->sceneModified();
     this->requestRun();
+  });
+
+  qSlicerMedialABCReportWidget* report = this->UI->ReportSection;
+  connect(report, &qSlicerMedialABCReportWidget::sweepClicked, this, [this] {
+    QString error;
+    if (!this->runSensitivitySweep(&error))
+      this->Host->showStatusMessage("MedialABC: no sensitivity sweep: " + error);
+  });
+  connect(report, &qSlicerMedialABCReportWidget::exportClicked, this, [this] {
+    const QString dir = QFileDialog::getSaveFileName(this, "Export report folder", "MedialABC-report", QString(), nullptr,
+                                                     QFileDialog::ShowDirsOnly);
+    QString error;
+    if (!dir.isEmpty() && !this->exportReport(dir, &error))
+      QMessageBox::warning(this, "Export report", error);
   });
 
   qSlicerMedialABCObstructionsWidget* obstructions = this->UI->ObstructionsSection;
@@ -278,6 +294,7 @@ void qSlicerMedialABCModuleWidget::sceneReplaced()
   this->LastRunError.clear();
   this->UI->ObstructionsSection->clearMessage();
   this->updateStageTree();
+  this->updateReport({});
 }
 
 void qSlicerMedialABCModuleWidget::requestRun()
@@ -319,6 +336,8 @@ void qSlicerMedialABCModuleWidget::startRun()
     }
   this->Runner->start(inputs, split);
   this->UI->InputsSection->setRunControls(false, true);
+  this->UI->ReportSection->setSweepEnabled(false); // the logic is the runner's until it is done
+  this->UI->ReportSection->setExportEnabled(false);
   this->Host->showStatusMessage("MedialABC: running");
 }
 
@@ -381,6 +400,7 @@ QString qSlicerMedialABCModuleWidget::publishResults()
     }
   }
   this->UI->ObstructionsSection->setMessage(message);
+  this->updateReport(message.isEmpty() ? obstructions : std::vector<Vec3>{});
   this->Host->showStatusMessage(QString("MedialABC: %1 segments%2").arg(logic->GetNumberOfSegments()).arg(
     logic->HasLVSurface() ? QString(", LV %1 mL").arg(logic->GetLVVolume() / 1000.0, 0, 'f', 1) : QString()));
   this->UI->ViewSection->applyViewSettings();

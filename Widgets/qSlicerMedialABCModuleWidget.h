@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The MedialABC module panel: inputs and root picking, Apply / Cancel with progress, the thresholds
 // with the plots of Appendices A and B, the segment tree, obstructions and the myocardium at risk,
-// view layers and an LV clipping plane. It composes one widget per section (Inputs, Thresholds,
-// SegmentTree, Obstructions, View; laid out in Resources/UI/qSlicerMedialABCModuleWidget.ui) and
+// the AHA 17-segment bull's-eye and the report, view layers and an LV clipping plane. It composes one
+// widget per section (Inputs, Thresholds, SegmentTree, Obstructions, Report, View; laid out in
+// Resources/UI/qSlicerMedialABCModuleWidget.ui) and
 // wires them to the scene and the runner. The panel holds no algorithm: every control writes the
 // scene's parameter node (updateMRMLFromGUI), every scene change refreshes the controls
 // (updateGUIFromMRML), and the run itself is qSlicerMedialABCPipelineRunner's.
@@ -52,6 +53,21 @@ public:
   bool loadSegmentation(const QString& path, const qSlicerMedialABCSegmentationChoice& choice, QString* error);
   bool isBusy() const;
   QString reportTables() const;
+  /// The AHA report of the results and the obstruction points shown into the existing folder `dir`, as
+  /// `medialabc report` writes it from the result folder it also writes (dir/result, with the panel's
+  /// sensitivity sweep, run first when there are obstructions and it is not of them): report.pdf,
+  /// bullseye.png, aha17.tsv + schema, and sensitivity.png with obstructions. The page names the result
+  /// folder as `shownAs`/result (the folder `dir` will become). False with the reason in `error` (no
+  /// results, no LV, a run going on, a file that cannot be written).
+  bool writeReport(const QString& dir, const QString& shownAs, QString* error);
+  /// Why writeReport() would refuse before writing anything (a run going on, no results, no LV); empty if it would not.
+  QString whyNoReport() const;
+  /// The panel's Export report: writeReport() into a new folder `dir` (or an empty one, or one a report
+  /// was exported to before), which appears only when everything was written.
+  bool exportReport(const QString& dir, QString* error);
+  /// The sensitivity sweep of the obstruction points shown (SweepSensitivity on the logic: 25 settings);
+  /// its range shows in the report section until the results or the points change.
+  bool runSensitivitySweep(QString* error);
   /// The scene was replaced: a run going on is discarded and the logic dropped, so nothing of the
   /// previous case is published into the new scene (its own result nodes stay as loaded).
   void sceneReplaced();
@@ -102,6 +118,10 @@ private:
   void setObstructions(const std::vector<medialabc::Vec3>& points, const QString& what);
   void updatePlots();
   void updateStageTree();
+  /// The bull's-eye, the volumes and the sensitivity range of the results and `obstructions`.
+  void updateReport(const std::vector<medialabc::Vec3>& obstructions);
+  /// The obstruction points the scene holds (the ones the results answer).
+  std::vector<medialabc::Vec3> sceneObstructions() const;
 
   std::unique_ptr<Ui::qSlicerMedialABCModuleWidget> UI;
   qMedialABCHost* Host;
@@ -112,4 +132,5 @@ private:
   bool Updating = false;
   PickMode Picking = PickMode::None;
   QMap<QString, QString> RootsOfModel; // artery model ID -> its roots markups node ID
+  std::vector<medialabc::Vec3> SweepPoints; // the points of the logic's last sensitivity sweep
 };

@@ -3,6 +3,7 @@
 // the LV tets go to the nodes of all arteries together, and the territory index behind `query`.
 #pragma once
 
+#include "AhaSegments.h"
 #include "ArteryPipeline.h"
 #include "NearestUpdate.h"
 #include "NodeLocator.h"
@@ -17,6 +18,7 @@ struct HeartParameters
   Assignment lvAssignment = Assignment::Nearest;
   std::vector<int> noTerritorySegments; // global SegmentIds whose nodes supply no myocardium
   bool repairLV = false;
+  AhaLandmarks aha; // the AHA frame's apex, base centre and anterior RV insertion, where the user gives them
 };
 
 struct LVResult

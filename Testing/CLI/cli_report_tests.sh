@@ -127,6 +127,24 @@ for x, y in zip(a, b):
 PY
 then ok; else bad "report with landmarks into its own folder"; fi
 
+# run --apex/--base/--rv-insertion: the stored AHASegment is the one report computes from the same
+# landmarks, summary.json keeps them, and a report of that result without landmarks uses them.
+if "$bin" run --artery "$phantom/lca.stl" --root "$root" --artery "$phantom/rca.stl" --root "$rroot" --lv "$phantom/lv.stl" \
+     --apex 0,0,-50 --base 0,0,12 --rv-insertion "$lad" --out "$work/marked" --quiet 2>"$work/stderr" &&
+   env -u DISPLAY "$bin" report --result "$work/marked" --out "$work/marked-report" 2>/dev/null &&
+   /usr/bin/python3 - "$work/marked" "$work/marked-report/aha17.tsv" "$work/plain/aha17.tsv" <<'PY'
+import csv, json, sys
+d = sys.argv[1]
+marks = json.load(open(f"{d}/summary.json"))["lv"]["aha_landmarks_lps"]
+assert marks["apex"] == [0, 0, -50] and marks["base"] == [0, 0, 12] and len(marks["rv_insertion"]) == 3, marks
+a, b = (list(csv.DictReader(open(p), delimiter="\t")) for p in sys.argv[2:4])
+for x, y in zip(a, b):  # the run's landmarks give the report's segments with the same landmarks
+    assert x["Volume_mL"] == y["Volume_mL"], (x["Segment"], x["Volume_mL"], y["Volume_mL"])
+PY
+then ok; else bad "run with landmarks: $(head -1 "$work/stderr")"; fi
+expect_error runsame      "are the same point"     -- run --artery "$phantom/lca.stl" --root "$root" --lv "$phantom/lv.stl" --apex 0,0,-50 --base 0,0,-50 --out "$work/out" --quiet
+expect_error runnolv      "need --lv"              -- run --artery "$phantom/lca.stl" --root "$root" --apex 0,0,-50 --out "$work/out" --quiet
+
 mkdir -p "$work/mine"; echo keep > "$work/mine/notes.txt"
 expect_error notmine      "--force"                -- report --result "$work/heart" --out "$work/mine"
 expect_error nolv         "has no LV"              -- report --result "$work/nolv" --out "$work/out"

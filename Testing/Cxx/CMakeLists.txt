@@ -140,3 +140,11 @@ add_test(NAME cli.report
          COMMAND bash ${PROJECT_SOURCE_DIR}/Testing/CLI/cli_report_tests.sh ${CMAKE_BINARY_DIR}/bin
                  ${PHANTOM_DIR}/seed1 ${CMAKE_BINARY_DIR}/Testing/cli-report)
 set_tests_properties(cli.report PROPERTIES FIXTURES_REQUIRED phantoms LABELS "cli")
+
+# Report/Bullseye: the hit test against the painted bull's-eye (QtGui on the offscreen platform).
+if(TARGET MedialABCReport)
+  add_executable(MedialABCReportTests TestBullseye.cxx)
+  target_link_libraries(MedialABCReportTests PRIVATE MedialABCReport GTest::gtest_main)
+  gtest_discover_tests(MedialABCReportTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx"
+                       ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endif()

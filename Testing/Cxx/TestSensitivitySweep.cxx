@@ -12,8 +12,13 @@
 #include <vtkPoints.h>
 #include <vtkTable.h>
 
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 using namespace medialabc;
 
@@ -114,6 +119,55 @@ TEST(SensitivitySweep, EachSettingEqualsAFreshRunAndTheLogicKeepsItsOwn)
   EXPECT_EQ(table->GetNumberOfColumns(), 3 + 2 * 2 + 1 + 2 * 2);
   EXPECT_EQ(table->GetValueByName(0, "Chosen").ToInt(), 1);
   EXPECT_DOUBLE_EQ(table->GetValueByName(3, "AtRisk_mm3_2").ToDouble(), settings[3].atRiskMm3[1]);
+}
+
+// The logic keeps its last sweep until the next Update(): GetSensitivityRange() and WriteResults() give it
+// (summary.json's "sensitivity" and sensitivity.tsv, as `run --sensitivity` writes them).
+TEST(SensitivitySweep, TheLogicWritesItsLastSweepUntilTheNextUpdate)
+{
+  const std::string dir = Seed1();
+  const phantom::Truth truth = phantom::LoadTruth(dir + "/truth.json");
+  vtkNew<vtkSlicerMedialABCLogic> logic;
+  for (const phantom::ArteryTruth& a : truth.arteries)
+  {
+    const int k = logic->AddArteryFromFile((dir + "/" + a.file).c_str());
+    ASSERT_GE(k, 0) << logic->GetLastErrorMessage();
+    logic->AddRootPoint(k, a.rootClick[0], a.rootClick[1], a.rootClick[2]);
+  }
+  ASSERT_TRUE(logic->SetLVSurfaceFromFile((dir + "/" + truth.lv.file).c_str()));
+  ASSERT_TRUE(logic->Update()) << logic->GetLastErrorMessage();
+  EXPECT_STREQ(logic->GetSensitivityRange(0), "");
+  const std::vector<Vec3> obstructions = Obstructions(truth);
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const Vec3& p : obstructions)
+    points->InsertNextPoint(p.data());
+  vtkTable* table = logic->ComputeSensitivity(points);
+  ASSERT_NE(table, nullptr) << logic->GetLastErrorMessage();
+  ASSERT_EQ(logic->GetSensitivitySweep().size(), std::size_t(table->GetNumberOfRows()));
+  EXPECT_EQ(std::string(logic->GetSensitivityRange(1)), SensitivityRange(logic->GetSensitivitySweep(), 1));
+  EXPECT_STREQ(logic->GetSensitivityRange(2), ""); // no third point
+
+  const std::filesystem::path out = std::filesystem::temp_directory_path() / ("medialabc-sweep-" + std::to_string(getpid()));
+  std::filesystem::remove_all(out);
+  ASSERT_TRUE(logic->WriteResults((out / "swept").c_str())) << logic->GetLastErrorMessage();
+  std::ifstream in(out / "swept" / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  ASSERT_TRUE(summary.contains("sensitivity"));
+  EXPECT_EQ(summary["sensitivity"]["settings"].get<int>(), int(table->GetNumberOfRows()));
+  EXPECT_EQ(summary["sensitivity"]["at_risk"][1].get<std::string>(), logic->GetSensitivityRange(1));
+  EXPECT_EQ(summary["sensitivity"]["obstructions_lps"][0][2].get<double>(), obstructions[0][2]);
+  EXPECT_TRUE(std::filesystem::exists(out / "swept" / "sensitivity.tsv"));
+
+  logic->SetDeltaMin(logic->GetDeltaMinUsed(0) * 1.2); // new results: the sweep was of the old ones
+  ASSERT_TRUE(logic->Update()) << logic->GetLastErrorMessage();
+  EXPECT_STREQ(logic->GetSensitivityRange(0), "");
+  EXPECT_TRUE(logic->GetSensitivitySweep().empty());
+  ASSERT_TRUE(logic->WriteResults((out / "later").c_str())) << logic->GetLastErrorMessage();
+  std::ifstream later(out / "later" / "summary.json");
+  EXPECT_FALSE(nlohmann::json::parse(later).contains("sensitivity"));
+  EXPECT_FALSE(std::filesystem::exists(out / "later" / "sensitivity.tsv"));
+  std::filesystem::remove_all(out);
 }
 
 TEST(SensitivitySweep, RefusesWithoutObstructionsOrResults)

@@ -23,8 +23,9 @@ add_executable(MedialABCWidgetTest MedialABCWidgetTest.cxx)
 target_link_libraries(MedialABCWidgetTest PRIVATE MedialABCWorkbenchLib Qt5::Test)
 target_compile_definitions(MedialABCWidgetTest PRIVATE
   MEDIALABC_MODULES_DIR="${CMAKE_BINARY_DIR}/lib/MedialABCWorkbench/modules"
-  MEDIALABC_PHANTOM="$<TARGET_FILE:medialabc-phantom>" MEDIALABC_TEST_OUTPUT_DIR="${gui_output}")
-add_dependencies(MedialABCWidgetTest qSlicerMedialABCModule medialabc-phantom)
+  MEDIALABC_PHANTOM="$<TARGET_FILE:medialabc-phantom>" MEDIALABC_CLI="$<TARGET_FILE:medialabc>"
+  MEDIALABC_TEST_OUTPUT_DIR="${gui_output}")
+add_dependencies(MedialABCWidgetTest qSlicerMedialABCModule medialabc-phantom medialabc)
 add_test(NAME gui_panel_session COMMAND ${gui_launcher} $<TARGET_FILE:MedialABCWidgetTest>)
 
 # File > Open segmentation: a .seg.nrrd written by the test, the label dialog, the meshes, a run.

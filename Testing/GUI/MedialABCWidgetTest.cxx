@@ -31,6 +31,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSlider>
+#include <QStandardPaths>
 #include <QStatusBar>
 #include <QSurfaceFormat>
 #include <QTableWidget>
@@ -420,13 +421,31 @@ void MedialABCWidgetTest::session()
   const Vec3 moved{table->item(0, 1)->text().toDouble(), table->item(0, 2)->text().toDouble(), table->item(0, 3)->text().toDouble()};
   QCOMPARE(table->item(0, 5)->data(Qt::UserRole).toDouble(), heart.Index().Query(moved).volumeMm3);
 
-  // File > Export report: the view, the tables (segments, then the obstructions and their union), a PDF.
+  // The live bull's-eye follows the obstruction: the share at risk it shows is the at-risk table's.
+  // (Read through Qt properties: the view's class lives in the module plugin, which the test does not link.)
+  auto* bullseye = child<QWidget>("BullseyeView");
+  QVERIFY(bullseye->property("hasTable").toBool());
+  QVERIFY(bullseye->property("withRisk").toBool());
+  const double bullseyeRisk = bullseye->property("atRiskMm3").toDouble();
+  QVERIFY(std::abs(bullseyeRisk - heart.Index().Query(moved).volumeMm3) <= 1e-6 * heart.Index().Query(moved).volumeMm3);
+  auto* summary = child<QLabel>("ReportSummary");
+  QVERIFY2(summary->text().contains("not swept"), qPrintable(summary->text()));
+  QTest::mouseClick(child<QPushButton>("SweepButton"), Qt::LeftButton); // 25 settings on the GUI thread
+  QVERIFY2(summary->text().contains("obstruction 1: ") && summary->text().contains("over the sweep"), qPrintable(summary->text()));
+  QCOMPARE(table->item(0, 5)->data(Qt::UserRole).toDouble(), heart.Index().Query(moved).volumeMm3); // the answer is back
+  snapshot(bullseye, "workbench-bullseye");
+
+  // File > Export report: a folder with the view, the tables and the AHA report with the result it was
+  // made from; `medialabc report` on that result writes the same table and the same page.
   const QString report = QDir(MEDIALABC_TEST_OUTPUT_DIR).filePath("workbench-report"); // kept as a test artefact
   QString reportError;
   QVERIFY2(w.exportReport(report, &reportError), qPrintable(reportError));
-  QVERIFY(!QImage(report + ".png").isNull());
-  QVERIFY(QFileInfo(report + ".pdf").size() > 1000);
-  QFile tsv(report + ".tsv");
+  QVERIFY(!QImage(report + "/view.png").isNull());
+  QVERIFY(!QImage(report + "/bullseye.png").isNull());
+  QVERIFY(!QImage(report + "/sensitivity.png").isNull());
+  QVERIFY(QFileInfo(report + "/report.pdf").size() > 1000);
+  QVERIFY(QFileInfo::exists(report + "/result/sensitivity.tsv"));
+  QFile tsv(report + "/tables.tsv");
   QVERIFY(tsv.open(QIODevice::ReadOnly | QIODevice::Text));
   const QStringList lines = QString::fromUtf8(tsv.readAll()).split('\n');
   QCOMPARE(lines[0], QString("# MedialABC segments"));
@@ -434,6 +453,38 @@ void MedialABCWidgetTest::session()
   QCOMPARE(lines[2 + split], QString());
   QVERIFY(lines[3 + split].startsWith("# MedialABC at risk"));
   QVERIFY(lines[6 + split].startsWith("union\t"));
+  {
+    QTemporaryDir cliDir;
+    const Vec3 p = w.scene()->GetMarkups(obstructionsID)->points[0];
+    const QString point = QString::asprintf("%.17g,%.17g,%.17g", p[0], p[1], p[2]);
+    QProcess cli;
+    cli.start(MEDIALABC_CLI, {"report", "--result", report + "/result", "--obstruction", point, "--out", cliDir.filePath("r")});
+    QVERIFY(cli.waitForFinished(300000));
+    QVERIFY2(cli.exitCode() == 0, cli.readAllStandardError().constData());
+    auto bytes = [](const QString& file) {
+      QFile f(file);
+      return f.open(QIODevice::ReadOnly) ? f.readAll() : QByteArray("(unreadable)");
+    };
+    QCOMPARE(bytes(report + "/aha17.tsv"), bytes(cliDir.filePath("r/aha17.tsv")));
+    QVERIFY(bytes(report + "/aha17.tsv").contains("AtRisk"));
+    if (QStandardPaths::findExecutable("pdftotext").isEmpty())
+      qWarning("pdftotext (poppler-utils) is not installed: the two PDFs' text is not compared");
+    else
+    {
+      auto text = [](const QString& pdf) {
+        QProcess p;
+        p.start("pdftotext", {"-layout", pdf, "-"});
+        p.waitForFinished(60000);
+        return p.readAllStandardOutput();
+      };
+      const QByteArray workbench = text(report + "/report.pdf");
+      QVERIFY2(workbench.contains("over the sweep"), workbench.constData());
+      QVERIFY2(workbench.contains(QDir::cleanPath(report + "/result").toUtf8()) ||
+                 workbench.contains((report + "/result").toUtf8()),
+               workbench.constData());
+      QCOMPARE(workbench, text(cliDir.filePath("r/report.pdf")));
+    }
+  }
 
   // Save, clear by opening the saved scene again: the segment tree and the answer come back.
   QTemporaryDir tmp;

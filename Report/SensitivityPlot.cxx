@@ -14,7 +14,7 @@
 #include <cstdio>
 #include <limits>
 
-namespace medialabc::cli {
+namespace medialabc {
 namespace {
 
 /// Viridis, 0..1 (five stops, linear between them).
@@ -133,4 +133,4 @@ void WriteSensitivityPng(const std::vector<SensitivitySetting>& settings, const 
     throw Error(path + ": could not be written");
 }
 
-} // namespace medialabc::cli
+} // namespace medialabc
