@@ -454,6 +454,17 @@ void MedialABCWidgetTest::session()
   QVERIFY(lines[3 + split].startsWith("# MedialABC at risk"));
   QVERIFY(lines[6 + split].startsWith("union\t"));
   {
+    // A folder of the user's is refused and left as it was.
+    QTemporaryDir mine;
+    QFile notes(mine.filePath("notes.txt"));
+    QVERIFY(notes.open(QIODevice::WriteOnly) && notes.write("keep") == 4);
+    notes.close();
+    QString mineError;
+    QVERIFY(!w.exportReport(mine.path(), &mineError));
+    QVERIFY2(mineError.contains("not a MedialABC output folder"), qPrintable(mineError));
+    QCOMPARE(QDir(mine.path()).entryList(QDir::NoDotAndDotDot | QDir::AllEntries), QStringList{"notes.txt"});
+  }
+  {
     QTemporaryDir cliDir;
     const Vec3 p = w.scene()->GetMarkups(obstructionsID)->points[0];
     const QString point = QString::asprintf("%.17g,%.17g,%.17g", p[0], p[1], p[2]);
