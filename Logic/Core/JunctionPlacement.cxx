@@ -213,6 +213,164 @@ Approach RayToPath(const Vec3& m, const Vec3& u, const std::vector<int>& path, c
   return best;
 }
 
+/// The junction's move of one chain (stage docs in the header): `side` leaves `reference` (the axis it
+/// parts from, nodes in order from upstream), of radius `sideRadius`; its take-off is sought on
+/// reference[0, searchEnd). `position`, `radius` and `children` are the geometry and links the chain and
+/// the reference were taken from; the tree, positions and radii changed are `out`'s. True when moved.
+bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<int>& reference, std::size_t searchEnd,
+             const std::vector<Vec3>& position, const std::vector<double>& radius, const Children& children,
+             const SurfaceQuery& surface, const TetMesh& tets, const JunctionOptions& options, int branchPoint,
+             PlacedJunctions& out)
+{
+  Tree& tree = out.axis;
+  const std::vector<int>& parent = reference;
+  // The parting: the first side node a ball of the side branch's own radius around which is
+  // clear of the parent's (node radii dip in the crotch, so the branch's median radius is used).
+  std::size_t part = 0;
+  for (; part < side.size(); ++part)
+  {
+    const auto [d, k] = NearestOnPath(position[side[part]], parent, position);
+    if (d >= radius[parent[k]] + sideRadius)
+      break;
+  }
+  if (part == side.size())
+    return false;
+  // The side branch's own axis past the parting, followed back to the parent's axis.
+  const double fitLength = std::max(options.minFitMm, options.fitRadii * sideRadius);
+  std::vector<Vec3> fit{position[side[part]]};
+  double link = 0.0;
+  for (std::size_t k = part + 1; k < side.size() && link < fitLength; ++k)
+  {
+    link += Distance(position[side[k - 1]], position[side[k]]);
+    fit.push_back(position[side[k]]);
+  }
+  if (fit.size() < 3)
+    return false;
+  auto [centre, u] = FitLine(fit);
+  if (Dot(u, fit.back() - fit.front()) > 0.0)
+    u = -1.0 * u; // point back, toward the parent
+  const Vec3 to = position[side[part]];
+  const Approach meet =
+    RayToPath(centre, u, std::vector<int>(parent.begin(), parent.begin() + long(std::min(searchEnd, parent.size()))), position);
+  const int attach = parent[meet.index];
+  if (!(meet.distance <= radius[attach]))
+    return false; // the continuation misses the parent's lumen: keep the branch as it is
+  if (!tree.Contains(attach) || !tree.Contains(side[part]))
+    return false; // an earlier move took the nodes
+  // Nodes on the straight line from the take-off to the parting, spaced as the side's nodes are.
+  const Vec3 from = meet.point;
+  const double length = Distance(from, to);
+  const double spacing = std::max(0.05, link / double(fit.size() - 1));
+  const int steps = int(length / spacing);
+  std::vector<int> route;
+  std::vector<Vec3> places;
+  int hint = side[part];
+  bool ok = true;
+  Vec3 previous = out.position[attach];
+  for (int s = 1; s < steps && ok; ++s)
+  {
+    const Vec3 x = from + (double(s) / double(steps)) * (to - from);
+    const int t = LocateTet(tets, hint, x);
+    if (t < 0 || tree.Contains(t) || std::find(route.begin(), route.end(), t) != route.end())
+      continue;
+    ok = surface.Inside(x) && !surface.Crosses(previous, x);
+    route.push_back(t), places.push_back(x), previous = x, hint = t;
+  }
+  if (!ok || surface.Crosses(previous, to))
+    return false;
+  // What else hung from the side branch's first part hangs from the nearest node of the new route or
+  // the parent's axis: a groove of the merged lumen (an unbranched end inside the lumen of one of
+  // those) goes, anything else is re-hung.
+  std::vector<int> hanging;
+  for (std::size_t k = 0; k < part; ++k)
+    for (const int* h = children.begin(side[k]); h != children.end(side[k]); ++h)
+      if (*h != side[k + 1] && tree.parent[*h] == side[k])
+        hanging.push_back(*h);
+  for (std::size_t k = 0; k < part; ++k)
+    tree.parent[side[k]] = Tree::kAbsent;
+  int up = attach;
+  for (std::size_t k = 0; k < route.size(); ++k)
+  {
+    tree.parent[route[k]] = up;
+    out.position[route[k]] = places[k];
+    out.radius[route[k]] = surface.WallDistance(places[k]);
+    up = route[k];
+  }
+  tree.parent[side[part]] = up;
+  std::vector<int> onRoute = route; // the new route and the parent's axis (what is still in the tree)
+  onRoute.push_back(side[part]);
+  for (int q : parent)
+    if (tree.Contains(q))
+      onRoute.push_back(q);
+  auto nearest = [&](const Vec3& p) {
+    return *std::min_element(onRoute.begin(), onRoute.end(), [&](int a, int b) {
+      return Distance(p, out.position[a]) < Distance(p, out.position[b]);
+    });
+  };
+  for (const int h : hanging)
+  {
+    const int leaf = ChainLeaf(h, children, tree);
+    if (leaf >= 0)
+      if (const int n = nearest(out.position[leaf]); Distance(out.position[leaf], out.position[n]) < out.radius[n])
+      {
+        RemoveSubtree(h, children, tree);
+        continue;
+      }
+    const int n = nearest(out.position[h]);
+    if (surface.Crosses(out.position[h], out.position[n]))
+      RemoveSubtree(h, children, tree);
+    else
+      tree.parent[h] = n;
+  }
+  out.moves.push_back({branchPoint, attach, side[part], from});
+  return true;
+}
+
+/// A near-symmetric Y: the continuing chain `main` of branch point `j` ran through the merged lumen too,
+/// between the two daughters, after `side`'s move. It is re-routed as a side branch of the axis made of
+/// the parent upstream of the new take-off and the side branch's new route, its take-off sought upstream
+/// of (or at) that take-off, so both daughters leave from there. On the current tree.
+void RerouteContinuation(int j, int main, const JunctionMove& side, const SurfaceQuery& surface, const TetMesh& tets,
+                         const JunctionOptions& options, PlacedJunctions& out)
+{
+  const Tree& tree = out.axis;
+  const std::vector<Vec3>& position = out.position;
+  const int attach = side.newBranchPoint;
+  // The continuation's chain starts below the take-off, on the way to j (j itself when they are one).
+  int start = j;
+  while (start != attach && tree.parent[start] >= 0 && tree.parent[start] != attach)
+    start = tree.parent[start];
+  if (start == attach ? start != j : tree.parent[start] != attach)
+    return; // the take-off is not upstream of j on the tree
+  if (start == attach)
+    start = main;
+  const Children now = BuildChildren(tree);
+  // The reference: the parent upstream of the take-off, then the side branch's route and its chain.
+  std::vector<int> up{attach};
+  for (double arc = 0.0; tree.parent[up.back()] >= 0 && arc < options.parentReachMm;)
+  {
+    const int p = tree.parent[up.back()];
+    arc += Distance(position[p], position[up.back()]);
+    up.push_back(p);
+  }
+  std::vector<int> reference(up.rbegin(), up.rend());
+  const std::size_t searchEnd = reference.size();
+  std::vector<int> route{side.parting};
+  while (route.back() != attach && tree.parent[route.back()] >= 0)
+    route.push_back(tree.parent[route.back()]);
+  if (route.back() != attach)
+    return;
+  reference.insert(reference.end(), route.rbegin() + 1, route.rend());
+  const std::vector<int> down = SidePath(side.parting, now, position, options.parentReachMm, options.shortEndMm);
+  reference.insert(reference.end(), down.begin() + 1, down.end());
+  const std::vector<int> chain = SidePath(start, now, position, options.sideReachMm, options.shortEndMm);
+  const double width = MedianRadius(SidePath(main, now, position, options.sideReachMm, options.shortEndMm), position,
+                                    out.radius, options.sideRadiusReachMm);
+  const std::vector<double> radius = out.radius; // Reroute writes the new route's radii into out
+  const std::vector<Vec3> at = out.position;
+  Reroute(chain, width, reference, searchEnd, at, radius, now, surface, tets, options, j, out);
+}
+
 } // namespace
 
 PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& position, const std::vector<double>& radius,
@@ -250,6 +408,8 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
       if (cosine > straightest)
         straightest = cosine, main = children.begin(j)[k];
     }
+    int widestMove = -1; // the move of the widest side branch moved at j (index in out.moves)
+    double widestMoved = 0.0;
     for (const int* c = children.begin(j); c != children.end(j); ++c)
     {
       if (*c == main)
@@ -258,106 +418,20 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
       const std::vector<int> parent = ParentPath(j, *c, axis, children, position, radius, options.parentReachMm);
       if (parent.size() < 3)
         continue;
-      // The parting: the first side node a ball of the side branch's own radius around which is
-      // clear of the parent's (node radii dip in the crotch, so the branch's median radius is used).
       const double sideRadius = MedianRadius(side, position, radius, options.sideRadiusReachMm);
-      std::size_t part = 0;
-      for (; part < side.size(); ++part)
-      {
-        const auto [d, k] = NearestOnPath(position[side[part]], parent, position);
-        if (d >= radius[parent[k]] + sideRadius)
-          break;
-      }
-      if (part == side.size())
-        continue;
-      // The side branch's own axis past the parting, followed back to the parent's axis.
-      const double fitLength = std::max(options.minFitMm, options.fitRadii * sideRadius);
-      std::vector<Vec3> fit{position[side[part]]};
-      double link = 0.0;
-      for (std::size_t k = part + 1; k < side.size() && link < fitLength; ++k)
-      {
-        link += Distance(position[side[k - 1]], position[side[k]]);
-        fit.push_back(position[side[k]]);
-      }
-      if (fit.size() < 3)
-        continue;
-      auto [centre, u] = FitLine(fit);
-      if (Dot(u, fit.back() - fit.front()) > 0.0)
-        u = -1.0 * u; // point back, toward the parent
-      const Vec3 to = position[side[part]];
-      const Approach meet = RayToPath(centre, u, parent, position);
-      const int attach = parent[meet.index];
-      if (!(meet.distance <= radius[attach]))
-        continue; // the continuation misses the parent's lumen: keep the branch as it is
-      if (!tree.Contains(attach) || !tree.Contains(side[part]))
-        continue; // an earlier move took the nodes
-      // Nodes on the straight line from the take-off to the parting, spaced as the side's nodes are.
-      const Vec3 from = meet.point;
-      const double length = Distance(from, to);
-      const double spacing = std::max(0.05, link / double(fit.size() - 1));
-      const int steps = int(length / spacing);
-      std::vector<int> route;
-      std::vector<Vec3> places;
-      int hint = side[part];
-      bool ok = true;
-      Vec3 previous = out.position[attach];
-      for (int s = 1; s < steps && ok; ++s)
-      {
-        const Vec3 x = from + (double(s) / double(steps)) * (to - from);
-        const int t = LocateTet(tets, hint, x);
-        if (t < 0 || tree.Contains(t) || std::find(route.begin(), route.end(), t) != route.end())
-          continue;
-        ok = surface.Inside(x) && !surface.Crosses(previous, x);
-        route.push_back(t), places.push_back(x), previous = x, hint = t;
-      }
-      if (!ok || surface.Crosses(previous, to))
-        continue;
-      // What else hung from the side branch's first part hangs from the nearest node of the new route or
-      // the parent's axis: a groove of the merged lumen (an unbranched end inside the lumen of one of
-      // those) goes, anything else is re-hung.
-      std::vector<int> hanging;
-      for (std::size_t k = 0; k < part; ++k)
-        for (const int* h = children.begin(side[k]); h != children.end(side[k]); ++h)
-          if (*h != side[k + 1] && tree.parent[*h] == side[k])
-            hanging.push_back(*h);
-      for (std::size_t k = 0; k < part; ++k)
-        tree.parent[side[k]] = Tree::kAbsent;
-      int up = attach;
-      for (std::size_t k = 0; k < route.size(); ++k)
-      {
-        tree.parent[route[k]] = up;
-        out.position[route[k]] = places[k];
-        out.radius[route[k]] = surface.WallDistance(places[k]);
-        up = route[k];
-      }
-      tree.parent[side[part]] = up;
-      std::vector<int> onRoute = route; // the new route and the parent's axis (what is still in the tree)
-      onRoute.push_back(side[part]);
-      for (int q : parent)
-        if (tree.Contains(q))
-          onRoute.push_back(q);
-      auto nearest = [&](const Vec3& p) {
-        return *std::min_element(onRoute.begin(), onRoute.end(), [&](int a, int b) {
-          return Distance(p, out.position[a]) < Distance(p, out.position[b]);
-        });
-      };
-      for (const int h : hanging)
-      {
-        const int leaf = ChainLeaf(h, children, tree);
-        if (leaf >= 0)
-          if (const int n = nearest(out.position[leaf]); Distance(out.position[leaf], out.position[n]) < out.radius[n])
-          {
-            RemoveSubtree(h, children, tree);
-            continue;
-          }
-        const int n = nearest(out.position[h]);
-        if (surface.Crosses(out.position[h], out.position[n]))
-          RemoveSubtree(h, children, tree);
-        else
-          tree.parent[h] = n;
-      }
-      out.moves.push_back({j, attach, side[part], from});
+      if (Reroute(side, sideRadius, parent, parent.size(), position, radius, children, surface, tets, options, j, out) &&
+          sideRadius > widestMoved)
+        widestMoved = sideRadius, widestMove = int(out.moves.size()) - 1;
     }
+    // Branch widths as the parting sees them: the median radius over the first `sideRadiusReachMm` (the
+    // first nodes' radii dip in the crotch).
+    const double mainRadius =
+      widestMove < 0 ? 0.0
+                     : MedianRadius(SidePath(main, children, position, options.sideReachMm, options.shortEndMm), position,
+                                    radius, options.sideRadiusReachMm);
+    if (widestMove >= 0 && widestMoved >= options.symmetricWidth * mainRadius &&
+        Distance(out.moves[std::size_t(widestMove)].takeOff, position[j]) >= mainRadius) // a merged part to re-route
+      RerouteContinuation(j, main, out.moves[std::size_t(widestMove)], surface, tets, options, out);
   }
   if (!out.moves.empty())
   {

@@ -2,13 +2,16 @@
 // Stage `junction`: on a Y whose side branch leaves at a known angle, the branch point lies at the
 // true take-off within half a parent radius at 15, 30 and 90 degrees, and nowhere is it further from
 // it than without the stage. Not met (README): at 60 degrees it stays 1.9 mm (1.3 parent radii) off.
+// On a symmetric Y (20 and 30 degrees between the daughters) both follow their own axes (d/r <= 0.1).
 #include "ArteryPipeline.h"
 #include "TestMeshes.h"
 #include "TreeUtils.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 using namespace medialabc;
 using medialabc::testing::Capsule;
@@ -92,3 +95,63 @@ INSTANTIATE_TEST_SUITE_P(Angles, JunctionOnAY, ::testing::Values(15.0, 30.0, 60.
                          [](const ::testing::TestParamInfo<double>& info) {
                            return std::to_string(int(info.param)) + "deg";
                          });
+
+namespace {
+
+/// Distance from p to the axis's links (each node to its parent).
+double DistanceToAxis(const ArteryResult& r, const Vec3& p)
+{
+  double best = std::numeric_limits<double>::infinity();
+  for (int n : Members(r.axis))
+  {
+    const int q = r.axis.parent[n];
+    const Vec3 &a = r.axisPosition[n], &b = q >= 0 ? r.axisPosition[q] : r.axisPosition[n];
+    const Vec3 ab = b - a;
+    const double t = Dot(ab, ab) > 0 ? std::clamp(Dot(p - a, ab) / Dot(ab, ab), 0.0, 1.0) : 0.0;
+    best = std::min(best, Distance(p, a + t * ab));
+  }
+  return best;
+}
+
+/// The worst d/r along both daughters of a symmetric Y (from 1.5 radii past the take-off on), and its
+/// branch points: each daughter leaves the parent at `degrees` on either side.
+std::pair<double, std::vector<Vec3>> SymmetricY(double degrees, bool placeJunctions)
+{
+  const double a = degrees * M_PI / 180.0, r = 1.0;
+  const Vec3 tips[2] = {kTakeOff + 25.0 * Vec3{std::cos(a), std::sin(a), 0.0},
+                        kTakeOff + 25.0 * Vec3{std::cos(a), -std::sin(a), 0.0}};
+  const SurfaceMesh mesh = CapsuleUnion({{{0, 0, 0}, kTakeOff, kParentRadius}, {kTakeOff, tips[0], r}, {kTakeOff, tips[1], r}});
+  ArteryPipeline p("Y", "Y", mesh);
+  ArteryParameters params;
+  params.rootPoints = {Rotate({-kParentRadius, 0.0, 0.0})};
+  params.placeJunctions = placeJunctions;
+  p.SetParameters(params);
+  p.Update();
+  double worst = 0.0;
+  for (const Vec3& tip : tips)
+    for (double s = 1.5 * r; s < 25.0 - 2.0 * r; s += 0.25)
+      worst = std::max(worst, DistanceToAxis(p.Result(), Rotate(kTakeOff + (s / 25.0) * (tip - kTakeOff))) / r);
+  return {worst, BranchPoints(p.Result())};
+}
+
+} // namespace
+
+// A near-symmetric acute Y (issue 13): both daughters' axes ran through the merged lumen between them;
+// `junction` re-routes the continuing daughter too, so both leave from the true take-off.
+TEST(JunctionOnASymmetricY, BothDaughtersFollowTheirOwnAxes)
+{
+  for (double degrees : {10.0, 15.0})
+  {
+    const auto [placed, points] = SymmetricY(degrees, true);
+    const auto [unplaced, before] = SymmetricY(degrees, false);
+    std::cout << 2 * degrees << " degrees between the daughters: worst d/r " << placed << " (" << unplaced
+              << " without the stage)" << std::endl;
+    EXPECT_LT(placed, 0.5 * unplaced) << degrees;
+    EXPECT_LE(placed, 0.1) << degrees; // 0.26-0.28 when only the side daughter is re-routed
+    ASSERT_FALSE(points.empty());
+    double nearest = std::numeric_limits<double>::infinity();
+    for (const Vec3& b : points)
+      nearest = std::min(nearest, Distance(b, Rotate(kTakeOff)));
+    EXPECT_LE(nearest, 0.5 * kParentRadius) << degrees;
+  }
+}
