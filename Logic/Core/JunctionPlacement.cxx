@@ -215,12 +215,13 @@ Approach RayToPath(const Vec3& m, const Vec3& u, const std::vector<int>& path, c
 
 /// The junction's move of one chain (stage docs in the header): `side` leaves `reference` (the axis it
 /// parts from, nodes in order from upstream), of radius `sideRadius`; its take-off is sought on
-/// reference[0, searchEnd). `position`, `radius` and `children` are the geometry and links the chain and
-/// the reference were taken from; the tree, positions and radii changed are `out`'s. True when moved.
+/// reference[0, searchEnd), and within `within` mm of `near` when that is given. `position`, `radius` and
+/// `children` are the geometry and links the chain and the reference were taken from; the tree,
+/// positions and radii changed are `out`'s. True when moved.
 bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<int>& reference, std::size_t searchEnd,
              const std::vector<Vec3>& position, const std::vector<double>& radius, const Children& children,
              const SurfaceQuery& surface, const TetMesh& tets, const JunctionOptions& options, int branchPoint,
-             PlacedJunctions& out)
+             PlacedJunctions& out, const Vec3* near = nullptr, double within = 0.0)
 {
   Tree& tree = out.axis;
   const std::vector<int>& parent = reference;
@@ -255,6 +256,8 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
   const int attach = parent[meet.index];
   if (!(meet.distance <= radius[attach]))
     return false; // the continuation misses the parent's lumen: keep the branch as it is
+  if (near && !(Distance(meet.point, *near) <= within))
+    return false; // not where it was to be
   if (!tree.Contains(attach) || !tree.Contains(side[part]))
     return false; // an earlier move took the nodes
   // Nodes on the straight line from the take-off to the parting, spaced as the side's nodes are.
@@ -326,8 +329,8 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
   return true;
 }
 
-/// A near-symmetric Y: the continuing chain `main` of branch point `j` ran through the merged lumen too,
-/// between the two daughters, after `side`'s move. It is re-routed as a side branch of the axis made of
+/// The continuing chain `main` of branch point `j` ran through the merged lumen too, between the two
+/// daughters (most in a near-symmetric Y), when `side`'s take-off moved well upstream. It is re-routed as a side branch of the axis made of
 /// the parent upstream of the new take-off and the side branch's new route, its take-off sought upstream
 /// of (or at) that take-off, so both daughters leave from there. On the current tree.
 void RerouteContinuation(int j, int main, const JunctionMove& side, const SurfaceQuery& surface, const TetMesh& tets,
@@ -368,7 +371,8 @@ void RerouteContinuation(int j, int main, const JunctionMove& side, const Surfac
                                     out.radius, options.sideRadiusReachMm);
   const std::vector<double> radius = out.radius; // Reroute writes the new route's radii into out
   const std::vector<Vec3> at = out.position;
-  Reroute(chain, width, reference, searchEnd, at, radius, now, surface, tets, options, j, out);
+  // Both daughters leave from one take-off: the continuation's must be the side branch's, within its radius.
+  Reroute(chain, width, reference, searchEnd, at, radius, now, surface, tets, options, j, out, &side.takeOff, width);
 }
 
 } // namespace
@@ -423,14 +427,15 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
           sideRadius > widestMoved)
         widestMoved = sideRadius, widestMove = int(out.moves.size()) - 1;
     }
-    // Branch widths as the parting sees them: the median radius over the first `sideRadiusReachMm` (the
-    // first nodes' radii dip in the crotch).
+    // The side branch about as wide as the continuation and its take-off moved upstream by a radius of
+    // the continuation or more (radii: medians over `sideRadiusReachMm`, the first nodes' radii dip in
+    // the crotch): the continuation ran through the merged lumen too.
     const double mainRadius =
       widestMove < 0 ? 0.0
                      : MedianRadius(SidePath(main, children, position, options.sideReachMm, options.shortEndMm), position,
                                     radius, options.sideRadiusReachMm);
-    if (widestMove >= 0 && widestMoved >= options.symmetricWidth * mainRadius &&
-        Distance(out.moves[std::size_t(widestMove)].takeOff, position[j]) >= mainRadius) // a merged part to re-route
+    if (widestMove >= 0 && widestMoved >= options.continuationWidth * mainRadius &&
+        Distance(out.moves[std::size_t(widestMove)].takeOff, position[j]) >= mainRadius)
       RerouteContinuation(j, main, out.moves[std::size_t(widestMove)], surface, tets, options, out);
   }
   if (!out.moves.empty())

@@ -21,7 +21,8 @@ struct JunctionOptions
   double sideRadiusReachMm = 10.0; // a side branch's radius: the median over this length of its chain
   double sideReachMm = 25.0;       // how far down a side branch its parting (and the fit) is looked for
   double shortEndMm = 6.0;         // ... passing branch points whose other branches are ends shorter than this
-  double symmetricWidth = 0.70;    // a moved side branch at least this wide (x the continuation's) makes a near-symmetric Y
+  double continuationWidth = 0.6;  // a moved side branch this wide (x the continuation's median radius) or wider
+                                   // has the continuation re-routed too
 };
 
 /// One side branch whose start was moved.
@@ -54,11 +55,12 @@ struct PlacedJunctions
 /// is followed (for its parting and fit) through branch points whose other branches are ends shorter
 /// than `shortEndMm`; what hung from its replaced nodes hangs from the nearest node of the new route or
 /// the parent's axis, or goes if it is an unbranched end inside that node's ball (or its link would
-/// cross the wall); nodes a removal cut off from the root go too. A near-symmetric Y (the widest side
-/// branch moved at least `symmetricWidth` times the continuation's median radius, its take-off moved at
-/// least that radius upstream): the continuation's axis ran through the merged lumen between the two
-/// daughters, so it is re-routed the same way from where it parts from the side branch's new route,
-/// its take-off sought on the parent upstream of (or at) the side branch's.
+/// cross the wall); nodes a removal cut off from the root go too. Where the widest side branch moved
+/// there is at least `continuationWidth` times as wide as the continuation (median radii) and has its
+/// take-off at least the continuation's radius upstream of the branch point, the
+/// continuation's axis ran through the merged lumen too, between the two daughters (it matters most in
+/// a near-symmetric Y): it is re-routed the same way from where it parts from the side branch's new
+/// route, its take-off sought on the parent upstream of (or at) the side branch's.
 /// O(branch points x (parent reach + chain length)) plus a walk through `tets` per new node.
 PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& position, const std::vector<double>& radius,
                                const SurfaceQuery& surface, const TetMesh& tets, const JunctionOptions& options = {});
