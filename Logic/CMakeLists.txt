@@ -9,6 +9,7 @@ add_library(MedialABCCore STATIC
   Core/BackwardTree.cxx
   Core/BifurcationLesion.cxx
   Core/CycleCuts.cxx
+  Core/DelaunayLV.cxx
   Core/ForwardTree.cxx
   Core/HairShaving.cxx
   Core/HeartPipeline.cxx
