@@ -6,6 +6,7 @@
 // The phantom is generated once into $MEDIALABC_BENCH_DIR (default build/bench-phantom) and reused.
 #include "ArterySegmentation.h"
 #include "BackwardTree.h"
+#include "DelaunayLV.h"
 #include "HeartPipeline.h"
 #include "McfSkeleton.h"
 #include "MedialABCIO.h"
@@ -353,7 +354,7 @@ InteractiveHeart& Interactive()
 /// Whether the last Update() rebuilt a CDT or a graph, which a threshold change must never do.
 bool RebuiltMeshes(const HeartPipeline& heart)
 {
-  bool rebuilt = heart.LVRecord("cdt-lv").ran;
+  bool rebuilt = heart.LVRecord("tets-lv").ran;
   for (int a = 0; a < heart.ArteryCount(); ++a)
     rebuilt = rebuilt || heart.Artery(a).Record(Stage::Cdt).ran || heart.Artery(a).Record(Stage::Graph).ran;
   return rebuilt;
@@ -456,16 +457,40 @@ void BM_Query(benchmark::State& state)
 
 // ------------------------------------------------------------------ LV stages
 
-/// Stage `cdt-lv` on the checked LV surface, as HeartPipeline::Update does it.
+/// Stage `tets-lv` with `--lv-tets cdt` on the checked LV surface: TetGen's CDT, as
+/// HeartPipeline::Update does it.
 void BM_CdtLV(benchmark::State& state)
 {
   const HeartPipeline& heart = ReferenceHeart();
   const SurfaceMesh& surface = heart.LV().surface;
   long long size = 0;
+  double volume = 0.0;
   for (auto _ : state)
   {
     const TetMesh tets = ConstrainedDelaunay(surface, heart.LVFile());
-    benchmark::DoNotOptimize(BoundaryFaceTets(tets, surface));
+    benchmark::DoNotOptimize(SurfaceFaceTets(tets, surface));
+    volume = 0.0;
+    for (std::size_t t = 0; t < tets.tets.size(); ++t)
+      volume += TetVolume(tets, int(t));
+    benchmark::DoNotOptimize(volume);
+    size = (long long)tets.tets.size();
+  }
+  state.counters["size"] = double(size);
+  state.counters["volume_vs_delaunay"] = volume / heart.LV().volume - 1.0;
+}
+
+/// Stage `tets-lv` (the default, `--lv-tets delaunay`) on the checked LV surface: the Delaunay cells
+/// inside it, as HeartPipeline::Update does it.
+void BM_DelaunayLV(benchmark::State& state)
+{
+  const HeartPipeline& heart = ReferenceHeart();
+  const SurfaceMesh& surface = heart.LV().surface;
+  long long size = 0;
+  InteriorDelaunayStats stats;
+  for (auto _ : state)
+  {
+    const TetMesh tets = InteriorDelaunay(surface, heart.LVFile(), &stats);
+    benchmark::DoNotOptimize(SurfaceFaceTets(tets, surface));
     double volume = 0.0;
     for (std::size_t t = 0; t < tets.tets.size(); ++t)
       volume += TetVolume(tets, int(t));
@@ -473,7 +498,9 @@ void BM_CdtLV(benchmark::State& state)
     size = (long long)tets.tets.size();
   }
   state.counters["size"] = double(size);
-  if (size != heart.LVRecord("cdt-lv").size)
+  state.counters["missing_facets"] = double(stats.missingFacets);
+  state.counters["exact_tests"] = double(stats.exactTests);
+  if (heart.LV().tetsMethod != LVTets::Delaunay || size != heart.LVRecord("tets-lv").size)
     state.SkipWithError("the replica's tet count differs from HeartPipeline's: update BenchmarkStages.cxx");
 }
 
@@ -538,6 +565,7 @@ void RegisterAll()
   Register("BM_LogicThetaMaxChange", 20, BM_LogicThetaMaxChange);
   Register("BM_Query", 0, BM_Query)->Unit(benchmark::kMicrosecond);
   Register("BM_CdtLV", 3, BM_CdtLV);
+  Register("BM_DelaunayLV", 5, BM_DelaunayLV);
   Register("BM_SegmentLV", 5, BM_SegmentLV);
   Register("BM_CgalMcfSkeleton", 3, BM_CgalMcfSkeleton);
 }

@@ -202,6 +202,13 @@ int Run(const std::vector<std::string>& args)
         throw UsageError("--assignment must be nearest or paper, got '" + v + "'");
       common.assignment = heartParameters.lvAssignment = v == "paper" ? Assignment::Paper : Assignment::Nearest;
     }
+    else if (a == "--lv-tets")
+    {
+      const std::string& v = value();
+      if (v != "delaunay" && v != "cdt")
+        throw UsageError("--lv-tets must be delaunay or cdt, got '" + v + "'");
+      heartParameters.lvTets = v == "cdt" ? LVTets::Cdt : LVTets::Delaunay;
+    }
     else if (a == "--no-territory")
     {
       const double v = ParseNumber(value(), a);
@@ -314,6 +321,8 @@ int Run(const std::vector<std::string>& args)
       inputs.common.thetaMaxDegrees = common.thetaMaxDegrees;
     if (given.count("--assignment"))
       inputs.common.assignment = inputs.heart.lvAssignment = common.assignment;
+    if (given.count("--lv-tets"))
+      inputs.heart.lvTets = heartParameters.lvTets;
     if (given.count("--no-territory"))
       inputs.heart.noTerritorySegments = heartParameters.noTerritorySegments;
     if (given.count("--no-prune"))

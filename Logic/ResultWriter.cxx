@@ -441,7 +441,7 @@ void WriteResults(const std::string& dir, const HeartPipeline& heart, nlohmann::
   if (lv)
   {
     nlohmann::json stages = nlohmann::json::object();
-    for (const char* s : {"check", "cdt-lv", "segment-lv"})
+    for (const char* s : {"check", "tets-lv", "segment-lv"})
     {
       const StageRecord& rec = heart.LVRecord(s);
       stages[s] = {{"size", rec.size}, {"ms", rec.milliseconds}, {"ran", rec.ran}};
@@ -450,6 +450,7 @@ void WriteResults(const std::string& dir, const HeartPipeline& heart, nlohmann::
                      {"diagnostics", DiagnosticsJson(heart.LV().diagnostics)},
                      {"cells", heart.LV().tets.tets.size()},
                      {"volume_mm3", heart.LV().volume},
+                     {"tets", LVTetsAsString(heart.LV().tetsMethod)},
                      {"assignment", AssignmentAsString(heart.Parameters().lvAssignment)},
                      {"no_territory_segments", heart.Parameters().noTerritorySegments},
                      {"stages", stages}};

@@ -59,6 +59,7 @@ void vtkSlicerMedialABCLogic::PrintSelf(ostream& os, vtkIndent indent)
      << (p.thetaMaxDegrees ? Number(*p.thetaMaxDegrees) + " degrees" : Number(p.thetaMaxPercentile) + " percentile")
      << "\n";
   os << indent << "Assignment: " << GetAssignmentAsString(int(p.assignment)) << "\n";
+  os << indent << "LVTetsMethod: " << GetLVTetsMethodAsString(int(this->Internal->heartParameters.lvTets)) << "\n";
   os << indent << "Prune: " << p.prune << "\n";
   os << indent << "Recenter: " << p.recenter << "\n";
   os << indent << "PlaceJunctions: " << p.placeJunctions << "\n";
@@ -81,6 +82,19 @@ int vtkSlicerMedialABCLogic::GetAssignmentFromString(const char* name)
   for (int a = 0; a < Assignment_Last; ++a)
     if (name && std::strcmp(name, GetAssignmentAsString(a)) == 0)
       return a;
+  return -1;
+}
+
+const char* vtkSlicerMedialABCLogic::GetLVTetsMethodAsString(int method)
+{
+  return method >= 0 && method < LVTetsMethod_Last ? LVTetsAsString(medialabc::LVTets(method)) : "";
+}
+
+int vtkSlicerMedialABCLogic::GetLVTetsMethodFromString(const char* name)
+{
+  for (int m = 0; m < LVTetsMethod_Last; ++m)
+    if (name && std::strcmp(name, GetLVTetsMethodAsString(m)) == 0)
+      return m;
   return -1;
 }
 
@@ -457,6 +471,16 @@ void vtkSlicerMedialABCLogic::SetAssignment(int assignment)
 
 int vtkSlicerMedialABCLogic::GetAssignment() { return int(this->Internal->common.assignment); }
 
+void vtkSlicerMedialABCLogic::SetLVTetsMethod(int method)
+{
+  if (int(this->Internal->heartParameters.lvTets) == method)
+    return;
+  this->Internal->heartParameters.lvTets = medialabc::LVTets(method); // checked by Update()
+  this->Modified();
+}
+
+int vtkSlicerMedialABCLogic::GetLVTetsMethod() { return int(this->Internal->heartParameters.lvTets); }
+
 namespace {
 
 /// Sets `field` and tells whether it changed.
@@ -584,6 +608,8 @@ bool vtkSlicerMedialABCLogic::Update()
       throw Error("theta_max must lie in (0, 180] degrees, got " + Number(*common.thetaMaxDegrees));
     if (int(common.assignment) < 0 || int(common.assignment) >= Assignment_Last)
       throw Error("the assignment must be nearest or paper, got " + std::to_string(int(common.assignment)));
+    if (int(in.heartParameters.lvTets) < 0 || int(in.heartParameters.lvTets) >= LVTetsMethod_Last)
+      throw Error("the LV's tets must be delaunay or cdt, got " + std::to_string(int(in.heartParameters.lvTets)));
     if (!in.heartParameters.noTerritorySegments.empty() && !in.heart.HasLV())
       throw Error("segments without territory need an LV surface");
     for (std::size_t a = 0; a < in.arteries.size(); ++a)
@@ -613,7 +639,7 @@ bool vtkSlicerMedialABCLogic::Update()
       in.progressStage = stage;
       const int position = artery >= 0 ? artery * kStageCount + std::max(0, StageIndex(stage))
                            : std::strcmp(stage, "segment-lv") == 0 ? arteryCount * kStageCount
-                                                                 : 0; // check, cdt-lv: beside the arteries
+                                                                 : 0; // check, tets-lv: beside the arteries
       fraction = std::max(fraction, position / fullRun);
       try
       {

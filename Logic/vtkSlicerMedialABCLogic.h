@@ -53,6 +53,17 @@ public:
   /// -1 for an unknown name.
   static int GetAssignmentFromString(const char* name);
 
+  /// The core's medialabc::LVTets: how stage `tets-lv` makes the LV's tets.
+  enum LVTetsMethodType
+  {
+    LVTetsDelaunay = int(medialabc::LVTets::Delaunay), // the Delaunay cells inside the LV (default)
+    LVTetsCdt = int(medialabc::LVTets::Cdt),           // TetGen's constrained Delaunay tetrahedralization
+    LVTetsMethod_Last
+  };
+  static const char* GetLVTetsMethodAsString(int method);
+  /// -1 for an unknown name.
+  static int GetLVTetsMethodFromString(const char* name);
+
   /// Stage names of docs/DESIGN.md, in pipeline order (artery stages `check` .. `segment-artery`).
   static int GetNumberOfStages();
   static const char* GetStageName(int stage);
@@ -131,6 +142,11 @@ public:
   void SetRepair(bool repair);
   bool GetRepair();
   vtkBooleanMacro(Repair, bool);
+  /// LVTetsDelaunay or LVTetsCdt, for `tets-lv` (`--lv-tets`); a change rebuilds the LV's tets.
+  void SetLVTetsMethod(int method);
+  int GetLVTetsMethod();
+  void SetLVTetsMethodFromString(const char* name) { this->SetLVTetsMethod(GetLVTetsMethodFromString(name)); }
+  const char* GetLVTetsMethodAsString() { return GetLVTetsMethodAsString(this->GetLVTetsMethod()); }
   /// A global SegmentId whose nodes supply no myocardium (`--no-territory`); needs an LV.
   void AddNoTerritorySegment(int segmentId);
   void RemoveAllNoTerritorySegments();
@@ -192,7 +208,7 @@ public:
   double GetLVVolume();
 
   /// Per stage of the last Update(): wall time (ms), whether it was recomputed, and its size (faces, tets,
-  /// links, tree nodes, segments). `artery` -1 is the LV, whose stages are `check`, `cdt-lv`, `segment-lv`.
+  /// links, tree nodes, segments). `artery` -1 is the LV, whose stages are `check`, `tets-lv`, `segment-lv`.
   /// An unknown stage gives -1 (milliseconds, size) or false.
   double GetStageMilliseconds(int artery, const char* stage);
   bool GetStageRecomputed(int artery, const char* stage);

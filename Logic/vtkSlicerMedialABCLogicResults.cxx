@@ -27,7 +27,7 @@ using namespace medialabc;
 
 namespace {
 
-const char* const kLVStages[] = {"check", "cdt-lv", "segment-lv"};
+const char* const kLVStages[] = {"check", "tets-lv", "segment-lv"};
 
 bool IsLVStage(const char* name)
 {

@@ -409,7 +409,7 @@ void qSlicerMedialABCModuleWidget::updateStageTree()
   if (logic->HasLVSurface())
   {
     std::vector<qSlicerMedialABCInputsWidget::Stage> stages;
-    for (const char* s : {"check", "cdt-lv", "segment-lv"}) // artery -1: the LV's stages
+    for (const char* s : {"check", "tets-lv", "segment-lv"}) // artery -1: the LV's stages
       stages.push_back(stage(-1, s));
     inputs->addStages("LV", stages, false);
   }

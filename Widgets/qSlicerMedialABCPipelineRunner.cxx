@@ -80,7 +80,7 @@ bool qSlicerMedialABCPipelineRunner::start(const RunInputs& inputs, const std::v
   this->Error.clear();
   this->Cancelled = false;
   this->CancelRequested = false;
-  // One Update of the logic (the LV's check and cdt-lv on a second thread beside the arteries); its
+  // One Update of the logic (the LV's check and tets-lv on a second thread beside the arteries); its
   // progress function reports each stage before it runs; cancel() stops the run there.
   const int steps = logic->GetNumberOfArteries() * logic->GetNumberOfStages() + (logic->HasLVSurface() ? 3 : 0);
   std::vector<QString> names;

@@ -53,7 +53,7 @@ public:
   int nearestArtery(const medialabc::Vec3& p) const;
 
 signals:
-  /// `step` of `steps` stages started; `what` names the one starting now ("FILE: stage", "the LV: cdt-lv").
+  /// `step` of `steps` stages started; `what` names the one starting now ("FILE: stage", "the LV: tets-lv").
   void progress(int step, int steps, const QString& what);
   void finished(bool success, const QString& error, bool cancelled);
 

@@ -28,7 +28,7 @@ LV_FACES = 70000
 ARTERY_STAGES = ["check", "cdt", "graph", "forward", "backward", "outrageous", "shave", "straighten",
                  "prune", "recenter", "junction", "segment-axis", "segment-artery"]
 AXIS_STAGES = ARTERY_STAGES[:ARTERY_STAGES.index("segment-axis") + 1]  # what MCF skeletonization replaces
-LV_STAGES = {"lv-check": "check", "cdt-lv": "cdt-lv", "segment-lv": "segment-lv"}  # column -> summary key
+LV_STAGES = {"lv-check": "check", "tets-lv": "tets-lv", "segment-lv": "segment-lv"}  # column -> summary key
 
 
 def tool(build, name):

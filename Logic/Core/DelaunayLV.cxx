@@ -29,25 +29,24 @@ using Cell = Delaunay::Cell_handle;
 
 constexpr signed char kInside = 1, kOutside = -1;
 
-/// Whether a plane through a, x, y weakly separates the cone at a over p, q, r from the wedge at a
-/// over b, t (all signs exact). A collinear a, x, y spans no plane.
-bool Separates(const Point& a, const Point& x, const Point& y, const Point* cone, const Point* wedge)
+/// Whether the plane through a and generators i, j of g (p, q, r of the cell's cone at a, then b, t
+/// of the triangle's wedge at a) weakly separates the cone from the wedge. The two generators that
+/// span the plane lie on it and are not evaluated: a predicate that is exactly zero costs CGAL's exact
+/// arithmetic. A collinear a, g[i], g[j] spans no plane.
+bool Separates(const Point& a, const Point* g, int i, int j)
 {
-  if (CGAL::collinear(a, x, y))
+  if (CGAL::collinear(a, g[i], g[j]))
     return false;
   bool conePos = true, coneNeg = true, wedgePos = true, wedgeNeg = true;
-  for (int i = 0; i < 3; ++i)
-  {
-    const CGAL::Orientation o = CGAL::orientation(a, x, y, cone[i]);
-    conePos = conePos && o != CGAL::NEGATIVE;
-    coneNeg = coneNeg && o != CGAL::POSITIVE;
-  }
-  for (int i = 0; i < 2; ++i)
-  {
-    const CGAL::Orientation o = CGAL::orientation(a, x, y, wedge[i]);
-    wedgePos = wedgePos && o != CGAL::NEGATIVE;
-    wedgeNeg = wedgeNeg && o != CGAL::POSITIVE;
-  }
+  for (int k = 0; k < 5; ++k)
+    if (k != i && k != j)
+    {
+      const CGAL::Orientation o = CGAL::orientation(a, g[i], g[j], g[k]);
+      bool& pos = k < 3 ? conePos : wedgePos;
+      bool& neg = k < 3 ? coneNeg : wedgeNeg;
+      pos = pos && o != CGAL::NEGATIVE;
+      neg = neg && o != CGAL::POSITIVE;
+    }
   return (conePos && wedgeNeg) || (coneNeg && wedgePos);
 }
 
@@ -57,23 +56,31 @@ bool Separates(const Point& a, const Point& x, const Point& y, const Point* cone
 /// the candidates (a Minkowski sum's facets) are the planes through a and two of the generators.
 bool CutsAtVertex(const Point& a, const Point& p, const Point& q, const Point& r, const Point& b, const Point& t)
 {
-  const Point cone[3] = {p, q, r}, wedge[2] = {b, t};
+  const Point g[5] = {p, q, r, b, t};
   // The triangle's own plane first: it rejects most cells of a vertex's star.
-  if (Separates(a, b, t, cone, wedge))
+  CGAL::Orientation side[3];
+  bool above = true, below = true;
+  for (int k = 0; k < 3; ++k)
+  {
+    side[k] = CGAL::orientation(a, b, t, g[k]);
+    above = above && side[k] != CGAL::NEGATIVE;
+    below = below && side[k] != CGAL::POSITIVE;
+  }
+  if (above || below)
   {
     // Disjoint interiors, but a facet of the cell through a may lie in the triangle's plane: the
     // flood must not cross it, so the cell counts as cut (rare: flat stretches of surface).
-    for (int i = 0; i < 3; ++i)
-      if (CGAL::orientation(a, b, t, cone[i]) == CGAL::ZERO && CGAL::orientation(a, b, t, cone[(i + 1) % 3]) == CGAL::ZERO)
+    for (int k = 0; k < 3; ++k)
+      if (side[k] == CGAL::ZERO && side[(k + 1) % 3] == CGAL::ZERO)
         return true;
     return false;
   }
-  for (int i = 0; i < 3; ++i)
-    if (Separates(a, cone[i], cone[(i + 1) % 3], cone, wedge))
+  for (int k = 0; k < 3; ++k)
+    if (Separates(a, g, k, (k + 1) % 3))
       return false;
-  for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 2; ++j)
-      if (Separates(a, cone[i], wedge[j], cone, wedge))
+  for (int k = 0; k < 3; ++k)
+    for (int w = 3; w < 5; ++w)
+      if (Separates(a, g, k, w))
         return false;
   return true;
 }
@@ -87,23 +94,20 @@ bool CutsAtEdge(const Point& a, const Point& b, const Point& p, const Point& q, 
          (toQ == CGAL::ZERO || toQ == CGAL::orientation(a, b, q, p));
 }
 
-/// Whether surface triangle `tri` may hold points of both sides inside finite cell c, or lie on one
-/// of its facets: then neither its side nor a flood across it can be trusted. Exact, conservative
-/// only where they share no vertex (touching counts).
-bool Cuts(const Cell& c, const std::array<int, 3>& tri, const std::vector<Point>& point)
+/// Whether surface triangle `tri` may hold points of both sides inside the cell on vertices `cell`,
+/// or lie on one of its facets: then neither its side nor a flood across it can be trusted. Exact,
+/// conservative only where they share no vertex (touching counts).
+bool Cuts(const std::array<int, 4>& cell, const std::array<int, 3>& tri, const std::vector<Point>& point)
 {
-  int sharedCell[4], otherCell[4], sharedCount = 0, otherCount = 0;
+  int shared[4], other[4], sharedCount = 0, otherCount = 0;
   bool triShared[3] = {false, false, false};
-  for (int k = 0; k < 4; ++k)
+  for (int id : cell)
   {
-    const int id = c->vertex(k)->info();
-    bool shared = false;
+    bool isShared = false;
     for (int j = 0; j < 3; ++j)
       if (tri[j] == id)
-      {
-        shared = triShared[j] = true;
-      }
-    (shared ? sharedCell[sharedCount++] : otherCell[otherCount++]) = id;
+        isShared = triShared[j] = true;
+    (isShared ? shared[sharedCount++] : other[otherCount++]) = id;
   }
   int triOther[3], triOtherCount = 0;
   for (int j = 0; j < 3; ++j)
@@ -112,15 +116,14 @@ bool Cuts(const Cell& c, const std::array<int, 3>& tri, const std::vector<Point>
   switch (sharedCount)
   {
   case 0:
-    return CGAL::do_intersect(Kernel::Tetrahedron_3(point[otherCell[0]], point[otherCell[1]], point[otherCell[2]], point[otherCell[3]]),
+    return CGAL::do_intersect(Kernel::Tetrahedron_3(point[other[0]], point[other[1]], point[other[2]], point[other[3]]),
                               Kernel::Triangle_3(point[tri[0]], point[tri[1]], point[tri[2]]));
   case 1:
-    return CutsAtVertex(point[sharedCell[0]], point[otherCell[0]], point[otherCell[1]], point[otherCell[2]],
-                        point[triOther[0]], point[triOther[1]]);
+    return CutsAtVertex(point[shared[0]], point[other[0]], point[other[1]], point[other[2]], point[triOther[0]],
+                        point[triOther[1]]);
   case 2:
-    return CutsAtEdge(point[sharedCell[0]], point[sharedCell[1]], point[otherCell[0]], point[otherCell[1]],
-                      point[triOther[0]]);
-  default: // the triangle is a facet of c: it was found as one
+    return CutsAtEdge(point[shared[0]], point[shared[1]], point[other[0]], point[other[1]], point[triOther[0]]);
+  default: // the triangle is a facet of the cell: it was found as one
     return false;
   }
 }
@@ -140,43 +143,46 @@ TetMesh InteriorDelaunay(const SurfaceMesh& surface, const std::string& file, In
     throw Error(file + ": the LV surface's vertices span no volume");
   if (int(dt.number_of_vertices()) != n)
     throw Error(file + ": the LV surface has coincident vertices");
-  std::vector<Delaunay::Vertex_handle> vertex(n);
-  for (auto v : dt.finite_vertex_handles())
-    vertex[v->info()] = v;
-  std::vector<Cell> cells;
-  cells.reserve(dt.number_of_finite_cells());
-  for (Cell c : dt.all_cell_handles())
-    c->info() = -1;
-  for (Cell c : dt.finite_cell_handles())
-  {
-    c->info() = int(cells.size());
-    cells.push_back(c);
-  }
-  const int cellCount = int(cells.size());
 
-  // Vertex -> its finite cells, for the stars of the triangles that are not facets.
-  std::vector<int> first(n + 1, 0), incident(4 * std::size_t(cellCount));
-  for (Cell c : cells)
+  // The finite cells as flat arrays: vertex ids, and the cell across each facet (-1: an infinite one).
+  int cellCount = 0;
+  for (Cell c : dt.all_cell_handles())
+    c->info() = dt.is_infinite(c) ? -1 : cellCount++;
+  std::vector<std::array<int, 4>> cellVertex(cellCount), cellNeighbor(cellCount);
+  for (Cell c : dt.finite_cell_handles())
     for (int k = 0; k < 4; ++k)
-      ++first[c->vertex(k)->info() + 1];
+    {
+      cellVertex[c->info()][k] = c->vertex(k)->info();
+      cellNeighbor[c->info()][k] = c->neighbor(k)->info();
+    }
+  dt.clear();
+
+  // Vertex -> its cells (CSR), for facet look-ups and the stars of the triangles that are not facets.
+  std::vector<int> first(n + 1, 0), incident(4 * std::size_t(cellCount));
+  for (const auto& cell : cellVertex)
+    for (int v : cell)
+      ++first[v + 1];
   for (int v = 0; v < n; ++v)
     first[v + 1] += first[v];
   {
     std::vector<int> next(first.begin(), first.end() - 1);
     for (int id = 0; id < cellCount; ++id)
-      for (int k = 0; k < 4; ++k)
-        incident[next[cells[id]->vertex(k)->info()]++] = id;
+      for (int v : cellVertex[id])
+        incident[next[v]++] = id;
   }
+  auto indexOf = [&](int id, int v) {
+    const auto& cell = cellVertex[id];
+    return cell[0] == v ? 0 : cell[1] == v ? 1 : cell[2] == v ? 2 : cell[3] == v ? 3 : -1;
+  };
 
   // Surface triangles that are Delaunay facets: each tells the side of its two cells.
   std::vector<signed char> side(cellCount, 0), claim(cellCount, 0);
   std::vector<unsigned char> surfaceFacet(cellCount, 0); // bit k: the facet opposite vertex k
   std::vector<char> cut(cellCount, 0);
   std::vector<int> missing;
-  auto mark = [&](const Cell& c, int facet, signed char s) {
-    if (dt.is_infinite(c))
+  auto mark = [&](int id, int facet, signed char s) {
+    if (id < 0)
       return;
-    const int id = c->info();
     surfaceFacet[id] |= (unsigned char)(1u << facet);
     if (claim[id] != 0 && claim[id] != s) // two of its facets disagree: it holds both sides
       cut[id] = 1;
@@ -185,20 +191,25 @@ TetMesh InteriorDelaunay(const SurfaceMesh& surface, const std::string& file, In
   for (std::size_t f = 0; f < surface.triangles.size(); ++f)
   {
     const auto& tri = surface.triangles[f];
-    Cell c;
-    int i = 0, j = 0, k = 0;
-    if (!dt.is_facet(vertex[tri[0]], vertex[tri[1]], vertex[tri[2]], c, i, j, k))
+    int c = -1, l = -1;
+    for (int e = first[tri[0]]; e < first[tri[0] + 1] && c < 0; ++e)
+      if (indexOf(incident[e], tri[1]) >= 0 && indexOf(incident[e], tri[2]) >= 0)
+      {
+        c = incident[e];
+        l = 6 - indexOf(c, tri[0]) - indexOf(c, tri[1]) - indexOf(c, tri[2]);
+      }
+    if (c < 0) // every facet has a finite cell, which lies in the star of each of its corners
     {
       missing.push_back(int(f));
       continue;
     }
-    const int l = 6 - i - j - k;
-    const Cell other = c->neighbor(l);
     // The surface faces outward: the cell whose far vertex lies where the normal points is outside.
-    const bool cOutside = dt.is_infinite(c) || CGAL::orientation(point[tri[0]], point[tri[1]], point[tri[2]],
-                                                                  c->vertex(l)->point()) == CGAL::POSITIVE;
+    const bool cOutside =
+      CGAL::orientation(point[tri[0]], point[tri[1]], point[tri[2]], point[cellVertex[c][l]]) == CGAL::POSITIVE;
+    const int other = cellNeighbor[c][l];
     mark(c, l, cOutside ? kOutside : kInside);
-    mark(other, other->index(c), cOutside ? kInside : kOutside);
+    if (other >= 0)
+      mark(other, 6 - indexOf(other, tri[0]) - indexOf(other, tri[1]) - indexOf(other, tri[2]), cOutside ? kInside : kOutside);
   }
 
   // The cells a missing triangle cuts: a walk from the stars of its corners across cut cells (the
@@ -209,10 +220,10 @@ TetMesh InteriorDelaunay(const SurfaceMesh& surface, const std::string& file, In
     const auto& tri = surface.triangles[missing[m]];
     walk.clear();
     auto visit = [&](int id) {
-      if (testedFor[id] == int(m))
+      if (id < 0 || testedFor[id] == int(m))
         return;
       testedFor[id] = int(m);
-      if (Cuts(cells[id], tri, point))
+      if (Cuts(cellVertex[id], tri, point))
       {
         cut[id] = 1;
         walk.push_back(id);
@@ -222,12 +233,8 @@ TetMesh InteriorDelaunay(const SurfaceMesh& surface, const std::string& file, In
       for (int e = first[v]; e < first[v + 1]; ++e)
         visit(incident[e]);
     for (std::size_t w = 0; w < walk.size(); ++w)
-      for (int k = 0; k < 4; ++k)
-      {
-        const Cell nb = cells[walk[w]]->neighbor(k);
-        if (!dt.is_infinite(nb))
-          visit(nb->info());
-      }
+      for (int nb : cellNeighbor[walk[w]])
+        visit(nb);
   }
 
   std::unique_ptr<SurfaceQuery> query;
@@ -235,11 +242,9 @@ TetMesh InteriorDelaunay(const SurfaceMesh& surface, const std::string& file, In
   auto testExactly = [&](int id) {
     if (!query)
       query = std::make_unique<SurfaceQuery>(surface);
-    const Cell& c = cells[id];
-    Vec3 centre{0.0, 0.0, 0.0};
-    for (int k = 0; k < 4; ++k)
-      centre = centre + surface.points[c->vertex(k)->info()];
-    side[id] = query->Inside(0.25 * centre) ? kInside : kOutside;
+    const auto& cell = cellVertex[id];
+    const Vec3 centre = 0.25 * (surface.points[cell[0]] + surface.points[cell[1]] + surface.points[cell[2]] + surface.points[cell[3]]);
+    side[id] = query->Inside(centre) ? kInside : kOutside;
     ++exactTests;
   };
   for (int id = 0; id < cellCount; ++id)
@@ -249,12 +254,6 @@ TetMesh InteriorDelaunay(const SurfaceMesh& surface, const std::string& file, In
   // The flood: uncut cells keep the side of their surface facets, the infinite cells are outside,
   // and a facet that is no surface triangle joins two uncut cells of one side.
   std::vector<int> stack;
-  for (int id = 0; id < cellCount; ++id)
-    if (!cut[id] && claim[id] != 0)
-    {
-      side[id] = claim[id];
-      stack.push_back(id);
-    }
   auto reach = [&](int id, signed char s) {
     if (!cut[id] && side[id] == 0)
     {
@@ -262,26 +261,21 @@ TetMesh InteriorDelaunay(const SurfaceMesh& surface, const std::string& file, In
       stack.push_back(id);
     }
   };
-  for (Cell c : dt.all_cell_handles())
-    if (dt.is_infinite(c))
-      for (int k = 0; k < 4; ++k)
-      {
-        const Cell nb = c->neighbor(k);
-        if (!dt.is_infinite(nb) && !(surfaceFacet[nb->info()] >> nb->index(c) & 1))
-          reach(nb->info(), kOutside);
-      }
+  for (int id = 0; id < cellCount; ++id)
+    if (!cut[id] && claim[id] != 0)
+      reach(id, claim[id]);
+  for (int id = 0; id < cellCount; ++id)
+    for (int k = 0; k < 4; ++k)
+      if (cellNeighbor[id][k] < 0 && !(surfaceFacet[id] >> k & 1))
+        reach(id, kOutside);
   auto flood = [&] {
     while (!stack.empty())
     {
       const int id = stack.back();
       stack.pop_back();
       for (int k = 0; k < 4; ++k)
-        if (!(surfaceFacet[id] >> k & 1))
-        {
-          const Cell nb = cells[id]->neighbor(k);
-          if (!dt.is_infinite(nb))
-            reach(nb->info(), side[id]);
-        }
+        if (cellNeighbor[id][k] >= 0 && !(surfaceFacet[id] >> k & 1))
+          reach(cellNeighbor[id][k], side[id]);
     }
   };
   flood();
@@ -293,15 +287,15 @@ TetMesh InteriorDelaunay(const SurfaceMesh& surface, const std::string& file, In
       flood();
     }
 
-  // Every facet between uncut cells must agree with the surface; if one does not, a cut was missed
+  // Every facet of an uncut cell must agree with the surface; if one does not, a cut was missed
   // (it never has been): then every cell is tested on its own.
   bool consistent = true;
   for (int id = 0; id < cellCount && consistent; ++id)
     if (!cut[id])
       for (int k = 0; k < 4; ++k)
       {
-        const Cell nb = cells[id]->neighbor(k);
-        const signed char across = dt.is_infinite(nb) ? kOutside : cut[nb->info()] ? 0 : side[nb->info()];
+        const int nb = cellNeighbor[id][k];
+        const signed char across = nb < 0 ? kOutside : cut[nb] ? 0 : side[nb];
         const bool onSurface = surfaceFacet[id] >> k & 1;
         if (across != 0 && (onSurface ? across == side[id] : across != side[id]))
           consistent = false;
@@ -317,19 +311,18 @@ TetMesh InteriorDelaunay(const SurfaceMesh& surface, const std::string& file, In
     if (side[id] == kInside)
     {
       kept[id] = int(mesh.tets.size());
-      const Cell& c = cells[id];
-      mesh.tets.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
+      mesh.tets.push_back(cellVertex[id]);
     }
+  if (mesh.tets.empty())
+    throw Error(file + ": no Delaunay cell lies inside the LV surface");
   mesh.neighbors.resize(mesh.tets.size());
   for (int id = 0; id < cellCount; ++id)
     if (kept[id] >= 0)
       for (int k = 0; k < 4; ++k)
       {
-        const Cell nb = cells[id]->neighbor(k);
-        mesh.neighbors[kept[id]][k] = dt.is_infinite(nb) ? -1 : kept[nb->info()];
+        const int nb = cellNeighbor[id][k];
+        mesh.neighbors[kept[id]][k] = nb < 0 ? -1 : kept[nb];
       }
-  if (mesh.tets.empty())
-    throw Error(file + ": no Delaunay cell lies inside the LV surface");
   SortTetsSpatially(mesh);
   if (stats)
     *stats = {cellCount, int(missing.size()), exactTests, !consistent};

@@ -2,6 +2,7 @@
 #include "HeartPipeline.h"
 
 #include "ArterySegmentation.h"
+#include "DelaunayLV.h"
 #include "LVSegmentation.h"
 #include "Propagation.h"
 #include "Tetrahedralization.h"
@@ -80,7 +81,7 @@ void HeartPipeline::SetParameters(const HeartParameters& p)
 {
   if (p.lvAssignment != parameters_.lvAssignment || p.noTerritorySegments != parameters_.noTerritorySegments)
     lvSegmentsStale_ = true;
-  if (p.repairLV != parameters_.repairLV)
+  if (p.repairLV != parameters_.repairLV || p.lvTets != parameters_.lvTets)
     lvMeshStale_ = true;
   parameters_ = p;
 }
@@ -105,7 +106,7 @@ std::vector<const ArteryPipeline*> HeartPipeline::Arteries() const
 
 const StageRecord& HeartPipeline::LVRecord(const std::string& stage) const
 {
-  return stage == "check" ? checkRecord_ : stage == "cdt-lv" ? cdtRecord_ : segmentRecord_;
+  return stage == "check" ? checkRecord_ : stage == "tets-lv" ? tetsRecord_ : segmentRecord_;
 }
 
 void HeartPipeline::WarnIfApart()
@@ -132,10 +133,12 @@ void HeartPipeline::UpdateLVMesh(const ProgressCallback& progress)
   proceed("check");
   Timed(checkRecord_, 0, [&] { lv_.surface = CheckedSurface(lvRaw_, lvFile_, parameters_.repairLV, lv_.diagnostics); });
   checkRecord_.size = lv_.diagnostics.faces;
-  proceed("cdt-lv");
-  Timed(cdtRecord_, 0, [&] {
-    lv_.tets = ConstrainedDelaunay(lv_.surface, lvFile_);
-    lv_.faceTet = BoundaryFaceTets(lv_.tets, lv_.surface);
+  proceed("tets-lv");
+  Timed(tetsRecord_, 0, [&] {
+    lv_.tetsMethod = parameters_.lvTets;
+    lv_.tets = lv_.tetsMethod == LVTets::Cdt ? ConstrainedDelaunay(lv_.surface, lvFile_)
+                                             : InteriorDelaunay(lv_.surface, lvFile_);
+    lv_.faceTet = SurfaceFaceTets(lv_.tets, lv_.surface);
     lv_.tetVolume.resize(lv_.tets.tets.size());
     lv_.tetCentre.resize(lv_.tets.tets.size());
     lv_.volume = 0.0;
@@ -145,7 +148,7 @@ void HeartPipeline::UpdateLVMesh(const ProgressCallback& progress)
       lv_.tetCentre[t] = TetCentroid(lv_.tets, int(t));
     }
   });
-  cdtRecord_.size = (long long)lv_.tets.tets.size();
+  tetsRecord_.size = (long long)lv_.tets.tets.size();
   std::vector<int> ids(lv_.surface.points.size());
   for (std::size_t i = 0; i < ids.size(); ++i)
     ids[i] = int(i);
@@ -157,7 +160,7 @@ void HeartPipeline::UpdateLVMesh(const ProgressCallback& progress)
 
 void HeartPipeline::Update(const ProgressCallback& progress)
 {
-  checkRecord_.ran = cdtRecord_.ran = segmentRecord_.ran = false;
+  checkRecord_.ran = tetsRecord_.ran = segmentRecord_.ran = false;
   // The LV mesh stages need nothing from the arteries: they run on a second thread meanwhile.
   std::exception_ptr lvError, arteryError;
   std::thread lvThread;
@@ -188,7 +191,7 @@ void HeartPipeline::Update(const ProgressCallback& progress)
     for (int s = 0; s < kStageCount; ++s)
       ran[k] = ran[k] || arteries_[k]->Record(Stage(s)).ran;
   };
-  if (lvThread.joinable()) // the LV's CDT has the second core: the arteries take turns on this one
+  if (lvThread.joinable()) // the LV's tets have the second core: the arteries take turns on this one
   {
     for (std::size_t k = 0; k < arteries_.size() && !(k > 0 && errors[k - 1]); ++k)
       updateArtery(k);

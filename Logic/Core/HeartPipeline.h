@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// The whole run: every artery's pipeline, then stages `cdt-lv` and `segment-lv` (paper §5.3), where
+// The whole run: every artery's pipeline, then stages `tets-lv` and `segment-lv` (paper §5.3), where
 // the LV tets go to the nodes of all arteries together, and the territory index behind `query`.
 #pragma once
 
@@ -17,6 +17,7 @@ struct HeartParameters
   Assignment lvAssignment = Assignment::Nearest;
   std::vector<int> noTerritorySegments; // global SegmentIds whose nodes supply no myocardium
   bool repairLV = false;
+  LVTets lvTets = LVTets::Delaunay; // how `tets-lv` makes the LV's tets
 };
 
 struct LVResult
@@ -24,7 +25,8 @@ struct LVResult
   SurfaceMesh surface;
   MeshDiagnostics diagnostics;
   TetMesh tets;
-  std::vector<int> faceTet;    // per LV surface triangle: its tet
+  LVTets tetsMethod = LVTets::Delaunay; // how `tets` was made
+  std::vector<int> faceTet;    // per LV surface triangle: its tet (SurfaceFaceTets)
   std::vector<double> tetVolume;
   std::vector<Vec3> tetCentre;    // centres of mass, for the assignment
   double volume = 0.0;         // sum of tet volumes, mm^3
@@ -42,7 +44,7 @@ public:
   void SetLV(std::string file, SurfaceMesh raw);
   void SetParameters(const HeartParameters& parameters);
 
-  /// Updates the arteries, then the LV stages that are stale. The LV's check and cdt-lv run on a second
+  /// Updates the arteries, then the LV stages that are stale. The LV's check and tets-lv run on a second
   /// thread beside the arteries; without them (a threshold change) each artery has a thread. Throws
   /// Error on bad input (the first artery's first), Cancelled when `progress` (see ProgressCallback)
   /// stops it; what ran is kept and the next Update goes on from there.
@@ -68,13 +70,13 @@ public:
   std::vector<int> LVFaceNodes() const;
   /// Per surface triangle of artery a: the global node its tet is assigned to (-1: none, or not on the axis).
   std::vector<int> ArteryFaceNodes(int a) const;
-  /// LV stages: `check`, `cdt-lv`, `segment-lv`.
+  /// LV stages: `check`, `tets-lv`, `segment-lv`.
   const StageRecord& LVRecord(const std::string& stage) const;
 
 private:
   /// Adds a warning to the LV diagnostics when no artery comes near the LV surface.
   void WarnIfApart();
-  /// Stages `check` and `cdt-lv` of the LV.
+  /// Stages `check` and `tets-lv` of the LV.
   void UpdateLVMesh(const ProgressCallback& progress);
 
   std::vector<std::unique_ptr<ArteryPipeline>> arteries_;
@@ -89,7 +91,7 @@ private:
   std::unique_ptr<TerritoryIndex> index_;
   std::unique_ptr<NodeLocator> lvVertexLocator_; // LV surface vertices, for WarnIfApart
   NearestAssignment lvNearest_; // of the LV tets, kept for the next segment-lv
-  StageRecord checkRecord_, cdtRecord_, segmentRecord_;
+  StageRecord checkRecord_, tetsRecord_, segmentRecord_;
 };
 
 /// The forest of all arteries' axes; `offsets[a]` is artery a's first global SegmentId.

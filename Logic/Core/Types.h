@@ -65,6 +65,16 @@ enum class Assignment
 };
 inline const char* AssignmentAsString(Assignment a) { return a == Assignment::Paper ? "paper" : "nearest"; }
 
+/// How stage `tets-lv` makes the LV's tets: the Delaunay cells of its surface vertices that lie inside
+/// it (InteriorDelaunay, the default: the LV's tets carry only a volume and a nearest node), or
+/// TetGen's constrained Delaunay tetrahedralization (ConstrainedDelaunay).
+enum class LVTets
+{
+  Delaunay,
+  Cdt
+};
+inline const char* LVTetsAsString(LVTets m) { return m == LVTets::Cdt ? "cdt" : "delaunay"; }
+
 /// Every failure the user must hear about: one clear line, naming the file where one is involved.
 class Error : public std::runtime_error
 {

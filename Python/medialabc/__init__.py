@@ -36,7 +36,7 @@ __all__ = ["MedialABCError", "MedialABCCancelled", "Session", "vtkSlicerMedialAB
 #: The artery stages of docs/DESIGN.md, in pipeline order.
 STAGES = tuple(vtkSlicerMedialABCLogic.GetStageName(i) for i in range(vtkSlicerMedialABCLogic.GetNumberOfStages()))
 #: The LV's stages (artery index -1).
-LV_STAGES = ("check", "cdt-lv", "segment-lv")
+LV_STAGES = ("check", "tets-lv", "segment-lv")
 
 
 class MedialABCError(RuntimeError):

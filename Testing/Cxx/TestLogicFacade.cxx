@@ -285,7 +285,7 @@ TEST_F(LogicFacade, ThresholdChangesRunOnlyTheLaterStages)
     segmentsBefore.push_back(l->GetNumberOfSegments(a));
     straightenedBefore.push_back(l->GetStageSize(a, "straighten"));
   }
-  EXPECT_TRUE(l->GetStageRecomputed(-1, "cdt-lv"));
+  EXPECT_TRUE(l->GetStageRecomputed(-1, "tets-lv"));
 
   // A larger delta_min: from `shave` on, and never more segments.
   double larger = 0;
@@ -305,7 +305,7 @@ TEST_F(LogicFacade, ThresholdChangesRunOnlyTheLaterStages)
     EXPECT_LE(l->GetNumberOfSegments(a), segmentsBefore[a]);
   }
   EXPECT_FALSE(l->GetStageRecomputed(-1, "check"));
-  EXPECT_FALSE(l->GetStageRecomputed(-1, "cdt-lv"));
+  EXPECT_FALSE(l->GetStageRecomputed(-1, "tets-lv"));
   EXPECT_TRUE(l->GetStageRecomputed(-1, "segment-lv"));
 
   // Back to auto delta_min, then a smaller theta_max: from `straighten` on, never more nodes kept.
@@ -404,7 +404,7 @@ TEST_F(LogicFacade, ProgressEventsComeOnTheCallingThreadAndAnObserverCanCancel)
   EXPECT_TRUE(l->GetLastUpdateCancelled());
   EXPECT_FALSE(heard.otherThread);
   EXPECT_EQ(heard.stages.back(), heard.cancelAt);
-  for (const char* stage : {"check", "cdt-lv"})
+  for (const char* stage : {"check", "tets-lv"})
     EXPECT_NE(std::find(heard.stages.begin(), heard.stages.end(), std::make_pair(-1, std::string(stage))),
               heard.stages.end()) << stage;
   for (int s = 0; s < vtkSlicerMedialABCLogic::GetNumberOfStages(); ++s)

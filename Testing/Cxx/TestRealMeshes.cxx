@@ -2,9 +2,13 @@
 // The medial axis on real CT / angiography meshes from ../shared/data (skipped where absent).
 // narco119 is scored against its VMTK reference centerlines; dfem-lca has none and must run clean.
 #include "ArteryPipeline.h"
+#include "DelaunayLV.h"
 #include "HeartPipeline.h"
 #include "MedialABCIO.h"
+#include "MeshCheck.h"
+#include "NodeLocator.h"
 #include "ResultWriter.h"
+#include "Tetrahedralization.h"
 #include "TreeUtils.h"
 
 #include <gtest/gtest.h>
@@ -393,8 +397,68 @@ TEST(RealMeshes, HdnLvRunsTheLvStages)
   bool warned = false;
   for (const std::string& w : r.diagnostics.warnings)
     warned = warned || w.find("from the nearest artery") != std::string::npos;
-  std::cout << "hdn-lv: " << r.tets.tets.size() << " tets, " << r.volume / 1000 << " mL, cdt-lv "
-            << heart.LVRecord("cdt-lv").milliseconds << " ms, segment-lv " << heart.LVRecord("segment-lv").milliseconds
+  std::cout << "hdn-lv: " << r.tets.tets.size() << " tets, " << r.volume / 1000 << " mL, tets-lv "
+            << heart.LVRecord("tets-lv").milliseconds << " ms, segment-lv " << heart.LVRecord("segment-lv").milliseconds
             << " ms" << std::endl;
   EXPECT_TRUE(warned);
+  EXPECT_EQ(r.tetsMethod, LVTets::Delaunay);
+}
+
+TEST(RealMeshes, HdnLvDelaunayTetsAgreeWithTheCdt)
+{
+  // The default LV tets against TetGen's CDT on the real myocardium (70k faces): the volume within
+  // 0.5 % of the surface's, and the territories of an axis laid through the LV (stand-in nodes on a
+  // line, the artery of this data set lying in another frame) within 1 %.
+  const std::string lvFile = DataDir() + "/hdn-lv/wh_lv_myo.obj";
+  REQUIRE_DATA(lvFile);
+  SurfaceMesh raw = ReadSurfaceMesh(lvFile);
+  for (Vec3& p : raw.points)
+    p = {p[0] * 250.0, p[1] * 250.0, p[2] * 155.0};
+  MeshDiagnostics diagnostics;
+  const SurfaceMesh lv = CheckedSurface(raw, lvFile, false, diagnostics);
+  InteriorDelaunayStats stats;
+  const TetMesh delaunay = InteriorDelaunay(lv, lvFile, &stats);
+  const TetMesh cdt = ConstrainedDelaunay(lv, lvFile);
+  EXPECT_FALSE(stats.fellBack);
+  Vec3 lo = lv.points[0], hi = lv.points[0];
+  for (const Vec3& p : lv.points)
+    for (int k = 0; k < 3; ++k)
+      lo[k] = std::min(lo[k], p[k]), hi[k] = std::max(hi[k], p[k]);
+  std::vector<Vec3> nodes; // 12 nodes on the box's diagonal, each its own "segment"
+  std::vector<int> ids;
+  for (int i = 0; i < 12; ++i)
+  {
+    nodes.push_back(lo + ((i + 0.5) / 12.0) * (hi - lo));
+    ids.push_back(i);
+  }
+  auto territories = [&](const TetMesh& m, double& volume) {
+    std::vector<Vec3> centres(m.tets.size());
+    for (std::size_t t = 0; t < centres.size(); ++t)
+      centres[t] = TetCentroid(m, int(t));
+    const std::vector<int> nearest = NodeLocator(nodes, ids).Nearest(centres);
+    std::vector<double> v(nodes.size(), 0.0);
+    volume = 0;
+    for (std::size_t t = 0; t < centres.size(); ++t)
+    {
+      const double tv = TetVolume(m, int(t));
+      v[nearest[t]] += tv;
+      volume += tv;
+    }
+    return v;
+  };
+  double dv = 0, cv = 0;
+  const std::vector<double> dt = territories(delaunay, dv), ct = territories(cdt, cv);
+  EXPECT_NEAR(dv / diagnostics.volume, 1.0, 0.005);
+  double worst = 0;
+  for (std::size_t s = 0; s < ct.size(); ++s)
+  {
+    EXPECT_NEAR(dt[s], ct[s], 0.01 * ct[s]) << "node " << s;
+    if (ct[s] > 0)
+      worst = std::max(worst, std::abs(dt[s] / ct[s] - 1.0));
+  }
+  std::cout << "hdn-lv: delaunay " << delaunay.tets.size() << " tets of " << stats.cells << " cells, "
+            << stats.missingFacets << " of " << lv.triangles.size() << " triangles no Delaunay facet, "
+            << stats.exactTests << " cells tested exactly; volume delaunay/surface - 1 = " << dv / diagnostics.volume - 1
+            << ", cdt/surface - 1 = " << cv / diagnostics.volume - 1 << "; worst territory difference " << 100 * worst
+            << " %" << std::endl;
 }

@@ -318,6 +318,102 @@ TEST_P(Territories, MassPropertiesAddUpToMeshVolumes)
   }
 }
 
+/// Per segment, the LV volume whose nearest axis node lies on it, measured finer than whole tets: a
+/// tet (or piece) whose four corners' nearest nodes lie on one segment goes to it whole; any other is
+/// split at its edge midpoints into eight, `levels` times, the last pieces going by their centroid.
+std::vector<double> FineTerritories(const HeartPipeline& h, int levels)
+{
+  const AxisForest& f = h.Forest();
+  std::vector<int> ids(f.NodeCount());
+  for (int g = 0; g < f.NodeCount(); ++g)
+    ids[g] = g;
+  const NodeLocator locator(f.position, ids);
+  const TetMesh& m = h.LV().tets;
+  std::vector<int> pointSegment = locator.Nearest(m.points);
+  for (int& n : pointSegment)
+    n = f.segment[n];
+  std::vector<double> v(f.segmentEnd.size(), 0.0);
+  using Piece = std::array<Vec3, 4>;
+  std::vector<Piece> split;
+  for (std::size_t t = 0; t < m.tets.size(); ++t)
+  {
+    const auto& c = m.tets[t];
+    if (pointSegment[c[0]] == pointSegment[c[1]] && pointSegment[c[0]] == pointSegment[c[2]] &&
+        pointSegment[c[0]] == pointSegment[c[3]])
+      v[pointSegment[c[0]]] += TetVolume(m, int(t));
+    else
+      split.push_back({m.points[c[0]], m.points[c[1]], m.points[c[2]], m.points[c[3]]});
+  }
+  for (int level = 0; level < levels; ++level)
+  {
+    std::vector<Piece> next;
+    for (const Piece& p : split)
+    {
+      auto mid = [&](int i, int j) { return 0.5 * (p[i] + p[j]); };
+      const Vec3 m01 = mid(0, 1), m02 = mid(0, 2), m03 = mid(0, 3), m12 = mid(1, 2), m13 = mid(1, 3), m23 = mid(2, 3);
+      for (const Piece& q : {Piece{p[0], m01, m02, m03}, Piece{m01, p[1], m12, m13}, Piece{m02, m12, p[2], m23},
+                             Piece{m03, m13, m23, p[3]}, Piece{m01, m02, m03, m13}, Piece{m01, m02, m12, m13},
+                             Piece{m02, m03, m13, m23}, Piece{m02, m12, m13, m23}})
+      {
+        int corner[4];
+        for (int k = 0; k < 4; ++k)
+          corner[k] = f.segment[locator.Nearest(q[k])];
+        const bool one = corner[0] == corner[1] && corner[0] == corner[2] && corner[0] == corner[3];
+        if (level + 1 < levels && !one)
+          next.push_back(q);
+        else
+          v[one ? corner[0] : f.segment[locator.Nearest(0.25 * (q[0] + q[1] + q[2] + q[3]))]] +=
+            TetVolume(q[0], q[1], q[2], q[3]);
+      }
+    }
+    split.swap(next);
+  }
+  return v;
+}
+
+TEST_P(Territories, DelaunayTetsAgreeWithTheCdt)
+{
+  // The default LV tets (the Delaunay cells inside the surface) against TetGen's CDT of the same
+  // surface (`--lv-tets cdt`): the LV volume within 0.5 % of the surface's, and every segment's
+  // territory within 1 % of the CDT's. Territories are compared as the volumes they cover (split
+  // tets, FineTerritories): whole tets going by their centroid miss each territory by up to 2-4 %
+  // with either method (the CDT's own error against its fine territories), more than the methods
+  // differ by.
+  ASSERT_EQ(heart->LV().tetsMethod, LVTets::Delaunay);
+  auto wholeTets = [](const HeartPipeline& h) {
+    std::vector<double> v(h.Forest().segmentEnd.size(), 0.0);
+    for (int g = 0; g < h.Forest().NodeCount(); ++g)
+      v[h.Forest().segment[g]] += h.LV().nodeVolume[g];
+    return v;
+  };
+  const std::vector<double> delaunay = FineTerritories(*heart, 2), delaunayWhole = wholeTets(*heart);
+  const double delaunayVolume = heart->LV().volume, surfaceVolume = heart->LV().diagnostics.volume;
+  HeartParameters p = heart->Parameters();
+  p.lvTets = LVTets::Cdt;
+  heart->SetParameters(p);
+  heart->Update();
+  ASSERT_TRUE(heart->LVRecord("tets-lv").ran);
+  ASSERT_EQ(heart->LV().tetsMethod, LVTets::Cdt);
+  const std::vector<double> cdt = FineTerritories(*heart, 2), cdtWhole = wholeTets(*heart);
+  ASSERT_EQ(cdt.size(), delaunay.size());
+  EXPECT_NEAR(delaunayVolume / surfaceVolume, 1.0, 0.005);
+  double worst = 0, worstWhole = 0, worstCdtWhole = 0;
+  for (std::size_t s = 0; s < cdt.size(); ++s)
+  {
+    EXPECT_NEAR(delaunay[s], cdt[s], 0.01 * cdt[s]) << "segment " << s;
+    if (cdt[s] > 0)
+    {
+      worst = std::max(worst, std::abs(delaunay[s] / cdt[s] - 1.0));
+      worstWhole = std::max(worstWhole, std::abs(delaunayWhole[s] / cdtWhole[s] - 1.0));
+      worstCdtWhole = std::max(worstCdtWhole, std::abs(cdtWhole[s] / cdt[s] - 1.0));
+    }
+  }
+  std::cout << GetParam() << ": LV volume delaunay/surface - 1 = " << delaunayVolume / surfaceVolume - 1.0
+            << ", cdt/surface - 1 = " << heart->LV().volume / surfaceVolume - 1.0 << "; " << cdt.size()
+            << " segments, worst territory difference " << 100 * worst << " % (whole tets: " << 100 * worstWhole
+            << " %; the CDT's whole tets against its fine territories: " << 100 * worstCdtWhole << " %)" << std::endl;
+}
+
 TEST_P(Territories, SavedResultAnswersLikeTheRun)
 {
   const std::string out = ::testing::TempDir() + "/medialabc-roundtrip-" + GetParam();

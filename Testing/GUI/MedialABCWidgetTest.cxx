@@ -261,7 +261,7 @@ void MedialABCWidgetTest::session()
       QCOMPARE(stageText(a, cached), QString("cached"));
     QVERIFY(stageText(a, "shave") != "cached" && stageText(a, "shave") != "missing");
   }
-  QCOMPARE(stageText(2, "cdt-lv"), QString("cached"));
+  QCOMPARE(stageText(2, "tets-lv"), QString("cached"));
 
   // theta_max in degrees: the spin box drives the node, and the segments follow the core's answer.
   child<QComboBox>("ThetaMaxModeCombo")->setCurrentIndex(1);

@@ -176,7 +176,8 @@ def run_arguments(folder, case):
             args += [flag, str(case[key])]
     options = case.get("options", {})
     for key, flag in (("delta_min", "--delta-min"), ("theta_max_percentile", "--theta-max-percentile"),
-                      ("theta_max", "--theta-max"), ("assignment", "--assignment")):
+                      ("theta_max", "--theta-max"), ("assignment", "--assignment"),
+                      ("lv_tets", "--lv-tets")):
         if key in options:
             args += [flag, options[key] if isinstance(options[key], str) else repr(float(options[key]))]
     for segment in options.get("no_territory", []):
