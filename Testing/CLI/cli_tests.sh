@@ -208,8 +208,20 @@ expect_error no-lv-result    "no --lv"              -- query --result "$work/out
 expect_error no-result       "no such result"       -- query --result "$work/nothing" --obstruction "$lad"
 expect_error no-obstruction  "at least one"         -- query --result "$work/heart"
 expect_error bad-assignment  "nearest or paper"     -- run --artery "$lca" --root "$root" --assignment best --out "$work/out"
+expect_error bad-lv-tets     "delaunay or cdt"      -- run --artery "$lca" --root "$root" --lv "$lv" --lv-tets tetgen --out "$work/out"
 expect_error bad-territory   "no such segment"      -- run --artery "$lca" --root "$root" --lv "$lv" --no-territory 999 --out "$work/out"
 expect_error territory-no-lv "needs --lv"           -- run --artery "$lca" --root "$root" --no-territory 0 --out "$work/out"
+
+# the LV's tets: the Delaunay cells inside by default, TetGen's CDT with --lv-tets cdt; summary.json says which
+if "$bin" run --artery "$lca" --root "$root" --lv "$lv" --lv-tets cdt --out "$work/heart-cdt" >/dev/null 2>"$work/stderr" &&
+   python3 - "$work/heart/summary.json" "$work/heart-cdt/summary.json" <<'PY'
+import json, sys
+d, c = (json.load(open(f))["lv"] for f in sys.argv[1:3])
+assert d["tets"] == "delaunay" and c["tets"] == "cdt", (d["tets"], c["tets"])
+assert d["stages"]["tets-lv"]["ran"] and c["stages"]["tets-lv"]["ran"], (d["stages"], c["stages"])
+assert abs(d["volume_mm3"] / c["volume_mm3"] - 1) < 0.005, (d["volume_mm3"], c["volume_mm3"])
+PY
+then ok; else bad "run --lv-tets: $(cat "$work/stderr")"; fi
 
 # a failed run over an existing result leaves the old result untouched
 rm -rf "$work/out"; cp -r "$work/out-none" "$work/out"
