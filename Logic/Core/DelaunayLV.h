@@ -25,11 +25,14 @@ struct InteriorDelaunayStats
 /// points are the surface's, with the same ids, and the tets come in Morton order (SortTetsSpatially).
 ///
 /// Every side is exact. A cell that meets no surface triangle except along its own facets lies on
-/// one side: it takes the side of a surface facet it has (from the facet's orientation) or, across
+/// one side (a sliver of rounding's thickness on a flat face may then hold its rounded centroid on
+/// the other): it takes the side of a surface facet it has (from the facet's orientation) or, across
 /// facets that are not surface triangles, of its neighbours (a flood from the infinite cells). Only
 /// the cells that a surface triangle which is not a Delaunay facet cuts (or overlaps along a facet)
 /// are tested one by one, by CGAL's Side_of_triangle_mesh on their centroid. O(n log n) for n
-/// vertices plus O(log F) per tested cell. Throws Error naming `file` if the vertices span no volume.
+/// vertices plus O(log F) per tested cell. Should the flood ever disagree with a surface facet, every
+/// cell is tested (InteriorDelaunayStats::fellBack). Throws Error naming `file` if the vertices span
+/// no volume or coincide.
 TetMesh InteriorDelaunay(const SurfaceMesh& surface, const std::string& file, InteriorDelaunayStats* stats = nullptr);
 
 /// Per surface triangle, the tet that has it as a face (BoundaryFaceTets) or, for a triangle that is
