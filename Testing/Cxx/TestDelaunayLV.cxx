@@ -56,7 +56,9 @@ double CheckedVolume(const TetMesh& mesh, const SurfaceMesh& surface)
   {
     sum += TetVolume(mesh, t);
     if (TetVolume(mesh, t) > 1e-12)
+    {
       EXPECT_TRUE(query.Inside(TetCentroid(mesh, t))) << "tet " << t << " lies outside";
+    }
     for (int k = 0; k < 4; ++k)
     {
       const int u = mesh.neighbors[t][k];

@@ -49,7 +49,9 @@ TEST(ProgressRelay, DeliversOnTheCallingThreadBeforeThePosterGoesOn)
     int next = 0;
     for (const std::string& h : heard)
       if (h.rfind(artery, 0) == 0)
+      {
         EXPECT_EQ(h, artery + std::to_string(next++));
+      }
     EXPECT_EQ(next, 50);
   }
 }
