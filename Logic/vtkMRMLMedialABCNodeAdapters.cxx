@@ -290,17 +290,22 @@ const char* const kAhaTableRole = "ahaTable";
 
 /// The AHA 17-segment table, with the share at risk when there are obstructions; none when the LV's
 /// frame cannot be found from the anatomy (the report says why).
-void AddAhaTable(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, const std::vector<Vec3>& obstructions)
+void AddAhaTable(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, const std::vector<Vec3>& obstructions,
+                 AhaTable* out, std::string* error)
 {
   AhaTable aha;
   try
   {
     aha = BuildAhaTable(heart, obstructions);
   }
-  catch (const Error&)
+  catch (const Error& e)
   {
+    if (error)
+      *error = e.what();
     return;
   }
+  if (out)
+    *out = aha;
   MRMLTable t;
   t.name = "MedialABC AHA segments";
   t.table = AhaVtkTable(aha);
@@ -311,7 +316,8 @@ void AddAhaTable(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, const
 
 } // namespace
 
-void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, const std::vector<Vec3>& obstructions)
+void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, const std::vector<Vec3>& obstructions,
+                     AhaTable* aha, std::string* ahaError)
 {
   Node* node = scene->GetParameterNode();
   RemoveReferenced(scene, kAhaTableRole);
@@ -355,7 +361,7 @@ void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, c
     addModel(LVSurfacePolyData(heart), "MedialABC LV territories", Node::LVTerritoriesModelRole(), "SegmentId", !atRisk);
   node->SetNodeReferenceID(Node::SegmentTableRole(), scene->AddTable(SegmentTable(BuildSegmentRows(heart), heart.HasLV())));
   if (heart.HasLV())
-    AddAhaTable(scene, heart, obstructions);
+    AddAhaTable(scene, heart, obstructions, aha, ahaError);
   if (!atRisk)
     return;
 
@@ -436,11 +442,12 @@ void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, c
   node->SetNodeReferenceID(Node::AtRiskTableRole(), scene->AddTable(std::move(t)));
 }
 
-void SetSceneResults(vtkMRMLMedialABCScene* scene, vtkSlicerMedialABCLogic* logic, const std::vector<Vec3>& obstructions)
+void SetSceneResults(vtkMRMLMedialABCScene* scene, vtkSlicerMedialABCLogic* logic, const std::vector<Vec3>& obstructions,
+                     AhaTable* aha, std::string* ahaError)
 {
   if (!logic || !logic->HasResults())
     throw Error("no results to show: the logic has not run successfully");
-  SetSceneResults(scene, logic->GetPipeline(), obstructions);
+  SetSceneResults(scene, logic->GetPipeline(), obstructions, aha, ahaError);
 }
 
 } // namespace medialabc

@@ -15,6 +15,8 @@ class vtkSlicerMedialABCLogic;
 
 namespace medialabc {
 
+struct AhaTable;
+
 /// The surface in LPS (a RAS model is flipped). Throws Error naming the model if it has no triangles.
 SurfaceMesh SurfaceFromModel(const MRMLModel& model);
 /// An LPS model of the surface, points in double precision so that the core reads back the same numbers.
@@ -69,10 +71,13 @@ MRMLTable SegmentTable(const std::vector<SegmentRow>& rows, bool withLV);
 
 /// Output nodes from a pipeline that ran (`heart.Update()`), replacing the parameter node's earlier
 /// outputs. With obstructions (they need an LV) also the at-risk models and table. Throws Error when an
-/// obstruction lies more than 5 mm from every artery.
-void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, const std::vector<Vec3>& obstructions);
+/// obstruction lies more than 5 mm from every artery. With an LV, the AHA table it adds goes to `aha`
+/// too (when given), or why there is none to `ahaError` (the panel's bull's-eye draws from them).
+void SetSceneResults(vtkMRMLMedialABCScene* scene, const HeartPipeline& heart, const std::vector<Vec3>& obstructions,
+                     AhaTable* aha = nullptr, std::string* ahaError = nullptr);
 /// The same from the logic's last Update(), which must have succeeded (else throws Error): what the
 /// module panel publishes.
-void SetSceneResults(vtkMRMLMedialABCScene* scene, vtkSlicerMedialABCLogic* logic, const std::vector<Vec3>& obstructions);
+void SetSceneResults(vtkMRMLMedialABCScene* scene, vtkSlicerMedialABCLogic* logic, const std::vector<Vec3>& obstructions,
+                     AhaTable* aha = nullptr, std::string* ahaError = nullptr);
 
 } // namespace medialabc

@@ -10,7 +10,6 @@
 #include "ResultWriter.h"
 #include "SensitivitySweep.h"
 
-#include <chrono>
 #include <vtkCellData.h>
 #include <vtkIntArray.h>
 #include <vtkPoints.h>
@@ -19,6 +18,7 @@
 #include <vtkTable.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <chrono>
 #include <cmath>
 
 using namespace medialabc;
@@ -188,6 +188,8 @@ vtkTable* vtkSlicerMedialABCLogic::ComputeSensitivity(vtkPoints* obstructions)
 {
   Internals& in = *this->Internal;
   in.sensitivityTable = nullptr;
+  in.sweep.clear(); // a failed sweep leaves none
+  in.sweepPoints.clear();
   return Protected(this->LastErrorMessage, static_cast<vtkTable*>(nullptr), [&]() -> vtkTable* {
     if (!in.hasResults)
       throw Error("no results: Update() has not succeeded");

@@ -8,6 +8,7 @@
 #include "qSlicerMedialABCSceneNodes.h"
 #include "qSlicerMedialABCSegmentationDialog.h"
 #include "FromPolyData.h"
+#include "AhaReport.h"
 #include "HeartPipeline.h"
 #include "IO/LabelmapReader.h"
 #include "vtkMRMLMedialABCNodeAdapters.h"
@@ -294,7 +295,7 @@ void qSlicerMedialABCModuleWidget::sceneReplaced()
   this->LastRunError.clear();
   this->UI->ObstructionsSection->clearMessage();
   this->updateStageTree();
-  this->updateReport({});
+  this->updateReport({}, nullptr, "no results yet");
 }
 
 void qSlicerMedialABCModuleWidget::requestRun()
@@ -382,16 +383,19 @@ QString qSlicerMedialABCModuleWidget::publishResults()
     message = "obstruction points need an LV";
     obstructions.clear();
   }
+  AhaTable aha; // the scene's AHA table, for the bull's-eye
+  std::string ahaError = "the segments are the LV's: give an LV mesh";
   try
   {
-    SetSceneResults(scene, logic, obstructions);
+    SetSceneResults(scene, logic, obstructions, &aha, &ahaError);
   }
   catch (const std::exception& e)
   {
     message = e.what();
+    obstructions.clear();
     try
     {
-      SetSceneResults(scene, logic, {});
+      SetSceneResults(scene, logic, {}, &aha, &ahaError);
     }
     catch (const std::exception& e2)
     {
@@ -400,7 +404,7 @@ QString qSlicerMedialABCModuleWidget::publishResults()
     }
   }
   this->UI->ObstructionsSection->setMessage(message);
-  this->updateReport(message.isEmpty() ? obstructions : std::vector<Vec3>{});
+  this->updateReport(obstructions, aha.rows.empty() ? nullptr : &aha, QString::fromStdString(ahaError));
   this->Host->showStatusMessage(QString("MedialABC: %1 segments%2").arg(logic->GetNumberOfSegments()).arg(
     logic->HasLVSurface() ? QString(", LV %1 mL").arg(logic->GetLVVolume() / 1000.0, 0, 'f', 1) : QString()));
   this->UI->ViewSection->applyViewSettings();

@@ -22,6 +22,9 @@ class QTimer;
 class qMedialABCHost;
 class qSlicerMedialABCPipelineRunner;
 class vtkMRMLMedialABCParameterNode;
+namespace medialabc {
+struct AhaTable;
+}
 struct qSlicerMedialABCSegmentationChoice;
 namespace Ui {
 class qSlicerMedialABCModuleWidget;
@@ -118,8 +121,9 @@ private:
   void setObstructions(const std::vector<medialabc::Vec3>& points, const QString& what);
   void updatePlots();
   void updateStageTree();
-  /// The bull's-eye, the volumes and the sensitivity range of the results and `obstructions`.
-  void updateReport(const std::vector<medialabc::Vec3>& obstructions);
+  /// The bull's-eye of `aha` (the scene's AHA table of the results and `obstructions`; null: none, for
+  /// the reason `why`), the volumes and the sensitivity range.
+  void updateReport(const std::vector<medialabc::Vec3>& obstructions, const medialabc::AhaTable* aha, const QString& why);
   /// The obstruction points the scene holds (the ones the results answer).
   std::vector<medialabc::Vec3> sceneObstructions() const;
 

@@ -44,26 +44,16 @@ std::vector<Vec3> qSlicerMedialABCModuleWidget::sceneObstructions() const
   return id.empty() ? std::vector<Vec3>{} : PointsFromMarkups(*this->Host->scene()->GetMarkups(id));
 }
 
-void qSlicerMedialABCModuleWidget::updateReport(const std::vector<Vec3>& obstructions)
+void qSlicerMedialABCModuleWidget::updateReport(const std::vector<Vec3>& obstructions, const AhaTable* aha, const QString& why)
 {
   qSlicerMedialABCReportWidget* section = this->UI->ReportSection;
   qSlicerMedialABCBullseyeView* view = section->bullseye();
   vtkSlicerMedialABCLogic* logic = this->Runner->logic();
-  bool ok = false;
-  if (!this->Runner->hasResults())
-    view->clear("no results yet");
-  else if (!logic->GetPipeline().HasLV())
-    view->clear("the segments are the LV's: give an LV mesh");
+  if (aha)
+    view->setTable(*aha);
   else
-    try
-    {
-      view->setTable(BuildAhaTable(logic->GetPipeline(), obstructions));
-      ok = view->hasTable();
-    }
-    catch (const std::exception& e)
-    {
-      view->clear(QString::fromStdString(e.what()));
-    }
+    view->clear(why);
+  const bool ok = view->hasTable();
   QStringList lines;
   if (ok)
   {
@@ -82,7 +72,8 @@ void qSlicerMedialABCModuleWidget::updateReport(const std::vector<Vec3>& obstruc
       lines << "sensitivity to delta_min and theta_max: not swept for these points";
   }
   section->setSummary(lines.join('\n'));
-  section->setSweepEnabled(ok && !obstructions.empty());
+  // The sweep needs an LV and points, not the AHA frame; the report needs both.
+  section->setSweepEnabled(this->Runner->hasResults() && logic->GetPipeline().HasLV() && !obstructions.empty());
   section->setExportEnabled(ok);
 }
 
