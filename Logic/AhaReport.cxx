@@ -145,11 +145,11 @@ AhaTable BuildAhaTable(const AxisForest& forest, const std::vector<std::string>&
 AhaTable BuildAhaTable(const HeartPipeline& heart, const std::vector<int>* atRisk)
 {
   const LVResult& lv = heart.LV();
-  const AhaFrame frame = FindAhaFrame(lv.tets, heart.Forest(), heart.Parameters().aha);
+  const AhaFrame& frame = heart.AhaFrameOfLV();
   std::vector<std::string> names;
   for (int a = 0; a < heart.ArteryCount(); ++a)
     names.push_back(AhaArteryName(heart.Artery(a).File(), a));
-  return BuildAhaTable(heart.Forest(), names, frame, lv.tetNode, lv.tetVolume, AhaSegments(lv.tets, frame), atRisk);
+  return BuildAhaTable(heart.Forest(), names, frame, lv.tetNode, lv.tetVolume, heart.AhaSegmentsOfLV(), atRisk);
 }
 
 std::vector<AhaColumn> AhaColumns(const AhaTable& table)

@@ -174,7 +174,7 @@ std::vector<int> LVAhaSegments(const HeartPipeline& heart)
   const AhaLandmarks& given = heart.Parameters().aha;
   try
   {
-    return AhaSegments(heart.LV().tets, FindAhaFrame(heart.LV().tets, heart.Forest(), given));
+    return heart.AhaSegmentsOfLV();
   }
   catch (const Error& e)
   {

@@ -83,7 +83,52 @@ void HeartPipeline::SetParameters(const HeartParameters& p)
     lvSegmentsStale_ = true;
   if (p.repairLV != parameters_.repairLV || p.lvTets != parameters_.lvTets)
     lvMeshStale_ = true;
+  if (p.aha.apex != parameters_.aha.apex || p.aha.base != parameters_.aha.base ||
+      p.aha.rvInsertion != parameters_.aha.rvInsertion)
+  {
+    const std::lock_guard<std::mutex> lock(ahaMutex_);
+    aha_ = AhaCache();
+  }
   parameters_ = p;
+}
+
+const HeartPipeline::AhaCache& HeartPipeline::Aha() const
+{
+  const std::lock_guard<std::mutex> lock(ahaMutex_);
+  if (!aha_.found && aha_.error.empty())
+  {
+    try
+    {
+      if (!hasLV_)
+        throw Error("no LV: the AHA segments need one");
+      aha_.frame = FindAhaFrame(lv_.tets, forest_, parameters_.aha);
+      aha_.segment = AhaSegments(lv_.tets, aha_.frame);
+      aha_.found = true;
+    }
+    catch (const Error& e)
+    {
+      aha_.error = e.what();
+      if (aha_.error.empty())
+        aha_.error = "no AHA frame";
+    }
+  }
+  return aha_;
+}
+
+const AhaFrame& HeartPipeline::AhaFrameOfLV() const
+{
+  const AhaCache& a = Aha();
+  if (!a.found)
+    throw Error(a.error);
+  return a.frame;
+}
+
+const std::vector<int>& HeartPipeline::AhaSegmentsOfLV() const
+{
+  const AhaCache& a = Aha();
+  if (!a.found)
+    throw Error(a.error);
+  return a.segment;
 }
 
 std::vector<std::string> HeartPipeline::InputFiles() const
@@ -160,6 +205,10 @@ void HeartPipeline::UpdateLVMesh(const ProgressCallback& progress)
 
 void HeartPipeline::Update(const ProgressCallback& progress)
 {
+  {
+    const std::lock_guard<std::mutex> lock(ahaMutex_); // the frame is of the results this Update() makes
+    aha_ = AhaCache();
+  }
   checkRecord_.ran = tetsRecord_.ran = segmentRecord_.ran = false;
   // The LV mesh stages need nothing from the arteries: they run on a second thread meanwhile.
   std::exception_ptr lvError, arteryError;

@@ -10,6 +10,7 @@
 #include "Territories.h"
 
 #include <memory>
+#include <mutex>
 
 namespace medialabc {
 
@@ -74,6 +75,11 @@ public:
   std::vector<int> ArteryFaceNodes(int a) const;
   /// LV stages: `check`, `tets-lv`, `segment-lv`.
   const StageRecord& LVRecord(const std::string& stage) const;
+  /// The LV's AHA frame (FindAhaFrame from the LV's tets, the forest and the landmarks of the
+  /// parameters) and each LV tet's segment (AhaSegments), found on first request after an Update() and
+  /// kept until the next one. Throws Error, each time asked, when there is no frame (or no LV).
+  const AhaFrame& AhaFrameOfLV() const;
+  const std::vector<int>& AhaSegmentsOfLV() const;
 
 private:
   /// Adds a warning to the LV diagnostics when no artery comes near the LV surface.
@@ -92,6 +98,17 @@ private:
   AxisForest forest_;
   std::unique_ptr<TerritoryIndex> index_;
   std::unique_ptr<NodeLocator> lvVertexLocator_; // LV surface vertices, for WarnIfApart
+  /// The AHA frame and segments of the current results (AhaFrameOfLV): found once, on request.
+  struct AhaCache
+  {
+    bool found = false;
+    std::string error; // why there is no frame, once sought
+    AhaFrame frame;
+    std::vector<int> segment;
+  };
+  const AhaCache& Aha() const;
+  mutable AhaCache aha_;
+  mutable std::mutex ahaMutex_;
   NearestAssignment lvNearest_; // of the LV tets, kept for the next segment-lv
   StageRecord checkRecord_, tetsRecord_, segmentRecord_;
 };
