@@ -14,6 +14,7 @@
 #include <vtkTable.h>
 
 #include <algorithm>
+#include <system_error>
 
 namespace {
 
@@ -119,8 +120,19 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   static const std::vector<std::string> files = SceneFiles(TemplateDir());
   const std::string dir = medialabc::fuzz::Scratch() + "/scene";
-  fs::remove_all(dir);
-  fs::copy(TemplateDir(), dir, fs::copy_options::recursive);
+  // The copy again when a signal (libFuzzer's timers) interrupts it: the harness's own I/O, not the reader's.
+  for (int attempt = 0;; ++attempt)
+    try
+    {
+      fs::remove_all(dir);
+      fs::copy(TemplateDir(), dir, fs::copy_options::recursive);
+      break;
+    }
+    catch (const fs::filesystem_error& e)
+    {
+      if (e.code() != std::errc::interrupted || attempt >= 100)
+        throw;
+    }
   const std::string& target = files[data[0] % files.size()];
   medialabc::fuzz::WriteFile(dir + "/" + target, data + 1, size - 1);
   vtkNew<vtkMRMLMedialABCScene> scene;
