@@ -2,6 +2,7 @@
 // Command-line values shared by `medialabc` and the Slicer CLI module `MedialABCTerritories`.
 #pragma once
 
+#include "AhaSegments.h"
 #include "Types.h"
 
 #include <cmath>
@@ -37,6 +38,20 @@ inline double ParseNumber(const std::string& text, const std::string& option)
   if (text.empty() || *end != '\0' || !std::isfinite(v))
     throw UsageError(option + " expects a number, got '" + text + "'");
   return v;
+}
+
+/// `--apex`, `--base`, `--rv-insertion X,Y,Z` (`run` and `report`) into `landmarks`, the point from
+/// `value()`; false, and nothing read, for any other option.
+template <class Value>
+bool ParseLandmarkOption(const std::string& option, Value value, AhaLandmarks& landmarks)
+{
+  std::optional<Vec3>* target = option == "--apex"           ? &landmarks.apex
+                                : option == "--base"          ? &landmarks.base
+                                : option == "--rv-insertion"  ? &landmarks.rvInsertion
+                                                              : nullptr;
+  if (target)
+    *target = ParsePoint(value(), option);
+  return target != nullptr;
 }
 
 } // namespace medialabc

@@ -45,12 +45,8 @@ int Report(const std::vector<std::string>& args)
       result = value();
     else if (a == "--obstruction")
       points.push_back(ParsePoint(value(), a));
-    else if (a == "--apex")
-      landmarks.apex = ParsePoint(value(), a);
-    else if (a == "--base")
-      landmarks.base = ParsePoint(value(), a);
-    else if (a == "--rv-insertion")
-      landmarks.rvInsertion = ParsePoint(value(), a);
+    else if (ParseLandmarkOption(a, value, landmarks))
+      continue;
     else if (a == "--out")
       out = value();
     else if (a == "--ras")
@@ -68,9 +64,7 @@ int Report(const std::vector<std::string>& args)
   {
     for (Vec3& p : points)
       p = FlipRasLps(p);
-    for (std::optional<Vec3>* l : {&landmarks.apex, &landmarks.base, &landmarks.rvInsertion})
-      if (*l)
-        **l = FlipRasLps(**l);
+    landmarks = landmarks.Map(FlipRasLps);
   }
 #ifndef MEDIALABC_REPORT_QT
   throw Error("report: this medialabc was built without Qt 5 (QtGui), which draws bullseye.png and report.pdf");

@@ -34,7 +34,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <iostream>
 #include <memory>
 #include <mutex>
@@ -139,16 +138,7 @@ int Run(const std::vector<std::string>& args)
   HeartParameters heartParameters;
   std::string sceneDir, fromScene;
   std::vector<Vec3> obstructions; // like --root: in the first artery file's frame and units
-  AhaLandmarks landmarks;         // --apex, --base, --rv-insertion: as the obstructions
-  // The landmarks in LPS mm, converted as the obstruction points are.
-  auto convertLandmarks = [&landmarks](const std::function<Vec3(const Vec3&)>& convert) {
-    AhaLandmarks lps;
-    for (auto [from, to] : {std::pair{&landmarks.apex, &lps.apex}, {&landmarks.base, &lps.base},
-                            {&landmarks.rvInsertion, &lps.rvInsertion}})
-      if (*from)
-        *to = convert(**from);
-    return lps;
-  };
+  AhaLandmarks landmarks;         // --apex, --base, --rv-insertion: converted as the obstructions are
   std::set<std::string> given;    // options given, which --from-scene lets replace the scene's
   bool force = false, quiet = false, sensitivity = false;
   for (std::size_t i = 0; i < args.size(); ++i)
@@ -239,12 +229,8 @@ int Run(const std::vector<std::string>& args)
       fromScene = value();
     else if (a == "--obstruction")
       obstructions.push_back(ParsePoint(value(), a));
-    else if (a == "--apex")
-      landmarks.apex = ParsePoint(value(), a);
-    else if (a == "--base")
-      landmarks.base = ParsePoint(value(), a);
-    else if (a == "--rv-insertion")
-      landmarks.rvInsertion = ParsePoint(value(), a);
+    else if (ParseLandmarkOption(a, value, landmarks))
+      continue;
     else if (a == "--force")
       force = true;
     else if (a == "--sensitivity")
@@ -283,7 +269,7 @@ int Run(const std::vector<std::string>& args)
     throw UsageError("--obstruction needs --scene DIR (for a result folder, use medialabc query)");
   if (!obstructions.empty() && fromScene.empty() && lvFile.empty() && lvLabel.empty())
     throw UsageError("--obstruction needs --lv (the myocardium at risk is measured on it)");
-  if ((landmarks.apex || landmarks.base || landmarks.rvInsertion) && fromScene.empty() && lvFile.empty() && lvLabel.empty())
+  if (landmarks.Any() && fromScene.empty() && lvFile.empty() && lvLabel.empty())
     throw UsageError("--apex, --base and --rv-insertion need --lv (they place the LV's AHA segments)");
   for (const ArteryArgument& a : arteries)
     if (a.roots.empty() && (a.label.empty() || aortaLabel.empty()))
@@ -356,11 +342,11 @@ int Run(const std::vector<std::string>& args)
       for (const Vec3& p : obstructions)
         inputs.obstructions.push_back(untagged == Frame::RAS ? FlipRasLps(p) : p);
     }
-    if (landmarks.apex || landmarks.base || landmarks.rvInsertion)
-      inputs.heart.aha = convertLandmarks([&](const Vec3& p) { return untagged == Frame::RAS ? FlipRasLps(p) : p; });
+    if (landmarks.Any())
+      inputs.heart.aha = landmarks.Map([&](const Vec3& p) { return untagged == Frame::RAS ? FlipRasLps(p) : p; });
     if (!inputs.hasLV && !inputs.heart.noTerritorySegments.empty())
       throw UsageError("--no-territory needs an LV, and the scene has none");
-    if (!inputs.hasLV && (landmarks.apex || landmarks.base || landmarks.rvInsertion))
+    if (!inputs.hasLV && landmarks.Any())
       throw UsageError("--apex, --base and --rv-insertion need an LV, and the scene has none");
     for (const RunInputs::Artery& a : inputs.arteries)
       addArtery(a.mesh, a.file, "LPS", a.roots);
@@ -411,8 +397,7 @@ int Run(const std::vector<std::string>& args)
     {
       for (const Vec3& o : obstructions)
         inputs.obstructions.push_back(Scaled(frame == Frame::RAS ? FlipRasLps(o) : o, scale));
-      heartParameters.aha =
-        convertLandmarks([&](const Vec3& p) { return Scaled(frame == Frame::RAS ? FlipRasLps(p) : p, scale); });
+      heartParameters.aha = landmarks.Map([&](const Vec3& p) { return Scaled(frame == Frame::RAS ? FlipRasLps(p) : p, scale); });
     }
     if (!sceneDir.empty())
       inputs.arteries.push_back({std::filesystem::path(arteries[k].file).stem().string(), arteries[k].file, mesh, roots});
@@ -449,12 +434,8 @@ int Run(const std::vector<std::string>& args)
   const std::string lvName = fromScene.empty() ? lvFile : inputs.lvFile;
   logic->SetProgressFunction([&](int a, const char* stage) { progressLine.Show((a < 0 ? lvName : names[a]) + ": " + stage); });
   require(logic->Update());
-  if (logic->GetPipeline().HasLV())
-  {
-    const AhaLandmarks& given = logic->GetPipeline().Parameters().aha;
-    if (given.apex || given.base || given.rvInsertion)
-      LVAhaSegments(logic->GetPipeline()); // landmarks that make no frame fail here, before anything is written
-  }
+  if (logic->GetPipeline().HasLV() && logic->GetPipeline().Parameters().aha.Any())
+    LVAhaSegments(logic->GetPipeline()); // landmarks that make no frame fail here, before anything is written
   progressLine.Finish();
   if (!quiet)
     for (const std::string& line : rootLines)

@@ -178,7 +178,7 @@ std::vector<int> LVAhaSegments(const HeartPipeline& heart)
   }
   catch (const Error& e)
   {
-    if (given.apex || given.base || given.rvInsertion) // the user's landmarks: the user hears why
+    if (given.Any()) // the user's landmarks: the user hears why
       throw Error(std::string("the AHA segments: ") + e.what());
     return {};
   }

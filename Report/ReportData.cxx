@@ -146,7 +146,7 @@ ReportData GatherReport(const std::string& result, const std::vector<Vec3>& obst
     d.summary = nlohmann::json::object();
   }
   const AxisForest& forest = d.saved.index->Forest();
-  const bool given = landmarks.apex || landmarks.base || landmarks.rvInsertion;
+  const bool given = landmarks.Any();
   if (!given) // the run's own landmarks, which placed the stored AHASegment
     d.landmarks = RunLandmarks(d.summary, result + "/summary.json");
   const AhaFrame frame = FindAhaFrame(d.lv, forest, d.landmarks);

@@ -53,6 +53,23 @@ namespace medialabc {
 struct AhaLandmarks
 {
   std::optional<Vec3> apex, base, rvInsertion;
+
+  bool Any() const { return apex || base || rvInsertion; }
+  bool operator==(const AhaLandmarks& o) const { return apex == o.apex && base == o.base && rvInsertion == o.rvInsertion; }
+  bool operator!=(const AhaLandmarks& o) const { return !(*this == o); }
+  /// The landmarks given, each passed through `f` (a change of frame or units).
+  template <class F>
+  AhaLandmarks Map(F f) const
+  {
+    AhaLandmarks m;
+    if (apex)
+      m.apex = f(*apex);
+    if (base)
+      m.base = f(*base);
+    if (rvInsertion)
+      m.rvInsertion = f(*rvInsertion);
+    return m;
+  }
 };
 
 /// The LV's long-axis frame.

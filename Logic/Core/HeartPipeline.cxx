@@ -83,8 +83,7 @@ void HeartPipeline::SetParameters(const HeartParameters& p)
     lvSegmentsStale_ = true;
   if (p.repairLV != parameters_.repairLV || p.lvTets != parameters_.lvTets)
     lvMeshStale_ = true;
-  if (p.aha.apex != parameters_.aha.apex || p.aha.base != parameters_.aha.base ||
-      p.aha.rvInsertion != parameters_.aha.rvInsertion)
+  if (p.aha != parameters_.aha)
   {
     const std::lock_guard<std::mutex> lock(ahaMutex_);
     aha_ = AhaCache();

@@ -369,10 +369,10 @@ void RerouteContinuation(int j, int main, const JunctionMove& side, const Surfac
   const std::vector<int> chain = SidePath(start, now, position, options.sideReachMm, options.shortEndMm);
   const double width = MedianRadius(SidePath(main, now, position, options.sideReachMm, options.shortEndMm), position,
                                     out.radius, options.sideRadiusReachMm);
-  const std::vector<double> radius = out.radius; // Reroute writes the new route's radii into out
-  const std::vector<Vec3> at = out.position;
-  // Both daughters leave from one take-off: the continuation's must be the side branch's, within its radius.
-  Reroute(chain, width, reference, searchEnd, at, radius, now, surface, tets, options, j, out, &side.takeOff, width);
+  // Both daughters leave from one take-off: the continuation's must be the side branch's, within its
+  // radius. The geometry is out's own (Reroute writes only the new route's nodes, which it does not read).
+  Reroute(chain, width, reference, searchEnd, out.position, out.radius, now, surface, tets, options, j, out, &side.takeOff,
+          width);
 }
 
 } // namespace

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 using namespace medialabc;
 using medialabc::testing::Capsule;
@@ -48,14 +49,22 @@ struct YRun
   bool moved = false;
 };
 
-YRun BranchPointsOf(const SurfaceMesh& mesh, bool placeJunctions)
+/// The pipeline run on a Y rooted at its parent's start.
+std::unique_ptr<ArteryPipeline> RunY(const SurfaceMesh& mesh, bool placeJunctions)
 {
-  ArteryPipeline p("Y", "Y", mesh);
+  auto p = std::make_unique<ArteryPipeline>("Y", "Y", mesh);
   ArteryParameters params;
   params.rootPoints = {Rotate({-kParentRadius, 0.0, 0.0})};
   params.placeJunctions = placeJunctions;
-  p.SetParameters(params);
-  p.Update();
+  p->SetParameters(params);
+  p->Update();
+  return p;
+}
+
+YRun BranchPointsOf(const SurfaceMesh& mesh, bool placeJunctions)
+{
+  const std::unique_ptr<ArteryPipeline> run = RunY(mesh, placeJunctions);
+  const ArteryPipeline& p = *run;
   const ArteryResult& r = p.Result();
   for (int n : Members(r.axis)) // the re-routed nodes are inside too
     EXPECT_TRUE(p.Surface().Inside(r.axisPosition[n])) << "node " << n;
@@ -121,12 +130,8 @@ std::pair<double, std::vector<Vec3>> SymmetricY(double degrees, bool placeJuncti
   const Vec3 tips[2] = {kTakeOff + 25.0 * Vec3{std::cos(a), std::sin(a), 0.0},
                         kTakeOff + 25.0 * Vec3{std::cos(a), -std::sin(a), 0.0}};
   const SurfaceMesh mesh = CapsuleUnion({{{0, 0, 0}, kTakeOff, kParentRadius}, {kTakeOff, tips[0], r}, {kTakeOff, tips[1], r}});
-  ArteryPipeline p("Y", "Y", mesh);
-  ArteryParameters params;
-  params.rootPoints = {Rotate({-kParentRadius, 0.0, 0.0})};
-  params.placeJunctions = placeJunctions;
-  p.SetParameters(params);
-  p.Update();
+  const std::unique_ptr<ArteryPipeline> run = RunY(mesh, placeJunctions);
+  const ArteryPipeline& p = *run;
   double worst = 0.0;
   for (const Vec3& tip : tips)
     for (double s = 1.5 * r; s < 25.0 - 2.0 * r; s += 0.25)

@@ -30,6 +30,20 @@ std::string Seed1()
   return std::string(base ? base : "phantoms") + "/seed1";
 }
 
+/// The logic run on seed 1's arteries (rooted at their root clicks) and LV.
+void RunSeed1(vtkSlicerMedialABCLogic* logic, const phantom::Truth& truth)
+{
+  const std::string dir = Seed1();
+  for (const phantom::ArteryTruth& a : truth.arteries)
+  {
+    const int k = logic->AddArteryFromFile((dir + "/" + a.file).c_str());
+    ASSERT_GE(k, 0) << logic->GetLastErrorMessage();
+    logic->AddRootPoint(k, a.rootClick[0], a.rootClick[1], a.rootClick[2]);
+  }
+  ASSERT_TRUE(logic->SetLVSurfaceFromFile((dir + "/" + truth.lv.file).c_str()));
+  ASSERT_TRUE(logic->Update()) << logic->GetLastErrorMessage();
+}
+
 /// Two obstructions: 30 % along the LAD and 50 % along the RCA trunk.
 std::vector<Vec3> Obstructions(const phantom::Truth& truth)
 {
@@ -44,16 +58,9 @@ std::vector<Vec3> Obstructions(const phantom::Truth& truth)
 TEST(SensitivitySweep, EachSettingEqualsAFreshRunAndTheLogicKeepsItsOwn)
 {
   const std::string dir = Seed1();
-  const phantom::Truth truth = phantom::LoadTruth(dir + "/truth.json");
+  const phantom::Truth truth = phantom::LoadTruth(Seed1() + "/truth.json");
   vtkNew<vtkSlicerMedialABCLogic> logic;
-  for (const phantom::ArteryTruth& a : truth.arteries)
-  {
-    const int k = logic->AddArteryFromFile((dir + "/" + a.file).c_str());
-    ASSERT_GE(k, 0) << logic->GetLastErrorMessage();
-    logic->AddRootPoint(k, a.rootClick[0], a.rootClick[1], a.rootClick[2]);
-  }
-  ASSERT_TRUE(logic->SetLVSurfaceFromFile((dir + "/" + truth.lv.file).c_str()));
-  ASSERT_TRUE(logic->Update()) << logic->GetLastErrorMessage();
+  ASSERT_NO_FATAL_FAILURE(RunSeed1(logic, truth));
   const std::vector<Vec3> obstructions = Obstructions(truth);
   ASSERT_EQ(obstructions.size(), 2u);
   const AtRiskSummary before = logic->GetPipeline().Index().QueryAll(obstructions);
@@ -125,17 +132,9 @@ TEST(SensitivitySweep, EachSettingEqualsAFreshRunAndTheLogicKeepsItsOwn)
 // (summary.json's "sensitivity" and sensitivity.tsv, as `run --sensitivity` writes them).
 TEST(SensitivitySweep, TheLogicWritesItsLastSweepUntilTheNextUpdate)
 {
-  const std::string dir = Seed1();
-  const phantom::Truth truth = phantom::LoadTruth(dir + "/truth.json");
+  const phantom::Truth truth = phantom::LoadTruth(Seed1() + "/truth.json");
   vtkNew<vtkSlicerMedialABCLogic> logic;
-  for (const phantom::ArteryTruth& a : truth.arteries)
-  {
-    const int k = logic->AddArteryFromFile((dir + "/" + a.file).c_str());
-    ASSERT_GE(k, 0) << logic->GetLastErrorMessage();
-    logic->AddRootPoint(k, a.rootClick[0], a.rootClick[1], a.rootClick[2]);
-  }
-  ASSERT_TRUE(logic->SetLVSurfaceFromFile((dir + "/" + truth.lv.file).c_str()));
-  ASSERT_TRUE(logic->Update()) << logic->GetLastErrorMessage();
+  ASSERT_NO_FATAL_FAILURE(RunSeed1(logic, truth));
   EXPECT_STREQ(logic->GetSensitivityRange(0), "");
   const std::vector<Vec3> obstructions = Obstructions(truth);
   vtkNew<vtkPoints> points;
