@@ -83,6 +83,11 @@ TetMesh ConstrainedDelaunay(const SurfaceMesh& surface, const std::string& file)
   char switches[] = "pYnQ";
   try
   {
+    // One CDT at a time in the process: TetGen's predicates keep their static filters in globals that
+    // each call sets from its own mesh's bounding box (exactinit), so two at once (the arteries on a
+    // thread each, or an artery beside the LV) could use each other's bounds and give different tets.
+    static std::mutex tetgen;
+    const std::lock_guard<std::mutex> one(tetgen);
     SilenceStdout quiet;
     tetrahedralize(switches, &in, &out);
   }
