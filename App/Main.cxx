@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // MedialABCWorkbench [--modules DIR] [--demo [--screenshot FILE.png] [--size WxH]] [MESH ...]
 #include "qMedialABCMainWindow.h"
+#include "ProcessAllocator.h"
 
 #include <QVTKOpenGLNativeWidget.h>
 
@@ -15,6 +16,7 @@
 
 int main(int argc, char* argv[])
 {
+  medialabc::ConfigureProcessAllocator();
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   QApplication::setApplicationName("MedialABCWorkbench");

@@ -15,6 +15,7 @@
 #include "PhantomGenerator.h"
 #include "PhantomLabelmap.h"
 #include "Types.h"
+#include "ProcessAllocator.h"
 
 #include <benchmark/benchmark.h>
 
@@ -222,6 +223,7 @@ void RegisterAll()
 
 int main(int argc, char** argv)
 {
+  medialabc::ConfigureProcessAllocator(); // as in the CLI: the figures are the product's
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv))
     return 1;

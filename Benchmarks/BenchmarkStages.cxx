@@ -19,6 +19,7 @@
 #include "Tetrahedralization.h"
 #include "TreeUtils.h"
 #include "vtkSlicerMedialABCLogic.h"
+#include "ProcessAllocator.h"
 
 #include <vtkCallbackCommand.h>
 #include <vtkCommand.h>
@@ -574,6 +575,7 @@ void RegisterAll()
 
 int main(int argc, char** argv)
 {
+  medialabc::ConfigureProcessAllocator(); // as in the CLI: the figures are the product's
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv))
     return 1;

@@ -5,6 +5,7 @@
 #include "McfSkeleton.h"
 #include "MedialABCIO.h"
 #include "MeshCheck.h"
+#include "ProcessAllocator.h"
 
 #include <chrono>
 #include <iostream>
@@ -13,6 +14,7 @@ using namespace medialabc;
 
 int main(int argc, char** argv)
 {
+  medialabc::ConfigureProcessAllocator(); // the same allocator as `medialabc`, for a like-for-like comparison
   if (argc != 2)
   {
     std::cerr << "usage: medialabc-mcf-skeleton MESH\n";

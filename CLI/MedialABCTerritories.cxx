@@ -12,6 +12,7 @@
 #include "MedialABCIO.h"
 #include "ResultWriter.h"
 #include "vtkSlicerMedialABCLogic.h"
+#include "ProcessAllocator.h"
 
 #include <vtkCellData.h>
 #include <vtkIntArray.h>
@@ -488,6 +489,7 @@ int Run(const Arguments& a)
 
 int main(int argc, char** argv)
 {
+  medialabc::ConfigureProcessAllocator();
   const std::vector<std::string> args(argv + 1, argv + argc);
   try
   {

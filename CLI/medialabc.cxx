@@ -3,6 +3,7 @@
 // every failure is one line on stderr.
 #include "Arguments.h"
 #include "Commands.h"
+#include "ProcessAllocator.h"
 
 #include <iostream>
 #include <string>
@@ -66,6 +67,7 @@ const char* kUsage =
 
 int main(int argc, char** argv)
 {
+  medialabc::ConfigureProcessAllocator();
   std::vector<std::string> args(argv + 1, argv + argc);
   try
   {

@@ -23,6 +23,7 @@ add_library(MedialABCCore STATIC
   Core/MeshCheck.cxx
   Core/MeshRepair.cxx
   Core/OutrageousRemoval.cxx
+  Core/ProcessAllocator.cxx
   Core/Recentering.cxx
   Core/SpatialOrder.cxx
   Core/SpurPruning.cxx

@@ -80,7 +80,9 @@ TetMesh ConstrainedDelaunay(const SurfaceMesh& surface, const std::string& file)
       facet.polygonlist[0].vertexlist[k] = surface.triangles[f][k];
   }
 
-  char switches[] = "pYnQ";
+  // p: the surface is a PLC; Y: no Steiner points on it; n: neighbours out; Q: quiet; F: no faces or
+  // edges out (unused here, and their lists cost allocations).
+  char switches[] = "pYnQF";
   try
   {
     // One CDT at a time in the process: TetGen's predicates keep their static filters in globals that
