@@ -16,7 +16,9 @@
 #include <vtkTable.h>
 #include <vtkUnstructuredGrid.h>
 
+#include <exception>
 #include <fstream>
+#include <thread>
 
 namespace medialabc {
 namespace {
@@ -425,13 +427,39 @@ void WriteSegmentSchema(const HeartPipeline& heart, const std::string& path)
 void WriteResults(const std::string& dir, const HeartPipeline& heart, nlohmann::json summary)
 {
   const std::vector<const ArteryPipeline*> arteries = heart.Arteries();
-  WritePolyData(CenterlinePolyData(arteries), dir + "/centerline.vtp");
-  WritePolyData(ArterySurfacesPolyData(arteries), dir + "/arteries.vtp");
+  // The LV's tets grid on a second core: building and writing it is two thirds of the writing (on the
+  // sample 115 of 165 ms), the other files take the rest on this one. The AHA segments both LV files
+  // carry are found once, by whichever asks first, under the pipeline's lock.
+  std::exception_ptr lvError;
+  std::thread lvGrid;
   if (heart.HasLV())
+    lvGrid = std::thread([&] {
+      try
+      {
+        WriteUnstructuredGrid(LVTetGrid(heart), dir + "/lv_territories.vtu");
+      }
+      catch (...)
+      {
+        lvError = std::current_exception();
+      }
+    });
+  try
   {
-    WriteUnstructuredGrid(LVTetGrid(heart), dir + "/lv_territories.vtu");
-    WritePolyData(LVSurfacePolyData(heart), dir + "/lv_territories.vtp");
+    WritePolyData(CenterlinePolyData(arteries), dir + "/centerline.vtp");
+    WritePolyData(ArterySurfacesPolyData(arteries), dir + "/arteries.vtp");
+    if (heart.HasLV())
+      WritePolyData(LVSurfacePolyData(heart), dir + "/lv_territories.vtp");
   }
+  catch (...)
+  {
+    if (lvGrid.joinable())
+      lvGrid.join();
+    throw;
+  }
+  if (lvGrid.joinable())
+    lvGrid.join();
+  if (lvError)
+    std::rethrow_exception(lvError);
 
   WriteSegmentTable(heart, dir + "/segments.tsv");
   WriteSegmentSchema(heart, dir + "/segments.schema.tsv");
