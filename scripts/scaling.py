@@ -3,11 +3,13 @@
 
 Makes phantoms at multiples of the Model-13 size (12,000 faces per artery, 70,000 LV faces), runs
 `medialabc run` on each (LCA + RCA + LV, roots from truth.json) under /usr/bin/time for the peak RSS,
-then on the two arteries alone, times `medialabc-mcf-skeleton` on each LCA, and writes into BUILD/scaling/:
+then on each artery alone, times `medialabc-mcf-skeleton` on each LCA, and writes into BUILD/scaling/:
   scaling.tsv    one row per size: per-stage ms, total and RSS of the whole run, MCF. The artery stages
-                 (summed over both arteries) are timed in the arteries-only run: in the whole run the
-                 LV's TetGen, 12-14 s at 8x, shares the memory bus and the caches with them, so that their
-                 times there measure the LV's size as much as their own work;
+                 (summed over both arteries) are timed in runs of one artery each: in the whole run the
+                 LV shares the cores, the memory bus and the caches with them, and two arteries in one
+                 run take turns at TetGen (one CDT at a time), so that their times there measure the
+                 others' work as much as their own. `lca_axis_ms` is the LCA's run alone, a process
+                 like `medialabc-mcf-skeleton`'s;
                  lv_refined 1 where the phantom's LV was too coarse and was refined (see lv_mesh)
   exponents.tsv  least-squares slope of log(ms) against log(faces) per stage: time ~ faces^exponent
   scaling.png    the log-log curves
@@ -86,12 +88,14 @@ def lv_mesh(phantom, lv_faces):
     return refined
 
 
-def run_pipeline(build, phantom, lv, out):
-    """Runs medialabc on the phantom's arteries and `lv` (None: arteries only); returns summary.json
-    and the peak RSS in MB."""
+def run_pipeline(build, phantom, lv, out, only=None):
+    """Runs medialabc on the phantom's arteries (`only`: the one of that name) and `lv` (None: no LV);
+    returns summary.json and the peak RSS in MB."""
     truth = json.loads((phantom / "truth.json").read_text())
     command = ["/usr/bin/time", "-f", "%M", "-o", str(out) + ".rss", tool(build, "medialabc"), "run"]
     for artery in truth["arteries"]:
+        if only is not None and artery["name"] != only:
+            continue
         command += ["--artery", str(phantom / artery["file"]),
                     "--root", ",".join(repr(c) for c in artery["root_click"])]
     command += (["--lv", str(lv)] if lv else []) + ["--out", str(out)]
@@ -112,7 +116,9 @@ def measure(build, factor):
     phantom = make_phantom(build, artery_faces, lv_faces)
     lv = lv_mesh(phantom, lv_faces)
     summary, rss = run_pipeline(build, phantom, lv, build / "scaling" / f"run-{factor}x")
-    arteries = run_pipeline(build, phantom, None, build / "scaling" / f"arteries-{factor}x")[0]["arteries"]
+    truth = json.loads((phantom / "truth.json").read_text())
+    arteries = [run_pipeline(build, phantom, None, build / "scaling" / f"{a['name'].lower()}-{factor}x", a["name"])[0]["arteries"][0]
+                for a in truth["arteries"]]
     row = {"factor": factor, "artery_faces": artery_faces, "lv_faces": lv_faces, "lv_refined": int(lv.name != "lv.stl"),
            "artery_faces_actual": sum(a["diagnostics"]["faces"] for a in arteries),
            "lv_faces_actual": summary["lv"]["diagnostics"]["faces"]}
