@@ -9,7 +9,12 @@ per branch (take-off angle, mean, p95, max d/r, the fraction within 0.5 r: a bra
 >= 0.9) and one per artery, with its end points: ours, the truth's, and ours farther than 3 mm from
 every true end (spurious).
 
-    /usr/bin/python3 scripts/bifurcation_accuracy.py --build build --seeds 1-10 [--work DIR] [-- RUN OPTIONS]
+    /usr/bin/python3 scripts/bifurcation_accuracy.py --build build --seeds 1-10 [--work DIR] [--density F]
+        [--classic] [-- RUN OPTIONS]
+
+`--density F` first remeshes each artery isotropically to F times its faces (`medialabc-remesh`, CGAL;
+the LV as it is), cached beside the phantom; `--classic` scores the classic anatomy instead of the
+varied one.
 
 Options after `--` go to `medialabc run` (e.g. `--no-junction`).
 """
@@ -114,16 +119,29 @@ def main():
     ap.add_argument("--build", default="build")
     ap.add_argument("--seeds", type=seeds, default=seeds("1-10"))
     ap.add_argument("--work", default=None, help="phantoms and results (default BUILD/bifurcations)")
+    ap.add_argument("--density", type=float, default=1.0, help="remesh the arteries to F times their faces")
+    ap.add_argument("--classic", action="store_true", help="the classic anatomy's phantoms")
     args = ap.parse_args(argv)
     work = args.work or os.path.join(args.build, "bifurcations")
     binary = os.path.join(args.build, "bin")
+    anatomy = "classic" if args.classic else "varied"
     for seed in args.seeds:
-        phantom = os.path.join(work, "seed%d" % seed)
+        phantom = os.path.join(work, ("seed%d" if not args.classic else "classic%d") % seed)
         if not os.path.exists(os.path.join(phantom, "truth.json")):
-            subprocess.run([os.path.join(binary, "medialabc-phantom"), "--seed", str(seed), "--anatomy", "varied",
+            subprocess.run([os.path.join(binary, "medialabc-phantom"), "--seed", str(seed), "--anatomy", anatomy,
                             "--out", phantom], check=True, capture_output=True)
         truth = json.load(open(os.path.join(phantom, "truth.json")))
-        result = os.path.join(work, "result%d" % seed)
+        tag = "" if args.density == 1.0 else "-density%g" % args.density
+        if tag:
+            remeshed = phantom + tag
+            os.makedirs(remeshed, exist_ok=True)
+            for a in truth["arteries"]:
+                if not os.path.exists(os.path.join(remeshed, a["file"])):
+                    subprocess.run([os.path.join(binary, "medialabc-remesh"), os.path.join(phantom, a["file"]),
+                                    os.path.join(remeshed, a["file"]), "--density", repr(args.density)],
+                                   check=True, capture_output=True)
+            phantom = remeshed
+        result = os.path.join(work, ("result%d" if not args.classic else "classic-result%d") % seed + tag)
         command = [os.path.join(binary, "medialabc"), "run", "--force", "--out", result] + run_options
         for a in truth["arteries"]:
             command += ["--artery", os.path.join(phantom, a["file"]), "--root", ",".join(map(repr, a["root_click"]))]

@@ -172,7 +172,7 @@ void ArteryPipeline::Run(Stage stage)
       size = (long long)r.straightened.Size();
       break;
     case Stage::Prune:
-      r.pruned = parameters_.prune ? PruneSpurs(r.straightened, r.graph.position, *query_, 3.0, &graphWall_) : r.straightened;
+      r.pruned = parameters_.prune ? PruneSpurs(r.straightened, r.graph.position, *query_, kSpurFactor, &graphWall_) : r.straightened;
       size = (long long)r.pruned.Size();
       break;
     case Stage::Recenter:

@@ -9,6 +9,12 @@
 
 namespace medialabc {
 
+/// A terminal branch whose leaf lies closer to its junction than this many times the largest ball along
+/// it is a spur. 5, not 3: at acute take-offs (16-19°) the merged lumen leaves wall-bound spurs 4-4.5
+/// balls long (varied phantom seeds 11 and 18, and one in the aortic root of the real `narco119`);
+/// every true branch of the phantoms is 15 balls long or more.
+constexpr double kSpurFactor = 5.0;
+
 /// Removes, repeatedly until none is left, every terminal branch (junction or root -> leaf) whose
 /// leaf lies closer to the junction than `factor` x the largest wall distance along the branch
 /// (sampled every 4th node), and every terminal branch whose leaf lies inside the ball (wall distance)
@@ -19,6 +25,6 @@ namespace medialabc {
 /// given, holds per node the wall distance at `position` (NaN: not measured yet); it stays valid while
 /// the positions do, so threshold changes reuse it.
 Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const SurfaceQuery& surface,
-                double factor = 3.0, std::vector<double>* wallCache = nullptr);
+                double factor = kSpurFactor, std::vector<double>* wallCache = nullptr);
 
 } // namespace medialabc

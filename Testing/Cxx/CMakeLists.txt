@@ -42,6 +42,21 @@ foreach(seed 1 2 3)
            COMMAND medialabc-phantom --seed ${seed} --anatomy varied --out ${PHANTOM_DIR}/varied-seed${seed})
   set_tests_properties(phantom.make.varied-seed${seed} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")
 endforeach()
+# Issue 13, the same tree at any mesh density: classic and varied seed 1's arteries remeshed isotropically
+# (CGAL, medialabc-remesh) to 2 and 4 times their faces, beside the originals (lca-density2.stl, ...).
+# Half the faces is no test: the remeshing's 1 mm edges cut through the 0.5 mm tips (README).
+foreach(phantom seed1 varied-seed1)
+  foreach(artery lca rca)
+    foreach(density 2 4)
+      add_test(NAME phantom.remesh.${phantom}-${artery}-density${density}
+               COMMAND medialabc-remesh ${PHANTOM_DIR}/${phantom}/${artery}.stl
+                       ${PHANTOM_DIR}/${phantom}/${artery}-density${density}.stl --density ${density})
+      # Part of the fixture `phantoms`, after the phantom it remeshes.
+      set_tests_properties(phantom.remesh.${phantom}-${artery}-density${density} PROPERTIES
+        DEPENDS phantom.make.${phantom} FIXTURES_SETUP phantoms LABELS "phantom")
+    endforeach()
+  endforeach()
+endforeach()
 add_executable(MedialABCPhantomTests TestPhantom.cxx)
 target_link_libraries(MedialABCPhantomTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantom GTest::gtest_main)
 gtest_discover_tests(MedialABCPhantomTests DISCOVERY_TIMEOUT 60 PROPERTIES

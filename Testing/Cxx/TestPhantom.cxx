@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The medial axis of the phantom arteries against their ground truth (Phantom/). The phantom
-// folders are made by the CTest fixture `phantoms` (medialabc-phantom --seed N --out DIR).
+// folders are made by the CTest fixture `phantoms` (medialabc-phantom --seed N --out DIR), seed 1's
+// arteries remeshed to 2 and 4 times their faces there too (medialabc-remesh --density F); they
+// must give the same tree, every branch and end point, within the same targets.
 #include "ArteryPipeline.h"
 #include "MedialABCIO.h"
 #include "PhantomTruth.h"
@@ -29,6 +31,7 @@ struct Case
   int seed;
   int artery; // 0 LCA, 1 RCA
   bool varied = false; // --anatomy varied
+  int density = 1;     // the artery remeshed to this many times its faces (ARTERY-densityF.stl)
 };
 
 class PhantomAxis : public ::testing::TestWithParam<Case>
@@ -43,7 +46,10 @@ TEST_P(PhantomAxis, MatchesTruth)
   const std::string dir = PhantomDir(c.seed, c.varied);
   const phantom::Truth truth = phantom::LoadTruth(dir + "/truth.json");
   const phantom::ArteryTruth& t = truth.arteries.at(c.artery);
-  ArteryPipeline p(t.name, dir + "/" + t.file, ReadSurfaceMesh(dir + "/" + t.file));
+  std::string mesh = dir + "/" + t.file;
+  if (c.density != 1)
+    mesh = mesh.substr(0, mesh.size() - 4) + "-density" + std::to_string(c.density) + ".stl";
+  ArteryPipeline p(t.name, mesh, ReadSurfaceMesh(mesh));
   ArteryParameters params;
   params.rootPoints = {t.rootClick};
   p.SetParameters(params);
@@ -62,7 +68,9 @@ TEST_P(PhantomAxis, MatchesTruth)
   int ends = 0;
   for (int v = 0; v < int(r.axis.parent.size()); ++v)
     ends += r.axis.Contains(v) && Degree(r.axis, children, v) == 1;
-  std::cout << (c.varied ? "varied seed " : "seed ") << c.seed << " " << t.name << ": mean d/r " << s.meanOverRadius << ", p95 d/r "
+  std::cout << (c.varied ? "varied seed " : "seed ") << c.seed << " " << t.name
+            << (c.density != 1 ? " at " + std::to_string(c.density) + "x the faces (" + std::to_string(r.diagnostics.faces) + ")" : std::string())
+            << ": mean d/r " << s.meanOverRadius << ", p95 d/r "
             << s.p95OverRadius << " over " << s.samples << " samples; branches " << s.branchesFound << "/"
             << s.branchesTotal << "; end points " << ends << " (truth " << s.trueEndPoints << "); segments "
             << r.segments.Count() << std::endl;
@@ -86,10 +94,14 @@ TEST_P(PhantomAxis, MatchesTruth)
 INSTANTIATE_TEST_SUITE_P(Seeds, PhantomAxis,
                          ::testing::Values(Case{1, 0}, Case{1, 1}, Case{2, 0}, Case{2, 1}, Case{3, 0}, Case{3, 1},
                                            Case{1, 0, true}, Case{1, 1, true}, Case{2, 0, true}, Case{2, 1, true},
-                                           Case{3, 0, true}, Case{3, 1, true}),
+                                           Case{3, 0, true}, Case{3, 1, true}, Case{1, 0, false, 2},
+                                           Case{1, 1, false, 2}, Case{1, 0, false, 4}, Case{1, 1, false, 4},
+                                           Case{1, 0, true, 2}, Case{1, 1, true, 2}, Case{1, 0, true, 4},
+                                           Case{1, 1, true, 4}),
                          [](const ::testing::TestParamInfo<Case>& info) {
                            return std::string(info.param.varied ? "varied_" : "") + "seed" + std::to_string(info.param.seed) +
-                                  (info.param.artery ? "_RCA" : "_LCA");
+                                  (info.param.artery ? "_RCA" : "_LCA") +
+                                  (info.param.density != 1 ? "_density" + std::to_string(info.param.density) : "");
                          });
 
 namespace {

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Stage `prune`: a terminal branch that stays within 3 wall distances of its junction, or whose leaf
-// lies inside the lumen of the axis near its junction, is a spur and goes; a real side branch, and the
-// parent, stay.
+// Stage `prune`: a terminal branch that stays within kSpurFactor (5) wall distances of its junction, or
+// whose leaf lies inside the lumen of the axis near its junction, is a spur and goes; a real side branch,
+// and the parent, stay.
 #include "MeshCheck.h"
 #include "SpurPruning.h"
 #include "TestMeshes.h"
@@ -89,4 +89,40 @@ TEST(SpurPruning, AnEndInsideItsParentsLumenGoes)
   MeshDiagnostics d2;
   const SurfaceMesh wider = CleanMesh(CapsuleUnion({{{0, 0, 0}, {30, 0, 0}, 3.0}, {{20, 0, 0}, {9, 3.5, 0}, 1.0}}), d2);
   EXPECT_EQ(PruneSpurs(tree, position, SurfaceQuery(wider), 3.0).Size(), tree.Size());
+}
+
+TEST(SpurPruning, AWallBoundSpurFourBallsLongGoesWithTheDefaultFactor)
+{
+  // A parent along x (radius 1, 0..20 mm) with a bulge on its side (a capsule of radius 1 from x = 9 to
+  // 11, 1.2 mm up): from the parent's axis at x = 8 a spur runs into the bulge to end against its far
+  // wall at (11.6, 0, 1.8), outside every ball of the parent's axis and 4 mm from its junction — more than
+  // 3 of the largest balls along it, fewer than 5: the spur an acute take-off's merged lumen leaves.
+  MeshDiagnostics d;
+  const SurfaceMesh surface =
+    CleanMesh(CapsuleUnion({{{0, 0, 0}, {20, 0, 0}, 1.0}, {{9, 0, 1.2}, {11, 0, 1.2}, 1.0}}), d);
+  const SurfaceQuery query(surface);
+  Tree tree;
+  std::vector<Vec3> position;
+  auto add = [&](const Vec3& p, int parent) {
+    position.push_back(Rotate(p));
+    tree.parent.push_back(parent);
+    return int(position.size()) - 1;
+  };
+  int v = add({0, 0, 0}, Tree::kRoot), at8 = -1;
+  for (int k = 1; k <= 40; ++k)
+  {
+    v = add({0.5 * k, 0, 0}, v);
+    at8 = k == 16 ? v : at8;
+  }
+  const int parentEnd = v;
+  int spur = at8;
+  for (int k = 1; k <= 10; ++k)
+    spur = add({8 + 0.36 * k, 0, 0.18 * k}, spur);
+  ASSERT_LT(query.WallDistance(position[spur]), 0.3);
+  const Tree pruned = PruneSpurs(tree, position, query);
+  EXPECT_FALSE(pruned.Contains(spur));
+  EXPECT_TRUE(pruned.Contains(parentEnd));
+  EXPECT_EQ(pruned.Size(), tree.Size() - 10);
+  // With the factor of 3 it stays: neither rule calls it a spur.
+  EXPECT_EQ(PruneSpurs(tree, position, query, 3.0).Size(), tree.Size());
 }
