@@ -60,7 +60,7 @@ const char* kUsage =
   "  medialabc mesh --labelmap SEG --label N|NAME --out MESH.vtp|.stl [--smoothing K] [--edge-length MM] [--force]\n"
   "      the surface of one label of a labelmap (.nii, .nii.gz, .nrrd, .seg.nrrd, .mha, .mhd; NAME picks a\n"
   "      .seg.nrrd segment by its name): closed, outward, the largest piece, in LPS mm; K windowed-sinc\n"
-  "      smoothing iterations (default 20, 0 = the voxel staircase). An existing MESH needs --force.\n"
+  "      smoothing iterations (default 10, 0 = the voxel staircase). An existing MESH needs --force.\n"
   "  medialabc --version\n";
 
 } // namespace

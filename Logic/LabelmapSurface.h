@@ -20,7 +20,12 @@ namespace medialabc {
 
 struct LabelSurfaceOptions
 {
-  int smoothingIterations = 20;  // windowed-sinc iterations; 0 = the voxel staircase as extracted
+  // Windowed-sinc iterations; 0 = the voxel staircase as extracted. 10, not 20: on seven labelmap phantoms
+  // (0.3-0.5 mm voxels, 12-30 degrees oblique) 10 put the surface nearer the phantom's mesh (varied seed 3's
+  // LCA: mean 0.034 against 0.050 mm, max 0.22 against 0.33) and the centerlines nearer the truth on every
+  // artery (LCA mean 0.043-0.064 r against 0.064-0.116); the error is not monotonic in the count (20, 30
+  // and 60 worse than 10, 25 or 40), so the count is measured, not reasoned (README).
+  int smoothingIterations = 10;
   double passBand = 0.05;        // windowed-sinc pass band: 0.01 (3D Slicer's default) took 8 % off a 3 mm tube
   double targetEdgeLength = 0.0; // mm: collapse edges shorter than this; 0 = no decimation
 };

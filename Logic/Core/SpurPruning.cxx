@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 namespace medialabc {
 
@@ -25,7 +26,8 @@ Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const Surfa
   {
     changed = false;
     const Children children = BuildChildren(out);
-    std::vector<std::pair<double, int>> spurs; // (extent, first node below the junction)
+    // (by its length 1, by the groove rule 0; extent; first node below the junction)
+    std::vector<std::tuple<int, double, int>> spurs;
     struct End
     {
       int leaf, junction, below;
@@ -53,7 +55,7 @@ Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const Surfa
         if (k % 4 == 0)
           size = std::max(size, wallDistance(v));
       if (extent < factor * size)
-        spurs.push_back({extent, below});
+        spurs.push_back({1, extent, below});
       else
         ends.push_back({int(leaf), j, below, extent});
     }
@@ -94,12 +96,14 @@ Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const Surfa
       for (int v : seen)
         skip[v] = 0;
       if (inside)
-        spurs.push_back({extent, e.below});
+        spurs.push_back({0, extent, e.below});
     }
     std::sort(spurs.begin(), spurs.end());
-    // Drop the shortest spurs first: two spurs of one junction must not both go when the junction
-    // has nothing else (that would turn a real end into nothing).
-    for (const auto& [extent, b] : spurs)
+    // Drop the grooves first, then the shortest spurs: two spurs of one junction must not both go when
+    // the junction has nothing else (that would turn a real end into nothing), and of a groove and a
+    // short end there, the short end is the vessel's (a tube's end cap beside the groove that runs back
+    // up the tube from it).
+    for (const auto& [kind, extent, b] : spurs)
     {
       const int j = out.parent[b];
       int siblings = 0;

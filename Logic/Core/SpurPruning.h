@@ -21,9 +21,10 @@ constexpr double kSpurFactor = 5.0;
 /// of an axis node near its junction — within twice the branch's extent along the tree and 3 wall
 /// distances of the junction: the groove of a side branch still merged with its parent, reached from
 /// downstream (a leaf that ends against the axis far along the tree, a loop's cut, stays). A branch whose
-/// removal would leave its root with nothing is kept. O(|N|) per round, few rounds. `wallCache`, when
-/// given, holds per node the wall distance at `position` (NaN: not measured yet); it stays valid while
-/// the positions do, so threshold changes reuse it.
+/// removal would leave its root with nothing is kept; grooves go before short ends, the shortest first.
+/// O(|N|) per round, few rounds. `wallCache`, when given, holds per node the wall distance at
+/// `position` (NaN: not measured yet); it stays valid while the positions do, so threshold changes
+/// reuse it.
 Tree PruneSpurs(const Tree& tree, const std::vector<Vec3>& position, const SurfaceQuery& surface,
                 double factor = kSpurFactor, std::vector<double>* wallCache = nullptr);
 

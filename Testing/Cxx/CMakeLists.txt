@@ -43,7 +43,8 @@ foreach(seed 1 2 3)
   set_tests_properties(phantom.make.varied-seed${seed} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")
 endforeach()
 # Issue 13, the same tree at any mesh density: classic and varied seed 1's arteries remeshed isotropically
-# (CGAL, medialabc-remesh) to 2 and 4 times their faces, beside the originals (lca-density2.stl, ...).
+# (CGAL, medialabc-remesh --density 2 and 4: the mean edge over sqrt(2) and 2, 1.3-1.5x and 2.6-3.1x the
+# faces), beside the originals (lca-density2.stl, ...).
 # Half the faces is no test: the remeshing's 1 mm edges cut through the 0.5 mm tips (README).
 foreach(phantom seed1 varied-seed1)
   foreach(artery lca rca)

@@ -278,7 +278,7 @@ protected:
 
   /// The surface of label 1 of `file` against the analytic shape: every vertex within half a voxel
   /// diagonal (plus 0.15 mm for smoothing and the first-order distance), the volume within 3 %.
-  static LabelSurface ExpectShape(const std::string& file, int smoothing = 20, double edgeLength = 0.0,
+  static LabelSurface ExpectShape(const std::string& file, int smoothing = LabelSurfaceOptions{}.smoothingIterations, double edgeLength = 0.0,
                                   double extraTolerance = 0.0, double volumeTolerance = 0.03)
   {
     const Labelmap map = ReadLabelmap(file);

@@ -5,7 +5,7 @@
 // - every format reads to the same labels and the geometry labelmap.json gives (a flipped or transposed
 //   axis in a reader fails here);
 // - each label's surface lies within half a voxel of the phantom's mesh (99 % of its vertices; all within
-//   a voxel: smoothing rounds the LV's base rim and the 0.5 mm tips);
+//   0.75 of a voxel: smoothing rounds the 0.5 mm tips and the LV's base rim);
 // - the pipeline run from one format (another per case), the arteries rooted automatically at the aorta:
 //   roots within 2 mm of the true ostia, centerlines within 0.10 r mean and 0.30 r p95 of the truth
 //   with every branch, the LV volume within 3 % and the territories within 2 % of the mesh-input run.
@@ -188,7 +188,7 @@ TEST_P(LabelmapPhantom, SurfacesLieWithinHalfAVoxelOfThePhantomMeshes)
     std::cout << GetParam().dir << " label " << label << " (" << file << "): " << d.size() << " vertices, distance to the mesh p99 "
               << p99 << " mm, max " << worst << " mm (half a voxel " << halfVoxel << " mm)" << std::endl;
     EXPECT_LE(p99, halfVoxel) << file;
-    EXPECT_LE(worst, 2 * halfVoxel) << file; // sharp edges (the LV's base rim) and 0.5 mm tips are rounded
+    EXPECT_LE(worst, 1.5 * halfVoxel) << file; // the few farthest: 0.5 mm tips and the LV base rim, rounded
   }
 }
 
@@ -258,12 +258,11 @@ TEST_P(LabelmapPhantom, RunRootedAtTheAortaMatchesTruthAndTheMeshRun)
 
 // The cases and their grids are set in Testing/Cxx/CMakeLists.txt (the fixture phantom.labelmap.*).
 INSTANTIATE_TEST_SUITE_P(Phantoms, LabelmapPhantom,
-                         // The 0.10 r holds on the classic trees; on the varied one (side branches at
-                         // 15-70 degrees, pairs, 0.5 mm branches on 0.3 x 0.3 x 0.45 mm voxels) the LCA's mean is
-                         // 0.12 r with the default 20 smoothing iterations (0.07 with 10 or 40, 0.12 with 30; the
-                         // error is spread over the thin branches). A known gap, measured, not yet understood.
+                         // The 0.10 r mean on every tree, the varied one too (side branches at 15-70
+                         // degrees, pairs, 0.5 mm branches on 0.3 x 0.3 x 0.45 mm voxels), with the default 10
+                         // smoothing iterations (with 20 its LCA was 0.12 r).
                          ::testing::Values(Case{"labelmap-seed1", "seg.nii.gz", 0.10}, Case{"labelmap-seed2", "seg.seg.nrrd", 0.10},
-                                           Case{"labelmap-seed4", "seg.mha", 0.10}, Case{"labelmap-varied3", "seg.nrrd", 0.13}),
+                                           Case{"labelmap-seed4", "seg.mha", 0.10}, Case{"labelmap-varied3", "seg.nrrd", 0.10}),
                          [](const ::testing::TestParamInfo<Case>& info) {
                            std::string name = info.param.dir.substr(9) + "_" + info.param.format.substr(4);
                            std::replace(name.begin(), name.end(), '.', '_');

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The medial axis of the phantom arteries against their ground truth (Phantom/). The phantom
 // folders are made by the CTest fixture `phantoms` (medialabc-phantom --seed N --out DIR), seed 1's
-// arteries remeshed to 2 and 4 times their faces there too (medialabc-remesh --density F); they
-// must give the same tree, every branch and end point, within the same targets.
+// arteries remeshed there too (medialabc-remesh --density 2 and 4: finer, the mean edge over sqrt(F));
+// they must give the same tree, every branch and end point, within the same targets.
 #include "ArteryPipeline.h"
 #include "MedialABCIO.h"
 #include "PhantomTruth.h"
@@ -31,7 +31,7 @@ struct Case
   int seed;
   int artery; // 0 LCA, 1 RCA
   bool varied = false; // --anatomy varied
-  int density = 1;     // the artery remeshed to this many times its faces (ARTERY-densityF.stl)
+  int density = 1;     // the artery remeshed with medialabc-remesh --density F (ARTERY-densityF.stl)
 };
 
 class PhantomAxis : public ::testing::TestWithParam<Case>
@@ -69,7 +69,7 @@ TEST_P(PhantomAxis, MatchesTruth)
   for (int v = 0; v < int(r.axis.parent.size()); ++v)
     ends += r.axis.Contains(v) && Degree(r.axis, children, v) == 1;
   std::cout << (c.varied ? "varied seed " : "seed ") << c.seed << " " << t.name
-            << (c.density != 1 ? " at " + std::to_string(c.density) + "x the faces (" + std::to_string(r.diagnostics.faces) + ")" : std::string())
+            << (c.density != 1 ? " remeshed --density " + std::to_string(c.density) + " (" + std::to_string(r.diagnostics.faces) + " faces)" : std::string())
             << ": mean d/r " << s.meanOverRadius << ", p95 d/r "
             << s.p95OverRadius << " over " << s.samples << " samples; branches " << s.branchesFound << "/"
             << s.branchesTotal << "; end points " << ends << " (truth " << s.trueEndPoints << "); segments "

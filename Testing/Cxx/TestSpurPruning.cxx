@@ -126,3 +126,35 @@ TEST(SpurPruning, AWallBoundSpurFourBallsLongGoesWithTheDefaultFactor)
   // With the factor of 3 it stays: neither rule calls it a spur.
   EXPECT_EQ(PruneSpurs(tree, position, query, 3.0).Size(), tree.Size());
 }
+
+TEST(SpurPruning, OfAGrooveAndAShortEndAtOneJunctionTheGrooveGoes)
+{
+  // A tube along x (radius 2, 0..30 mm) whose axis, rooted at x = 1, reaches x = 26 and forks there: a
+  // short end on to the cap (x = 28.5, within 5 balls of the fork: a spur by its length) and a groove
+  // running back up the tube 0.66 mm off its axis to x = 6, where its leaf lies in the ball of the axis
+  // (the groove rule). Both are spurs, and the fork has nothing else: the groove goes, the tube's end stays.
+  MeshDiagnostics d;
+  const SurfaceMesh surface = CleanMesh(CapsuleUnion({{{0, 0, 0}, {30, 0, 0}, 2.0}}), d);
+  const SurfaceQuery query(surface);
+  Tree tree;
+  std::vector<Vec3> position;
+  auto add = [&](const Vec3& p, int parent) {
+    position.push_back(Rotate(p));
+    tree.parent.push_back(parent);
+    return int(position.size()) - 1;
+  };
+  int v = add({1, 0, 0}, Tree::kRoot);
+  for (int k = 1; k <= 50; ++k)
+    v = add({1 + 0.5 * k, 0, 0}, v);
+  const int fork = v; // x = 26
+  int cap = fork;
+  for (int k = 1; k <= 5; ++k)
+    cap = add({26 + 0.5 * k, 0, 0}, cap);
+  int groove = fork;
+  for (int k = 1; k <= 40; ++k)
+    groove = add({26 - 0.5 * k, std::min(0.66, 0.1 * k), 0}, groove);
+  const Tree pruned = PruneSpurs(tree, position, query);
+  EXPECT_TRUE(pruned.Contains(cap));
+  EXPECT_FALSE(pruned.Contains(groove));
+  EXPECT_EQ(pruned.Size(), tree.Size() - 40);
+}

@@ -70,7 +70,7 @@ def test_a_session_from_one_labelmap(phantom, labelmap, tmp_path):
     assert sorted(made) == [labelmap + "#%d" % k for k in (1, 2, 3)]
     lv = made[labelmap + "#3"]
     assert lv["file"] == labelmap and lv["label"] == "3" and lv["value"] == 3
-    assert lv["voxel_size_mm"] == [VOXEL] * 3 and lv["smoothing_iterations"] == 20 and lv["faces"] > 0
+    assert lv["voxel_size_mm"] == [VOXEL] * 3 and lv["smoothing_iterations"] == 10 and lv["faces"] > 0
 
 
 def test_bad_labelmap_arguments(labelmap):
