@@ -13,19 +13,33 @@ using namespace medialabc;
 using medialabc::testing::CapsuleUnion;
 using medialabc::testing::Rotate;
 
+namespace {
+
+/// A hand-made axis tree, its nodes turned by Rotate (no test runs along a coordinate axis).
+struct HandTree
+{
+  Tree tree;
+  std::vector<Vec3> position;
+  int Add(const Vec3& p, int parent)
+  {
+    position.push_back(Rotate(p));
+    tree.parent.push_back(parent);
+    return int(position.size()) - 1;
+  }
+};
+
+} // namespace
+
 TEST(SpurPruning, ASpurGoesASideBranchStays)
 {
   // A parent along x (radius 1.5, 0..30 mm) with a side branch (radius 1) along y from x = 20.
   MeshDiagnostics d;
   const SurfaceMesh surface = CleanMesh(CapsuleUnion({{{0, 0, 0}, {30, 0, 0}, 1.5}, {{20, 0, 0}, {20, 12, 0}, 1.0}}), d);
   const SurfaceQuery query(surface);
-  Tree tree;
-  std::vector<Vec3> position;
-  auto add = [&](const Vec3& p, int parent) {
-    position.push_back(Rotate(p));
-    tree.parent.push_back(parent);
-    return int(position.size()) - 1;
-  };
+  HandTree h;
+  Tree& tree = h.tree;
+  std::vector<Vec3>& position = h.position;
+  const auto add = [&h](const Vec3& p, int parent) { return h.Add(p, parent); };
   int v = add({0, 0, 0}, Tree::kRoot), at8 = -1, at20 = -1;
   for (int k = 1; k <= 60; ++k) // the parent every 0.5 mm
   {
@@ -60,13 +74,10 @@ TEST(SpurPruning, AnEndInsideItsParentsLumenGoes)
   MeshDiagnostics d;
   const SurfaceMesh surface = CleanMesh(CapsuleUnion({{{0, 0, 0}, {30, 0, 0}, 3.0}}), d);
   const SurfaceQuery query(surface);
-  Tree tree;
-  std::vector<Vec3> position;
-  auto add = [&](const Vec3& p, int parent) {
-    position.push_back(Rotate(p));
-    tree.parent.push_back(parent);
-    return int(position.size()) - 1;
-  };
+  HandTree h;
+  Tree& tree = h.tree;
+  std::vector<Vec3>& position = h.position;
+  const auto add = [&h](const Vec3& p, int parent) { return h.Add(p, parent); };
   int v = add({0, 0, 0}, Tree::kRoot), at20 = -1;
   for (int k = 1; k <= 60; ++k)
   {
@@ -101,13 +112,10 @@ TEST(SpurPruning, AWallBoundSpurFourBallsLongGoesWithTheDefaultFactor)
   const SurfaceMesh surface =
     CleanMesh(CapsuleUnion({{{0, 0, 0}, {20, 0, 0}, 1.0}, {{9, 0, 1.2}, {11, 0, 1.2}, 1.0}}), d);
   const SurfaceQuery query(surface);
-  Tree tree;
-  std::vector<Vec3> position;
-  auto add = [&](const Vec3& p, int parent) {
-    position.push_back(Rotate(p));
-    tree.parent.push_back(parent);
-    return int(position.size()) - 1;
-  };
+  HandTree h;
+  Tree& tree = h.tree;
+  std::vector<Vec3>& position = h.position;
+  const auto add = [&h](const Vec3& p, int parent) { return h.Add(p, parent); };
   int v = add({0, 0, 0}, Tree::kRoot), at8 = -1;
   for (int k = 1; k <= 40; ++k)
   {
@@ -136,13 +144,10 @@ TEST(SpurPruning, OfAGrooveAndAShortEndAtOneJunctionTheGrooveGoes)
   MeshDiagnostics d;
   const SurfaceMesh surface = CleanMesh(CapsuleUnion({{{0, 0, 0}, {30, 0, 0}, 2.0}}), d);
   const SurfaceQuery query(surface);
-  Tree tree;
-  std::vector<Vec3> position;
-  auto add = [&](const Vec3& p, int parent) {
-    position.push_back(Rotate(p));
-    tree.parent.push_back(parent);
-    return int(position.size()) - 1;
-  };
+  HandTree h;
+  Tree& tree = h.tree;
+  std::vector<Vec3>& position = h.position;
+  const auto add = [&h](const Vec3& p, int parent) { return h.Add(p, parent); };
   int v = add({1, 0, 0}, Tree::kRoot);
   for (int k = 1; k <= 50; ++k)
     v = add({1 + 0.5 * k, 0, 0}, v);
