@@ -175,6 +175,10 @@ void WriteReportPdf(const ReportData& d, const QImage& view, const std::string& 
   p.drawText(QRectF(margin, y, right - margin, 50), Qt::AlignLeft | Qt::AlignVCenter, "Inputs and parameters");
   y += 52;
   setFont(26);
+  // Paths are read back from the page (copied, or by pdftotext): no ligatures, or "fi" in a folder's
+  // name comes out as one glyph, U+FB01.
+  font.setStyleStrategy(QFont::PreferNoShaping);
+  p.setFont(font);
   for (const std::string& text : InputLines(d))
   {
     const QRectF box(margin, y, right - margin, 200);

@@ -106,6 +106,13 @@ if env -u DISPLAY "$bin" report --result "$work/heart" --out "$work/plain" >"$wo
    [ "$(view_ink "$work/plain-page-1.ppm" | awk '{print ($1 < 0.05)}')" = 1 ]
 then ok; else bad "report without a display: $(head -2 "$work/stderr")"; fi
 
+# The page's paths read back as written: a result folder named with "fi" and "fl" (ligatures would turn
+# them into one glyph each, U+FB01 and U+FB02, and a copied path would name no folder).
+mkdir -p "$work/fifl-profile" && cp -r "$work/heart" "$work/fifl-profile/flat-fish"
+if env -u DISPLAY "$bin" report --result "$work/fifl-profile/flat-fish" --out "$work/fifl" >/dev/null 2>"$work/stderr" &&
+   pdftotext -layout "$work/fifl/report.pdf" - | grep -qF "Result folder: $work/fifl-profile/flat-fish"
+then ok; else bad "the result folder's path is not on the page as written: $(pdftotext -layout "$work/fifl/report.pdf" - 2>/dev/null | grep 'Result folder')"; fi
+
 # Under xvfb-run: the 3D view is drawn; with an obstruction the at-risk columns match `query`.
 if xvfb-run -a "$bin" report --result "$work/heart" --obstruction "$lad" --out "$work/risk" >"$work/stdout" 2>"$work/stderr" &&
    [ ! -s "$work/stderr" ] &&
