@@ -13,17 +13,13 @@
 namespace medialabc {
 namespace {
 
-/// TetGen prints progress and warnings on stdout even with `Q`; the CLI's stdout carries JSON.
-/// Process-wide, and the LV and artery CDTs run on two threads: the first to enter redirects
-/// stdout, the last to leave restores it.
+/// TetGen prints progress and warnings on stdout even with `Q`; the CLI's stdout carries JSON. Held
+/// only inside ConstrainedDelaunay's lock, so one at a time: stdout goes to /dev/null and comes back.
 class SilenceStdout
 {
 public:
   SilenceStdout()
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (users_++ > 0)
-      return;
     std::fflush(stdout);
     saved_ = dup(STDOUT_FILENO);
     std::FILE* null = std::fopen("/dev/null", "w");
@@ -35,22 +31,18 @@ public:
   }
   ~SilenceStdout()
   {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (--users_ > 0)
-      return;
     std::fflush(stdout);
     if (saved_ >= 0)
     {
       dup2(saved_, STDOUT_FILENO);
       close(saved_);
-      saved_ = -1;
     }
   }
+  SilenceStdout(const SilenceStdout&) = delete;
+  SilenceStdout& operator=(const SilenceStdout&) = delete;
 
 private:
-  static inline std::mutex mutex_;
-  static inline int users_ = 0;
-  static inline int saved_ = -1;
+  int saved_ = -1;
 };
 
 } // namespace
