@@ -213,6 +213,28 @@ Approach RayToPath(const Vec3& m, const Vec3& u, const std::vector<int>& path, c
   return best;
 }
 
+/// The parent's axis as the take-off is sought on it: reference[0, searchEnd) without its nodes near
+/// `centre` (within `zone` mm) whose radius dips below `dip` times the path's median radius. Where a
+/// side branch leaves at a wide angle the parent's axis detours into the side branch's mouth there (to
+/// the branch point of the medial axis, on the side branch's own axis, with the small balls of the
+/// crotch on the way), and the side branch's continuation would meet the detour, not the parent's
+/// axis; without those nodes the path bridges the mouth on the parent's own line.
+std::vector<int> TakeOffPath(const std::vector<int>& reference, std::size_t searchEnd, const Vec3& centre, double zone,
+                             double dip, const std::vector<Vec3>& position, const std::vector<double>& radius)
+{
+  std::vector<int> path(reference.begin(), reference.begin() + long(std::min(searchEnd, reference.size())));
+  std::vector<double> r;
+  for (int q : path)
+    r.push_back(radius[q]);
+  std::nth_element(r.begin(), r.begin() + long(r.size() / 2), r.end());
+  const double median = r[r.size() / 2];
+  std::vector<int> kept;
+  for (int q : path)
+    if (!(Distance(position[q], centre) < zone && radius[q] < dip * median))
+      kept.push_back(q);
+  return kept.size() >= 2 ? kept : path;
+}
+
 /// The junction's move of one chain (stage docs in the header): `side` leaves `reference` (the axis it
 /// parts from, nodes in order from upstream), of radius `sideRadius`; its take-off is sought on
 /// reference[0, searchEnd), and within `within` mm of `near` when that is given. `position`, `radius` and
@@ -251,9 +273,10 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
   if (Dot(u, fit.back() - fit.front()) > 0.0)
     u = -1.0 * u; // point back, toward the parent
   const Vec3 to = position[side[part]];
-  const Approach meet =
-    RayToPath(centre, u, std::vector<int>(parent.begin(), parent.begin() + long(std::min(searchEnd, parent.size()))), position);
-  const int attach = parent[meet.index];
+  const std::vector<int> onParent = TakeOffPath(parent, searchEnd, position[branchPoint],
+                                                options.detourZone * (radius[branchPoint] + sideRadius), options.detourDip, position, radius);
+  const Approach meet = RayToPath(centre, u, onParent, position);
+  const int attach = onParent[meet.index];
   if (!(meet.distance <= radius[attach]))
     return false; // the continuation misses the parent's lumen: keep the branch as it is
   if (near && !(Distance(meet.point, *near) <= within))

@@ -23,6 +23,9 @@ struct JunctionOptions
   double shortEndMm = 6.0;         // ... passing branch points whose other branches are ends shorter than this
   double continuationWidth = 0.6;  // a moved side branch this wide (x the continuation's median radius) or wider
                                    // has the continuation re-routed too
+  double detourDip = 0.85;  // parent nodes near the branch point (within detourZone x its radius plus the side
+  double detourZone = 1.5;  // branch's) narrower than detourDip x the parent's median radius are a detour into the
+                            // side branch's mouth, not the parent's axis: the take-off is not sought on them
 };
 
 /// One side branch whose start was moved.
@@ -47,7 +50,9 @@ struct PlacedJunctions
 /// that goes on most nearly in the parent's direction); each other child chain is a side branch.
 /// Its parting is its first node where a ball of the side branch's radius (the median of its nodes'
 /// wall distances over `sideRadiusReachMm`) is clear of the parent's inscribed ball; a line fitted (least squares) to its nodes over the next
-/// `fitRadii` radii is followed back to its closest approach to the parent's axis, the take-off. The
+/// `fitRadii` radii is followed back to its closest approach to the parent's axis, the take-off (the parent's axis
+/// without its nodes near the branch point whose balls dip, `detourDip`: at wide angles it detours into the
+/// side branch's mouth, up to the medial axis's branch point, which lies on the side branch's own axis). The
 /// side branch then leaves from the parent's node nearest the take-off, and its nodes before the
 /// parting are replaced by nodes of the CDT (node n is tet n) on the straight line from the take-off
 /// to the parting, each placed on that line. A move is made only when every new node lies inside the

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Stage `junction`: on a Y whose side branch leaves at a known angle, the branch point lies at the
-// true take-off within half a parent radius at 15, 30 and 90 degrees, and nowhere is it further from
-// it than without the stage. Not met (README): at 60 degrees it stays 1.9 mm (1.3 parent radii) off.
+// true take-off within half a parent radius at every angle from 15 to 90 degrees (at 60-80 degrees the
+// parent's axis detours into the side branch's mouth, 1.5-1.9 mm off without the stage).
 // On a symmetric Y (20 and 30 degrees between the daughters) both follow their own axes (d/r <= 0.1).
 #include "ArteryPipeline.h"
 #include "TestMeshes.h"
@@ -88,11 +88,7 @@ TEST_P(JunctionOnAY, BranchPointAtTheTrueTakeOff)
   const double before = Distance(unplaced.branchPoints[0], Rotate(kTakeOff));
   std::cout << degrees << " degrees: branch point " << error << " mm from the true take-off (" << before
             << " mm without the stage)" << std::endl;
-  EXPECT_LE(error, before + 1e-9);
-  if (degrees != 60.0)
-  {
-    EXPECT_LE(error, 0.5 * kParentRadius) << degrees << " degrees";
-  }
+  EXPECT_LE(error, 0.5 * kParentRadius) << degrees << " degrees";
   if (degrees <= 30.0) // where the lumens part, the branch point was well downstream
   {
     EXPECT_GT(before, 2.0 * kParentRadius);
@@ -100,7 +96,7 @@ TEST_P(JunctionOnAY, BranchPointAtTheTrueTakeOff)
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Angles, JunctionOnAY, ::testing::Values(15.0, 30.0, 60.0, 90.0),
+INSTANTIATE_TEST_SUITE_P(Angles, JunctionOnAY, ::testing::Values(15.0, 25.0, 30.0, 35.0, 45.0, 60.0, 70.0, 75.0, 80.0, 90.0),
                          [](const ::testing::TestParamInfo<double>& info) {
                            return std::to_string(int(info.param)) + "deg";
                          });
