@@ -35,9 +35,9 @@ foreach(defect loop holes noise)
            COMMAND medialabc-phantom --seed 1 ${flags} --out ${PHANTOM_DIR}/seed1-${defect})
   set_tests_properties(phantom.make.seed1-${defect} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")
 endforeach()
-# Varied anatomy (side branches at 15-70 degrees, pairs, Murray's law): seeds 1-3 here, 1-10 measured by
-# scripts/bifurcation_accuracy.py (README).
-foreach(seed 1 2 3)
+# Varied anatomy (side branches at 15-70 degrees, pairs, Murray's law): seeds 1-10 here (README, issue 13:
+# which checks run on which), 1-25 measured by scripts/bifurcation_accuracy.py.
+foreach(seed RANGE 1 10)
   add_test(NAME phantom.make.varied-seed${seed}
            COMMAND medialabc-phantom --seed ${seed} --anatomy varied --out ${PHANTOM_DIR}/varied-seed${seed})
   set_tests_properties(phantom.make.varied-seed${seed} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")

@@ -85,6 +85,8 @@ protected:
     trueSample = locator->Nearest(centre);
   }
 
+  double LabelAgreement() const;
+
   std::unique_ptr<HeartPipeline> Build(Assignment assignment, bool update = true) const
   {
     auto h = std::make_unique<HeartPipeline>();
@@ -123,7 +125,9 @@ protected:
 
 } // namespace
 
-TEST_P(Territories, LabelsAgreeWithTruth)
+/// The fraction of the LV volume whose cell's segment lies on the same true branch as the cell's nearest
+/// true centerline point.
+double Territories::LabelAgreement() const
 {
   const LVResult& lv = heart->LV();
   const AxisForest& forest = heart->Forest();
@@ -138,7 +142,22 @@ TEST_P(Territories, LabelsAgreeWithTruth)
   }
   std::cout << GetParam() << ": territory labels agree on " << 100 * agree / lv.volume
             << " % of the LV volume" << std::endl;
-  EXPECT_GE(agree / lv.volume, 0.98);
+  return agree / lv.volume;
+}
+
+TEST_P(Territories, LabelsAgreeWithTruth)
+{
+  EXPECT_GE(LabelAgreement(), 0.98);
+}
+
+/// Varied seeds 3-10 run the label check only: the obstruction checks fail on some of them (README, issue 13).
+class TerritoryLabels : public Territories
+{
+};
+
+TEST_P(TerritoryLabels, AgreeWithTruth)
+{
+  EXPECT_GE(LabelAgreement(), 0.98);
 }
 
 TEST_P(Territories, ObstructionsMatchTruth)
@@ -478,9 +497,35 @@ TEST_P(Territories, PaperHeuristicAgainstExactAssignment)
   EXPECT_LT(differ / exact.volume, 0.2);
 }
 
-INSTANTIATE_TEST_SUITE_P(Phantoms, Territories, ::testing::Values("seed1", "seed2", "varied-seed1", "varied-seed2"),
-                         [](const ::testing::TestParamInfo<std::string>& info) {
-                           std::string name = info.param;
-                           std::replace(name.begin(), name.end(), '-', '_');
-                           return name;
-                         });
+namespace {
+
+/// The phantoms every check runs on, and those named in MEDIALABC_MORE_PHANTOMS (comma-separated folder
+/// names under MEDIALABC_PHANTOM_DIR, for measuring beyond the suite, e.g. varied-seed3,...,varied-seed25).
+std::vector<std::string> AllChecksPhantoms()
+{
+  std::vector<std::string> names{"seed1", "seed2", "varied-seed1", "varied-seed2"};
+  if (const char* more = std::getenv("MEDIALABC_MORE_PHANTOMS"))
+    for (std::string rest = more; !rest.empty();)
+    {
+      const std::size_t comma = rest.find(',');
+      if (const std::string name = rest.substr(0, comma); !name.empty())
+        names.push_back(name);
+      rest = comma == std::string::npos ? std::string() : rest.substr(comma + 1);
+    }
+  return names;
+}
+
+std::string TestName(const ::testing::TestParamInfo<std::string>& info)
+{
+  std::string name = info.param;
+  std::replace(name.begin(), name.end(), '-', '_');
+  return name;
+}
+
+} // namespace
+
+INSTANTIATE_TEST_SUITE_P(Phantoms, Territories, ::testing::ValuesIn(AllChecksPhantoms()), TestName);
+INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryLabels,
+                         ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed6", "varied-seed7",
+                                           "varied-seed8", "varied-seed9", "varied-seed10"),
+                         TestName);
