@@ -114,7 +114,7 @@ AtRisk TerritoryIndex::Query(const Vec3& p, double maxDistance) const
   const double tie = Distance(p, forest_.position[nearest]) + 0.5 * forest_.radius[nearest];
   int node = nearest;
   for (int v : near)
-    if (Distance(p, forest_.position[v]) <= tie && forest_.artery[v] == forest_.artery[nearest] && depth_[v] < depth_[node])
+    if (Distance(p, forest_.position[v]) <= tie && Below(v, nearest) && depth_[v] < depth_[node])
       node = v;
   AtRisk a = Answer({node});
   a.distanceMm = distance;

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 using namespace medialabc;
 
 namespace {
@@ -81,4 +83,42 @@ TEST(BifurcationLesion, FarFromEveryBranchPointIsNoBifurcationLesion)
   EXPECT_FALSE(s.bifurcation.lesion);
   EXPECT_EQ(s.bifurcation.upstream.node, 5);
   EXPECT_NEAR(s.bifurcation.upstream.distanceMm, 4 * 0.7 * std::sqrt(2.0), 1e-9);
+}
+
+TEST(BifurcationLesion, APointOnTheParentPastAnAcuteSideBranchStaysOnTheParent)
+{
+  // A parent 0-40 along x, 0.25 mm apart and zig-zagging 0.15 mm about the axis as CDT nodes do (radius
+  // 1.5 mm), and a straight side branch leaving node 20 (x = 5) at 8 degrees, its nodes 41-45 1 mm
+  // apart: by path length they lie nearer the root than the parent's nodes beside them.
+  AxisForest f;
+  for (int i = 0; i <= 40; ++i)
+  {
+    f.position.push_back({0.25 * i, i % 2 ? 0.15 : -0.15, 0});
+    f.parent.push_back(i - 1);
+    f.segment.push_back(i <= 20 ? 0 : 1);
+  }
+  const double a = 8.0 * M_PI / 180.0;
+  for (int k = 1; k <= 5; ++k)
+  {
+    f.position.push_back({5.0 + k * std::cos(a), -0.15 + k * std::sin(a), 0});
+    f.parent.push_back(k == 1 ? 20 : 40 + k - 1);
+    f.segment.push_back(2);
+  }
+  const int n = int(f.position.size());
+  f.radius.assign(n, 1.5);
+  f.artery.assign(n, 0);
+  for (int i = 0; i < n; ++i)
+    f.localNode.push_back(i);
+  f.segmentEnd = {20, 40, 45};
+  const TerritoryIndex index(f, std::vector<double>(n, 1.0), double(n));
+  // 1.5 mm past the branch point, on the parent's axis: the nearest node is the parent's node 26
+  // (0.15 mm); node 41 (0.51 mm) is within the tie of half a radius and has the shorter path from
+  // the root (8.8 mm against 9.0 for the parent's most proximal node within the tie, 23), but it
+  // is on the side branch: the answer stays on the parent.
+  ASSERT_LT(index.Depth(41), index.Depth(23));
+  const AtRisk q = index.Query({6.5, 0.0, 0.0});
+  EXPECT_EQ(q.nodes, std::vector<int>{23});
+  EXPECT_DOUBLE_EQ(q.volumeMm3, 18.0); // the parent's nodes 23-40, not the side branch
+  for (int k = 41; k <= 45; ++k)
+    EXPECT_FALSE(index.Below(q.nodes[0], k)) << "side branch node " << k;
 }
