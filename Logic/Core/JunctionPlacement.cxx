@@ -243,7 +243,7 @@ std::vector<int> TakeOffPath(const std::vector<int>& reference, std::size_t sear
 bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<int>& reference, std::size_t searchEnd,
              const std::vector<Vec3>& position, const std::vector<double>& radius, const Children& children,
              const SurfaceQuery& surface, const TetMesh& tets, const JunctionOptions& options, int branchPoint,
-             PlacedJunctions& out, const Vec3* near = nullptr, double within = 0.0)
+             PlacedJunctions& out, bool refitAcute, const Vec3* near = nullptr, double within = 0.0)
 {
   Tree& tree = out.axis;
   const std::vector<int>& parent = reference;
@@ -275,7 +275,23 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
   const Vec3 to = position[side[part]];
   const std::vector<int> onParent = TakeOffPath(parent, searchEnd, position[branchPoint],
                                                 options.detourZone * (radius[branchPoint] + sideRadius), options.detourDip, position, radius);
-  const Approach meet = RayToPath(centre, u, onParent, position);
+  Approach meet = RayToPath(centre, u, onParent, position);
+  if (refitAcute && meet.index >= 0)
+  {
+    // At an acute take-off a small error in the side branch's direction moves the take-off far along the
+    // parent (by the parting's distance over the angle): its direction is taken from a longer stretch of
+    // its axis, curved as the branch is, at the parting.
+    const std::size_t k0 = std::size_t(std::max(0, meet.index - 3)), k1 = std::min(onParent.size() - 1, std::size_t(meet.index) + 3);
+    const Vec3 along = position[onParent[k1]] - position[onParent[k0]];
+    const double cosine = -Dot(u, along) / std::max(1e-12, Norm(along));
+    Vec3 point, back;
+    if (cosine > std::cos(options.acuteDegrees * M_PI / 180.0) &&
+        TangentAtParting(side, part, options.acuteFitFromRadii * sideRadius, options.acuteFitToRadii * sideRadius, position,
+                         point, back))
+      if (const Approach tangent = RayToPath(point, back, onParent, position);
+          tangent.index >= 0 && tangent.distance <= radius[onParent[tangent.index]])
+        meet = tangent; // else the line's take-off stands
+  }
   const int attach = onParent[meet.index];
   if (!(meet.distance <= radius[attach]))
     return false; // the continuation misses the parent's lumen: keep the branch as it is
@@ -394,11 +410,40 @@ void RerouteContinuation(int j, int main, const JunctionMove& side, const Surfac
                                     out.radius, options.sideRadiusReachMm);
   // Both daughters leave from one take-off: the continuation's must be the side branch's, within its
   // radius. The geometry is out's own (Reroute writes only the new route's nodes, which it does not read).
-  Reroute(chain, width, reference, searchEnd, out.position, out.radius, now, surface, tets, options, j, out, &side.takeOff,
+  Reroute(chain, width, reference, searchEnd, out.position, out.radius, now, surface, tets, options, j, out, false, &side.takeOff,
           width);
 }
 
 } // namespace
+
+bool TangentAtParting(const std::vector<int>& chain, std::size_t part, double from, double to,
+                      const std::vector<Vec3>& position, Vec3& point, Vec3& back)
+{
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero(), rhs = Eigen::Matrix3d::Zero(); // basis 1, s, s^2 by x, y, z
+  int count = 0;
+  double arc = 0.0;
+  for (std::size_t k = part; k < chain.size() && arc <= to; ++k)
+  {
+    if (k > part)
+      arc += Distance(position[chain[k - 1]], position[chain[k]]);
+    if (arc < from)
+      continue;
+    const Eigen::Vector3d phi(1.0, arc, arc * arc);
+    const Vec3& x = position[chain[k]];
+    normal += phi * phi.transpose();
+    rhs += phi * Eigen::RowVector3d(x[0], x[1], x[2]);
+    ++count;
+  }
+  if (count < 6)
+    return false;
+  const Eigen::Matrix3d c = normal.ldlt().solve(rhs);
+  const Eigen::RowVector3d d = -c.row(1);
+  if (!c.allFinite() || d.norm() < 1e-9)
+    return false;
+  point = {c(0, 0), c(0, 1), c(0, 2)};
+  back = (1.0 / d.norm()) * Vec3{d[0], d[1], d[2]};
+  return true;
+}
 
 PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& position, const std::vector<double>& radius,
                                const SurfaceQuery& surface, const TetMesh& tets, const JunctionOptions& options)
@@ -446,7 +491,7 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
       if (parent.size() < 3)
         continue;
       const double sideRadius = MedianRadius(side, position, radius, options.sideRadiusReachMm);
-      if (Reroute(side, sideRadius, parent, parent.size(), position, radius, children, surface, tets, options, j, out) &&
+      if (Reroute(side, sideRadius, parent, parent.size(), position, radius, children, surface, tets, options, j, out, true) &&
           sideRadius > widestMoved)
         widestMoved = sideRadius, widestMove = int(out.moves.size()) - 1;
     }

@@ -23,6 +23,9 @@ struct JunctionOptions
   double shortEndMm = 6.0;         // ... passing branch points whose other branches are ends shorter than this
   double continuationWidth = 0.6;  // a moved side branch this wide (x the continuation's median radius) or wider
                                    // has the continuation re-routed too
+  double acuteDegrees = 25.0;      // a side branch whose fitted axis meets the parent's at less than this
+  double acuteFitFromRadii = 0.5;  // has its direction taken again, from a quadratic fitted over this many
+  double acuteFitToRadii = 6.0;    // to this many of its radii past the parting: its tangent at the parting
   double detourDip = 0.85;  // parent nodes near the branch point (within detourZone x its radius plus the side
   double detourZone = 1.5;  // branch's) narrower than detourDip x the parent's median radius are a detour into the
                             // side branch's mouth, not the parent's axis: the take-off is not sought on them
@@ -52,7 +55,10 @@ struct PlacedJunctions
 /// wall distances over `sideRadiusReachMm`) is clear of the parent's inscribed ball; a line fitted (least squares) to its nodes over the next
 /// `fitRadii` radii is followed back to its closest approach to the parent's axis, the take-off (the parent's axis
 /// without its nodes near the branch point whose balls dip, `detourDip`: at wide angles it detours into the
-/// side branch's mouth, up to the medial axis's branch point, which lies on the side branch's own axis). The
+/// side branch's mouth, up to the medial axis's branch point, which lies on the side branch's own axis).
+/// Where that line meets the parent's axis at less than `acuteDegrees`, a direction error of a degree
+/// moves the take-off by millimetres: the side branch's line is then its tangent at the parting of a
+/// quadratic fitted over `acuteFitFromRadii`..`acuteFitToRadii` of its radii past the parting. The
 /// side branch then leaves from the parent's node nearest the take-off, and its nodes before the
 /// parting are replaced by nodes of the CDT (node n is tet n) on the straight line from the take-off
 /// to the parting, each placed on that line. A move is made only when every new node lies inside the
@@ -69,5 +75,12 @@ struct PlacedJunctions
 /// O(branch points x (parent reach + chain length)) plus a walk through `tets` per new node.
 PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& position, const std::vector<double>& radius,
                                const SurfaceQuery& surface, const TetMesh& tets, const JunctionOptions& options = {});
+
+/// The side branch's axis near its parting as a line: a quadratic in arc length fitted (least squares)
+/// to the chain's nodes from `from` to `to` mm past position[chain[part]], and its point and unit tangent
+/// at the parting (arc 0), the tangent pointing back up the chain. False when fewer than six nodes lie
+/// there. Used by PlaceJunctions for acute side branches.
+bool TangentAtParting(const std::vector<int>& chain, std::size_t part, double from, double to,
+                      const std::vector<Vec3>& position, Vec3& point, Vec3& back);
 
 } // namespace medialabc

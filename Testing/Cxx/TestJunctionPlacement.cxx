@@ -156,3 +156,27 @@ TEST(JunctionOnASymmetricY, BothDaughtersFollowTheirOwnAxes)
     EXPECT_LE(nearest, 0.5 * kParentRadius) << degrees;
   }
 }
+
+// The acute side branch's direction (`acuteDegrees`): the tangent at the parting of a quadratic fitted
+// over 0.5-6 radii past it (a radius of 1 mm here), on a chain along a circle of radius 20 mm (answer
+// known), where a line fitted over the first 3 mm would be 4.3 degrees off.
+TEST(JunctionTangentAtParting, OnACircleArc)
+{
+  const double bend = 20.0;
+  std::vector<Vec3> position;
+  std::vector<int> chain;
+  for (int k = 0; k <= 80; ++k) // 8 mm of arc, 0.1 mm apart, from the parting at (0, 0, 0) heading +x
+  {
+    const double a = 0.1 * k / bend;
+    position.push_back(Rotate({bend * std::sin(a), bend * (1.0 - std::cos(a)), 0.0}));
+    chain.push_back(k);
+  }
+  Vec3 point, back;
+  ASSERT_TRUE(TangentAtParting(chain, 0, 0.5, 6.0, position, point, back));
+  EXPECT_LT(Distance(point, Rotate({0, 0, 0})), 0.02);
+  const Vec3 truth = Rotate({-1.0, 0.0, 0.0}) - Rotate({0, 0, 0}); // back up the chain
+  EXPECT_LT(std::acos(std::min(1.0, Dot(back, truth))) * 180.0 / M_PI, 0.5);
+  std::cout << "tangent at the parting: " << Distance(point, Rotate({0, 0, 0})) << " mm, " << std::acos(std::min(1.0, Dot(back, truth))) * 180.0 / M_PI << " degrees off" << std::endl;
+  // Fewer than six nodes in the window: no fit.
+  EXPECT_FALSE(TangentAtParting(chain, 76, 0.5, 6.0, position, point, back));
+}

@@ -86,6 +86,8 @@ protected:
   }
 
   double LabelAgreement() const;
+  void CheckObstructions() const;
+  void CheckLesionsNextToTakeOffs() const;
 
   std::unique_ptr<HeartPipeline> Build(Assignment assignment, bool update = true) const
   {
@@ -150,7 +152,7 @@ TEST_P(Territories, LabelsAgreeWithTruth)
   EXPECT_GE(LabelAgreement(), 0.98);
 }
 
-/// Varied seeds 3-10 run the label check only: the obstruction checks fail on some of them (README, issue 13).
+/// Varied seeds 3-10 run the label check (the obstruction checks fail on two of them, README, issue 13).
 class TerritoryLabels : public Territories
 {
 };
@@ -160,7 +162,8 @@ TEST_P(TerritoryLabels, AgreeWithTruth)
   EXPECT_GE(LabelAgreement(), 0.98);
 }
 
-TEST_P(Territories, ObstructionsMatchTruth)
+/// LAD, LCX and RCA obstructions: Dice >= 0.97 and volume within 3 % against the truth's territories.
+void Territories::CheckObstructions() const
 {
   const LVResult& lv = heart->LV();
   const TerritoryIndex& index = heart->Index();
@@ -196,10 +199,10 @@ TEST_P(Territories, ObstructionsMatchTruth)
   }
 }
 
-TEST_P(Territories, LesionsNextToTakeOffs)
+/// Obstructions 2 mm up- and downstream (along the parent's true centerline) of every side branch's
+/// true take-off: the side branch's true territory is at risk upstream, not downstream.
+void Territories::CheckLesionsNextToTakeOffs() const
 {
-  // Obstructions 2 mm up- and downstream (along the parent's true centerline) of every side
-  // branch's true take-off: the side branch's true territory is at risk upstream, not downstream.
   const LVResult& lv = heart->LV();
   const TerritoryIndex& index = heart->Index();
   int cases = 0, flagged = 0;
@@ -247,6 +250,31 @@ TEST_P(Territories, LesionsNextToTakeOffs)
   std::cout << GetParam() << ": " << flagged << " of " << cases << " obstructions flagged as bifurcation lesions"
             << std::endl;
   EXPECT_GT(cases, 0);
+}
+
+TEST_P(Territories, ObstructionsMatchTruth)
+{
+  CheckObstructions();
+}
+
+TEST_P(Territories, LesionsNextToTakeOffs)
+{
+  CheckLesionsNextToTakeOffs();
+}
+
+/// Varied seeds 3-5, 7, 9 and 10 run the obstruction checks too; 6 and 8 fail them (README, issue 13).
+class TerritoryAtRisk : public Territories
+{
+};
+
+TEST_P(TerritoryAtRisk, ObstructionsMatchTruth)
+{
+  CheckObstructions();
+}
+
+TEST_P(TerritoryAtRisk, LesionsNextToTakeOffs)
+{
+  CheckLesionsNextToTakeOffs();
 }
 
 TEST_P(Territories, QueryInvariants)
@@ -528,4 +556,8 @@ INSTANTIATE_TEST_SUITE_P(Phantoms, Territories, ::testing::ValuesIn(AllChecksPha
 INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryLabels,
                          ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed6", "varied-seed7",
                                            "varied-seed8", "varied-seed9", "varied-seed10"),
+                         TestName);
+INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryAtRisk,
+                         ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed7", "varied-seed9",
+                                           "varied-seed10"),
                          TestName);
