@@ -292,6 +292,8 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
           tangent.index >= 0 && tangent.distance <= radius[onParent[tangent.index]])
         meet = tangent; // else the line's take-off stands
   }
+  if (meet.index < 0)
+    return false; // no parent axis to meet (fewer than two nodes)
   const int attach = onParent[meet.index];
   if (!(meet.distance <= radius[attach]))
     return false; // the continuation misses the parent's lumen: keep the branch as it is
