@@ -6,10 +6,23 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 using namespace medialabc;
 
 namespace {
+
+/// The index of a hand-made forest of one artery: every node of radius `radius` and holding 1 mm^3.
+TerritoryIndex Index(AxisForest f, double radius, std::vector<int> segmentEnd)
+{
+  const int n = int(f.position.size());
+  f.radius.assign(n, radius);
+  f.artery.assign(n, 0);
+  for (int i = 0; i < n; ++i)
+    f.localNode.push_back(i);
+  f.segmentEnd = std::move(segmentEnd);
+  return TerritoryIndex(f, std::vector<double>(n, 1.0), double(n));
+}
 
 // A parent 0-1-...-10 along x (1 mm apart, radius 1 mm) with a side branch 11-...-15 leaving node 5;
 // every node holds 1 mm^3 of myocardium. Segments: 0 (nodes 1-5), 1 (6-10), 2 (11-15).
@@ -28,13 +41,7 @@ TerritoryIndex Forest()
     f.parent.push_back(k == 1 ? 5 : 10 + k - 1);
     f.segment.push_back(2);
   }
-  const int n = int(f.position.size());
-  f.radius.assign(n, 1.0);
-  f.artery.assign(n, 0);
-  for (int i = 0; i < n; ++i)
-    f.localNode.push_back(i);
-  f.segmentEnd = {5, 10, 15};
-  return TerritoryIndex(f, std::vector<double>(n, 1.0), double(n));
+  return Index(f, 1.0, {5, 10, 15});
 }
 
 } // namespace
@@ -104,13 +111,7 @@ TEST(BifurcationLesion, APointOnTheParentPastAnAcuteSideBranchStaysOnTheParent)
     f.parent.push_back(k == 1 ? 20 : 40 + k - 1);
     f.segment.push_back(2);
   }
-  const int n = int(f.position.size());
-  f.radius.assign(n, 1.5);
-  f.artery.assign(n, 0);
-  for (int i = 0; i < n; ++i)
-    f.localNode.push_back(i);
-  f.segmentEnd = {20, 40, 45};
-  const TerritoryIndex index(f, std::vector<double>(n, 1.0), double(n));
+  const TerritoryIndex index = Index(f, 1.5, {20, 40, 45});
   // 1.5 mm past the branch point, on the parent's axis: the nearest node is the parent's node 26
   // (0.15 mm); node 41 (0.51 mm) is within the tie of half a radius and has the shorter path from
   // the root (8.8 mm against 9.0 for the parent's most proximal node within the tie, 23), but it
