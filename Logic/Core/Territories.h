@@ -54,8 +54,9 @@ public:
   /// it on its own path are nearly as near (within half the nearest node's radius: close to a junction,
   /// where a side branch's first nodes hug the parent's axis), the most proximal of them is taken, so
   /// moving the point downstream never puts more at risk; a node on a sibling branch (a side branch's
-  /// first nodes, near a point on the parent past the branch point) is never taken instead. Throws Error when p is more than `maxDistance` mm from
-  /// every artery wall (distance to the nearest node less its radius).
+  /// first nodes, near a point on the parent past the branch point) is never taken instead. Throws
+  /// Error when p is more than `maxDistance` mm from every artery wall (distance to the nearest node
+  /// less its radius).
   AtRisk Query(const Vec3& p, double maxDistance = 5.0) const;
   /// The union of several obstructions' subtrees.
   AtRisk Union(const std::vector<AtRisk>& single) const;

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -545,8 +546,10 @@ std::vector<std::string> AllChecksPhantoms()
 
 std::string TestName(const ::testing::TestParamInfo<std::string>& info)
 {
-  std::string name = info.param;
-  std::replace(name.begin(), name.end(), '-', '_');
+  std::string name = info.param; // a folder name: test names take letters, digits and '_' only
+  for (char& c : name)
+    if (!std::isalnum(static_cast<unsigned char>(c)))
+      c = '_';
   return name;
 }
 
