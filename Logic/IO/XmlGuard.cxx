@@ -4,25 +4,35 @@
 #include "IO/ReaderSupport.h"
 #include "Types.h"
 
+#include <vtkXMLDataElement.h>
+#include <vtkXMLDataParser.h>
 #include <vtkXMLReader.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <new>
 #include <vector>
 
 namespace medialabc {
 namespace {
 
+/// What a file `bytes` long can hold, in values of at least a byte each: zlib, LZ4 and LZMA expand at
+/// most ~1032 times.
+double XmlCapacity(const std::string& xml, std::uintmax_t bytes)
+{
+  return double(bytes) * (xml.find("compressor=\"") != std::string::npos ? 1032.0 : 1.0);
+}
+
 /// Throws Error naming `path` if the VTK XML header `xml` (of a file `bytes` long) claims more points,
 /// cells or values than the file can hold (VTK's XML readers allocate them before reading any data).
 void RequireXmlCountsFit(const std::string& xml, std::uintmax_t bytes, const std::string& path)
 {
-  // zlib, LZ4 and LZMA expand at most ~1032 times; plain data needs at least a byte per value.
-  const double capacity = double(bytes) * (xml.find("compressor=\"") != std::string::npos ? 1032.0 : 1.0);
+  const double capacity = XmlCapacity(xml, bytes);
   double largest = 0, components = 1;
   for (std::size_t at = xml.find("NumberOf"); at != std::string::npos; at = xml.find("NumberOf", at + 1))
   {
@@ -37,6 +47,68 @@ void RequireXmlCountsFit(const std::string& xml, std::uintmax_t bytes, const std
   }
   if (!(largest * components <= capacity))
     throw Error(path + ": VTK XML header claims more points, cells or values than the file can hold");
+}
+
+/// Throws Error naming `path` if a cell block's offsets (<Polys>, <Lines>, <Strips>, <Verts>, <Cells>)
+/// end past `capacity` values: VTK allocates the block's connectivity by its last offset before it
+/// checks it, so a 2 KB file whose last offset reads 4e8 made it take gigabytes. Reads that one value
+/// through `reader`'s parser, after its information pass; an array the parser cannot read is left to
+/// the reader to report.
+void RequireCellOffsetsFit(vtkXMLReader* reader, double capacity, const std::string& path)
+{
+  vtkXMLDataParser* parser = reader->GetXMLParser();
+  if (!parser || !parser->GetRootElement())
+    return;
+  std::ifstream stream(path, std::ios::binary); // the reader closed its own after the information pass
+  if (!stream)
+    return;
+  std::istream* before = parser->GetStream();
+  parser->SetStream(&stream);
+  struct Restore
+  {
+    vtkXMLDataParser* parser;
+    std::istream* stream;
+    ~Restore() { parser->SetStream(stream); }
+  } restore{parser, before};
+  std::vector<vtkXMLDataElement*> stack{parser->GetRootElement()};
+  while (!stack.empty())
+  {
+    vtkXMLDataElement* e = stack.back();
+    stack.pop_back();
+    for (int i = 0; i < e->GetNumberOfNestedElements(); ++i)
+      stack.push_back(e->GetNestedElement(i));
+    const char* name = e->GetAttribute("Name");
+    vtkXMLDataElement* block = e->GetParent();
+    vtkXMLDataElement* piece = block ? block->GetParent() : nullptr;
+    if (!e->GetName() || std::strcmp(e->GetName(), "DataArray") != 0 || !name || std::strcmp(name, "offsets") != 0 ||
+        !piece || !block->GetName())
+      continue;
+    long long cells = 0;
+    int wordType = 0;
+    if (!piece->GetScalarAttribute(("NumberOf" + std::string(block->GetName())).c_str(), cells) || cells <= 0 ||
+        !e->GetWordTypeAttribute("type", wordType))
+      continue;
+    alignas(8) unsigned char word[16] = {};
+    const char* format = e->GetAttribute("format");
+    long long appended = 0;
+    const std::size_t read = format && std::strcmp(format, "appended") == 0
+                               ? (e->GetScalarAttribute("offset", appended)
+                                    ? parser->ReadAppendedData(appended, word, vtkTypeUInt64(cells - 1), 1, wordType)
+                                    : 0)
+                               : parser->ReadInlineData(e, format && std::strcmp(format, "ascii") == 0, word,
+                                                        vtkTypeUInt64(cells - 1), 1, wordType);
+    if (read != 1)
+      continue;
+    double last = 0.0;
+    switch (wordType)
+    {
+      vtkTemplateMacro(last = double(*reinterpret_cast<const VTK_TT*>(word)));
+      default:
+        continue;
+    }
+    if (!(last <= capacity))
+      throw Error(path + ": VTK XML cell offsets claim more connectivity than the file can hold (corrupt?)");
+  }
 }
 
 /// Throws Error naming `path` if a <PointData> or <CellData> block of the VTK XML header `xml` holds
@@ -116,6 +188,10 @@ void ReadXmlFile(vtkXMLReader* reader, const std::string& path, const std::strin
   reader->SetFileName(path.c_str());
   try
   {
+    reader->UpdateInformation();
+    if (reader->GetErrorCode() != 0)
+      throw Error(path + ": not a readable " + what);
+    RequireCellOffsetsFit(reader, XmlCapacity(xml, bytes), path);
     reader->Update();
   }
   catch (const std::bad_alloc&)
