@@ -10,14 +10,25 @@
 #include <gtest/gtest.h>
 
 using namespace medialabc;
+using medialabc::testing::Capsule;
 using medialabc::testing::CapsuleUnion;
 using medialabc::testing::Rotate;
 
 namespace {
 
-/// A hand-made axis tree, its nodes turned by Rotate (no test runs along a coordinate axis).
+/// A hand-made axis tree in the union of `capsules`, its nodes and the surface turned by Rotate (no test
+/// runs along a coordinate axis).
 struct HandTree
 {
+  explicit HandTree(const std::vector<Capsule>& capsules) : surface(Clean(capsules)), query(surface) {}
+  static SurfaceMesh Clean(const std::vector<Capsule>& capsules)
+  {
+    MeshDiagnostics d;
+    return CleanMesh(CapsuleUnion(capsules), d);
+  }
+
+  SurfaceMesh surface;
+  SurfaceQuery query; // of `surface`
   Tree tree;
   std::vector<Vec3> position;
   int Add(const Vec3& p, int parent)
@@ -33,29 +44,25 @@ struct HandTree
 TEST(SpurPruning, ASpurGoesASideBranchStays)
 {
   // A parent along x (radius 1.5, 0..30 mm) with a side branch (radius 1) along y from x = 20.
-  MeshDiagnostics d;
-  const SurfaceMesh surface = CleanMesh(CapsuleUnion({{{0, 0, 0}, {30, 0, 0}, 1.5}, {{20, 0, 0}, {20, 12, 0}, 1.0}}), d);
-  const SurfaceQuery query(surface);
-  HandTree h;
+  HandTree h({{{0, 0, 0}, {30, 0, 0}, 1.5}, {{20, 0, 0}, {20, 12, 0}, 1.0}});
   Tree& tree = h.tree;
   std::vector<Vec3>& position = h.position;
-  const auto add = [&h](const Vec3& p, int parent) { return h.Add(p, parent); };
-  int v = add({0, 0, 0}, Tree::kRoot), at8 = -1, at20 = -1;
+  int v = h.Add({0, 0, 0}, Tree::kRoot), at8 = -1, at20 = -1;
   for (int k = 1; k <= 60; ++k) // the parent every 0.5 mm
   {
-    v = add({0.5 * k, 0, 0}, v);
+    v = h.Add({0.5 * k, 0, 0}, v);
     at8 = k == 16 ? v : at8;
     at20 = k == 40 ? v : at20;
   }
   const int parentEnd = v;
   int s = at20; // the side branch every 0.5 mm up to 11.5 mm
   for (int k = 1; k <= 23; ++k)
-    s = add({20, 0.5 * k, 0}, s);
+    s = h.Add({20, 0.5 * k, 0}, s);
   const int sideEnd = s;
   int spur = at8; // a spur: 1 mm toward the wall of the 1.5 mm parent at x = 8
   for (int k = 1; k <= 2; ++k)
-    spur = add({8, 0, 0.5 * k}, spur);
-  const Tree pruned = PruneSpurs(tree, position, query, 3.0);
+    spur = h.Add({8, 0, 0.5 * k}, spur);
+  const Tree pruned = PruneSpurs(tree, position, h.query, 3.0);
   EXPECT_FALSE(pruned.Contains(spur));
   EXPECT_FALSE(pruned.Contains(spur - 1));
   EXPECT_TRUE(pruned.Contains(sideEnd));
@@ -63,7 +70,7 @@ TEST(SpurPruning, ASpurGoesASideBranchStays)
   EXPECT_EQ(pruned.Size(), tree.Size() - 2);
   // With a factor too small to call anything a spur by its length, the spur still goes: its leaf lies
   // inside the parent's lumen (the ball of the parent's node next to its junction).
-  EXPECT_EQ(PruneSpurs(tree, position, query, 0.1).Size(), tree.Size() - 2);
+  EXPECT_EQ(PruneSpurs(tree, position, h.query, 0.1).Size(), tree.Size() - 2);
 }
 
 TEST(SpurPruning, AnEndInsideItsParentsLumenGoes)
@@ -71,25 +78,21 @@ TEST(SpurPruning, AnEndInsideItsParentsLumenGoes)
   // A wide parent along x (radius 3, 0..30 mm); from x = 20 an end runs back up the parent, 1.5 mm off
   // its axis, to x = 9: 11 mm from its junction (more than 3 wall distances), but its leaf lies in the
   // ball of the parent's node at x = 9 — the groove of a merged side branch followed backwards.
-  MeshDiagnostics d;
-  const SurfaceMesh surface = CleanMesh(CapsuleUnion({{{0, 0, 0}, {30, 0, 0}, 3.0}}), d);
-  const SurfaceQuery query(surface);
-  HandTree h;
+  HandTree h({{{0, 0, 0}, {30, 0, 0}, 3.0}});
   Tree& tree = h.tree;
   std::vector<Vec3>& position = h.position;
-  const auto add = [&h](const Vec3& p, int parent) { return h.Add(p, parent); };
-  int v = add({0, 0, 0}, Tree::kRoot), at20 = -1;
+  int v = h.Add({0, 0, 0}, Tree::kRoot), at20 = -1;
   for (int k = 1; k <= 60; ++k)
   {
-    v = add({0.5 * k, 0, 0}, v);
+    v = h.Add({0.5 * k, 0, 0}, v);
     at20 = k == 40 ? v : at20;
   }
   const int parentEnd = v;
   const int firstBack = int(position.size());
   int back = at20;
   for (int k = 1; k <= 22; ++k)
-    back = add({20 - 0.5 * k, std::min(1.5, 0.1 * k), 0}, back);
-  const Tree pruned = PruneSpurs(tree, position, query, 3.0);
+    back = h.Add({20 - 0.5 * k, std::min(1.5, 0.1 * k), 0}, back);
+  const Tree pruned = PruneSpurs(tree, position, h.query, 3.0);
   EXPECT_FALSE(pruned.Contains(back));
   EXPECT_TRUE(pruned.Contains(parentEnd));
   EXPECT_EQ(pruned.Size(), tree.Size() - 22);
@@ -108,31 +111,26 @@ TEST(SpurPruning, AWallBoundSpurFourBallsLongGoesWithTheDefaultFactor)
   // 11, 1.2 mm up): from the parent's axis at x = 8 a spur runs into the bulge to end against its far
   // wall at (11.6, 0, 1.8), outside every ball of the parent's axis and 4 mm from its junction — more than
   // 3 of the largest balls along it, fewer than 5: the spur an acute take-off's merged lumen leaves.
-  MeshDiagnostics d;
-  const SurfaceMesh surface =
-    CleanMesh(CapsuleUnion({{{0, 0, 0}, {20, 0, 0}, 1.0}, {{9, 0, 1.2}, {11, 0, 1.2}, 1.0}}), d);
-  const SurfaceQuery query(surface);
-  HandTree h;
+  HandTree h({{{0, 0, 0}, {20, 0, 0}, 1.0}, {{9, 0, 1.2}, {11, 0, 1.2}, 1.0}});
   Tree& tree = h.tree;
   std::vector<Vec3>& position = h.position;
-  const auto add = [&h](const Vec3& p, int parent) { return h.Add(p, parent); };
-  int v = add({0, 0, 0}, Tree::kRoot), at8 = -1;
+  int v = h.Add({0, 0, 0}, Tree::kRoot), at8 = -1;
   for (int k = 1; k <= 40; ++k)
   {
-    v = add({0.5 * k, 0, 0}, v);
+    v = h.Add({0.5 * k, 0, 0}, v);
     at8 = k == 16 ? v : at8;
   }
   const int parentEnd = v;
   int spur = at8;
   for (int k = 1; k <= 10; ++k)
-    spur = add({8 + 0.36 * k, 0, 0.18 * k}, spur);
-  ASSERT_LT(query.WallDistance(position[spur]), 0.3);
-  const Tree pruned = PruneSpurs(tree, position, query);
+    spur = h.Add({8 + 0.36 * k, 0, 0.18 * k}, spur);
+  ASSERT_LT(h.query.WallDistance(position[spur]), 0.3);
+  const Tree pruned = PruneSpurs(tree, position, h.query);
   EXPECT_FALSE(pruned.Contains(spur));
   EXPECT_TRUE(pruned.Contains(parentEnd));
   EXPECT_EQ(pruned.Size(), tree.Size() - 10);
   // With the factor of 3 it stays: neither rule calls it a spur.
-  EXPECT_EQ(PruneSpurs(tree, position, query, 3.0).Size(), tree.Size());
+  EXPECT_EQ(PruneSpurs(tree, position, h.query, 3.0).Size(), tree.Size());
 }
 
 TEST(SpurPruning, OfAGrooveAndAShortEndAtOneJunctionTheGrooveGoes)
@@ -141,24 +139,20 @@ TEST(SpurPruning, OfAGrooveAndAShortEndAtOneJunctionTheGrooveGoes)
   // short end on to the cap (x = 28.5, within 5 balls of the fork: a spur by its length) and a groove
   // running back up the tube 0.66 mm off its axis to x = 6, where its leaf lies in the ball of the axis
   // (the groove rule). Both are spurs, and the fork has nothing else: the groove goes, the tube's end stays.
-  MeshDiagnostics d;
-  const SurfaceMesh surface = CleanMesh(CapsuleUnion({{{0, 0, 0}, {30, 0, 0}, 2.0}}), d);
-  const SurfaceQuery query(surface);
-  HandTree h;
+  HandTree h({{{0, 0, 0}, {30, 0, 0}, 2.0}});
   Tree& tree = h.tree;
   std::vector<Vec3>& position = h.position;
-  const auto add = [&h](const Vec3& p, int parent) { return h.Add(p, parent); };
-  int v = add({1, 0, 0}, Tree::kRoot);
+  int v = h.Add({1, 0, 0}, Tree::kRoot);
   for (int k = 1; k <= 50; ++k)
-    v = add({1 + 0.5 * k, 0, 0}, v);
+    v = h.Add({1 + 0.5 * k, 0, 0}, v);
   const int fork = v; // x = 26
   int cap = fork;
   for (int k = 1; k <= 5; ++k)
-    cap = add({26 + 0.5 * k, 0, 0}, cap);
+    cap = h.Add({26 + 0.5 * k, 0, 0}, cap);
   int groove = fork;
   for (int k = 1; k <= 40; ++k)
-    groove = add({26 - 0.5 * k, std::min(0.66, 0.1 * k), 0}, groove);
-  const Tree pruned = PruneSpurs(tree, position, query);
+    groove = h.Add({26 - 0.5 * k, std::min(0.66, 0.1 * k), 0}, groove);
+  const Tree pruned = PruneSpurs(tree, position, h.query);
   EXPECT_TRUE(pruned.Contains(cap));
   EXPECT_FALSE(pruned.Contains(groove));
   EXPECT_EQ(pruned.Size(), tree.Size() - 40);
