@@ -1,19 +1,24 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "ImplicitSurface.h"
 
+#include "MeshChecks.h"
 #include "PhantomGeometry.h"
 
 #include <vtkCleanPolyData.h>
+#include <vtkDecimatePro.h>
 #include <vtkFlyingEdges3D.h>
 #include <vtkFloatArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyDataConnectivityFilter.h>
 #include <vtkQuadricDecimation.h>
+#include <vtkSmartPointer.h>
 #include <vtkWindowedSincPolyDataFilter.h>
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <utility>
 
 namespace medialabc::phantom {
@@ -65,17 +70,39 @@ Mesh IsoSurface(vtkImageData* field, int targetFaces) {
   smooth->NonManifoldSmoothingOff();
   smooth->Update();
   const double faces = static_cast<double>(smooth->GetOutput()->GetNumberOfPolys());
-  vtkNew<vtkQuadricDecimation> decimate;
-  decimate->SetInputConnection(smooth->GetOutputPort());
-  decimate->SetTargetReduction(std::clamp(1.0 - targetFaces / faces, 0.0, 0.99));
-  decimate->VolumePreservationOn();
-  vtkNew<vtkCleanPolyData> cleanAgain;
-  cleanAgain->SetInputConnection(decimate->GetOutputPort());
-  cleanAgain->Update();
-  Mesh m = FromPolyData(cleanAgain->GetOutput());
-  if (SignedVolume(m) < 0.0)
-    for (std::size_t f = 0; f < m.tri.size(); f += 3) std::swap(m.tri[f + 1], m.tri[f + 2]);
-  return m;
+  // Quadric decimation can collapse an edge into a non-manifold one and leave a hole (varied seed 7's
+  // RCA at 24000 faces did, at every target near it): then without volume preservation, then with
+  // topology-preserving decimation, each checked.
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    vtkSmartPointer<vtkPolyDataAlgorithm> decimate;
+    const double reduction = std::clamp(1.0 - targetFaces / faces, 0.0, 0.99);
+    if (attempt < 2) {
+      auto quadric = vtkSmartPointer<vtkQuadricDecimation>::New();
+      quadric->SetTargetReduction(reduction);
+      quadric->SetVolumePreservation(attempt == 0);
+      decimate = quadric;
+    } else {
+      auto pro = vtkSmartPointer<vtkDecimatePro>::New();
+      pro->SetTargetReduction(reduction);
+      pro->PreserveTopologyOn();
+      pro->SplittingOff();
+      pro->BoundaryVertexDeletionOff();
+      decimate = pro;
+    }
+    decimate->SetInputConnection(smooth->GetOutputPort());
+    vtkNew<vtkCleanPolyData> cleanAgain;
+    cleanAgain->SetInputConnection(decimate->GetOutputPort());
+    cleanAgain->Update();
+    Mesh m = FromPolyData(cleanAgain->GetOutput());
+    const Topology t = Analyse(m);
+    if (t.components != 1 || t.boundaryEdges || t.nonManifoldEdges || t.nonManifoldVertices || t.misorientedEdges)
+      continue;
+    if (SignedVolume(m) < 0.0)
+      for (std::size_t f = 0; f < m.tri.size(); f += 3) std::swap(m.tri[f + 1], m.tri[f + 2]);
+    return m;
+  }
+  throw std::runtime_error("phantom: the decimated surface is not closed and manifold at " +
+                           std::to_string(targetFaces) + " faces or a little more");
 }
 
 } // namespace medialabc::phantom

@@ -322,13 +322,13 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
   }
   if (!ok || surface.Crosses(previous, to))
     return false;
-  // What else hung from the side branch's first part hangs from the nearest node of the new route or
-  // the parent's axis: a groove of the merged lumen (an unbranched end inside the lumen of one of
-  // those) goes, anything else is re-hung.
+  // What else hung from the side branch's first part, up to and with the parting, hangs from the nearest
+  // node of the new route or the parent's axis: a groove of the merged lumen (an unbranched end whose
+  // leaf's ball meets the ball of one of those nodes) goes, anything else is re-hung.
   std::vector<int> hanging;
-  for (std::size_t k = 0; k < part; ++k)
+  for (std::size_t k = 0; k <= part; ++k)
     for (const int* h = children.begin(side[k]); h != children.end(side[k]); ++h)
-      if (*h != side[k + 1] && tree.parent[*h] == side[k])
+      if ((k + 1 == side.size() || *h != side[k + 1]) && tree.parent[*h] == side[k])
         hanging.push_back(*h);
   for (std::size_t k = 0; k < part; ++k)
     tree.parent[side[k]] = Tree::kAbsent;
@@ -355,7 +355,8 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
   {
     const int leaf = ChainLeaf(h, children, tree);
     if (leaf >= 0)
-      if (const int n = nearest(out.position[leaf]); Distance(out.position[leaf], out.position[n]) < out.radius[n])
+      if (const int n = nearest(out.position[leaf]);
+          Distance(out.position[leaf], out.position[n]) < out.radius[n] + out.radius[leaf])
       {
         RemoveSubtree(h, children, tree);
         continue;

@@ -45,7 +45,7 @@ endforeach()
 # Issue 13, the same tree at any mesh density: classic and varied seed 1's arteries remeshed isotropically
 # (CGAL, medialabc-remesh --density 2 and 4: the mean edge over sqrt(2) and 2, 1.3-1.5x and 2.6-3.1x the
 # faces), beside the originals (lca-density2.stl, ...).
-# Half the faces is no test: the remeshing's 1 mm edges cut through the 0.5 mm tips (README).
+# Half the density of these is no test: the remeshing's 1 mm edges cut through the 0.5 mm tips (README).
 foreach(phantom seed1 varied-seed1)
   foreach(artery lca rca)
     foreach(density 2 4)
@@ -58,6 +58,31 @@ foreach(phantom seed1 varied-seed1)
     endforeach()
   endforeach()
 endforeach()
+# The same at coarser and finer meshes than the phantoms' own (issue 13): varied seeds 1 and 5 made at
+# 24000 faces per artery (a mean edge of about 0.55 mm, as from 0.5 mm CT voxels) and remeshed at 0.5, 2 and 4
+# (about 0.36, 1.5 and 3 times the faces: 8.6k to 80k). At 12000 faces, half the density is not the same
+# shape any more (README); seed 5's LCA at 2 kept a groove at its D3 until the `junction` stage dropped it.
+foreach(seed 1 5)
+  set(fine varied-seed${seed}-faces24000)
+  add_test(NAME phantom.make.${fine}
+           COMMAND medialabc-phantom --seed ${seed} --anatomy varied --artery-faces 24000 --out ${PHANTOM_DIR}/${fine})
+  set_tests_properties(phantom.make.${fine} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")
+  foreach(artery lca rca)
+    foreach(density 0.5 2 4)
+      add_test(NAME phantom.remesh.${fine}-${artery}-density${density}
+               COMMAND medialabc-remesh ${PHANTOM_DIR}/${fine}/${artery}.stl
+                       ${PHANTOM_DIR}/${fine}/${artery}-density${density}.stl --density ${density})
+      set_tests_properties(phantom.remesh.${fine}-${artery}-density${density} PROPERTIES
+        DEPENDS phantom.make.${fine} FIXTURES_SETUP phantoms LABELS "phantom")
+    endforeach()
+  endforeach()
+endforeach()
+# Quadric decimation left varied seed 7's RCA at 24000 faces with a non-manifold edge and a hole; the
+# generator now falls back to topology-preserving decimation, and --verify checks the result.
+add_test(NAME phantom.verify.varied-seed7-faces24000
+         COMMAND medialabc-phantom --seed 7 --anatomy varied --artery-faces 24000 --verify
+                 --out ${PHANTOM_DIR}/varied-seed7-faces24000)
+set_tests_properties(phantom.verify.varied-seed7-faces24000 PROPERTIES LABELS "phantom")
 add_executable(MedialABCPhantomTests TestPhantom.cxx)
 target_link_libraries(MedialABCPhantomTests PRIVATE vtkSlicerMedialABCModuleLogic MedialABCPhantom GTest::gtest_main)
 gtest_discover_tests(MedialABCPhantomTests DISCOVERY_TIMEOUT 60 PROPERTIES

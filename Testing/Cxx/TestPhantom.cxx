@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The medial axis of the phantom arteries against their ground truth (Phantom/). The phantom
 // folders are made by the CTest fixture `phantoms` (medialabc-phantom --seed N --out DIR), seed 1's
-// arteries remeshed there too (medialabc-remesh --density 2 and 4: finer, the mean edge over sqrt(F));
-// they must give the same tree, every branch and end point, within the same targets.
+// arteries remeshed there too (medialabc-remesh --density 2 and 4: finer, the mean edge over sqrt(F)), and
+// varied seeds 1 and 5 made at 24000 faces, remeshed at 0.5, 2 and 4; they must give the same tree, every
+// branch and end point, within the same targets.
 #include "ArteryPipeline.h"
 #include "MedialABCIO.h"
 #include "PhantomTruth.h"
@@ -20,19 +21,27 @@ using namespace medialabc;
 
 namespace {
 
-std::string PhantomDir(int seed, bool varied = false)
-{
-  const char* base = std::getenv("MEDIALABC_PHANTOM_DIR");
-  return std::string(base ? base : "phantoms") + (varied ? "/varied-seed" : "/seed") + std::to_string(seed);
-}
-
 struct Case
 {
   int seed;
   int artery; // 0 LCA, 1 RCA
   bool varied = false; // --anatomy varied
-  int density = 1;     // the artery remeshed with medialabc-remesh --density F (ARTERY-densityF.stl)
+  int density = 1;     // the artery remeshed with medialabc-remesh --density F (ARTERY-densityF.stl)...
+  bool half = false;   // ... or --density 0.5
+  bool fine = false;   // made with --artery-faces 24000 (folder varied-seedN-faces24000)
 };
+
+std::string PhantomDir(const Case& c)
+{
+  const char* base = std::getenv("MEDIALABC_PHANTOM_DIR");
+  return std::string(base ? base : "phantoms") + (c.varied ? "/varied-seed" : "/seed") + std::to_string(c.seed) +
+         (c.fine ? "-faces24000" : "");
+}
+
+std::string DensityTag(const Case& c)
+{
+  return c.half ? "0.5" : std::to_string(c.density);
+}
 
 class PhantomAxis : public ::testing::TestWithParam<Case>
 {
@@ -43,12 +52,13 @@ class PhantomAxis : public ::testing::TestWithParam<Case>
 TEST_P(PhantomAxis, MatchesTruth)
 {
   const Case c = GetParam();
-  const std::string dir = PhantomDir(c.seed, c.varied);
+  const std::string dir = PhantomDir(c);
   const phantom::Truth truth = phantom::LoadTruth(dir + "/truth.json");
   const phantom::ArteryTruth& t = truth.arteries.at(c.artery);
   std::string mesh = dir + "/" + t.file;
-  if (c.density != 1)
-    mesh = mesh.substr(0, mesh.size() - 4) + "-density" + std::to_string(c.density) + ".stl";
+  const bool remeshed = c.density != 1 || c.half;
+  if (remeshed)
+    mesh = mesh.substr(0, mesh.size() - 4) + "-density" + DensityTag(c) + ".stl";
   ArteryPipeline p(t.name, mesh, ReadSurfaceMesh(mesh));
   ArteryParameters params;
   params.rootPoints = {t.rootClick};
@@ -68,8 +78,8 @@ TEST_P(PhantomAxis, MatchesTruth)
   int ends = 0;
   for (int v = 0; v < int(r.axis.parent.size()); ++v)
     ends += r.axis.Contains(v) && Degree(r.axis, children, v) == 1;
-  std::cout << (c.varied ? "varied seed " : "seed ") << c.seed << " " << t.name
-            << (c.density != 1 ? " remeshed --density " + std::to_string(c.density) + " (" + std::to_string(r.diagnostics.faces) + " faces)" : std::string())
+  std::cout << (c.varied ? "varied seed " : "seed ") << c.seed << (c.fine ? " at 24000 faces" : "") << " " << t.name
+            << (remeshed ? " remeshed --density " + DensityTag(c) + " (" + std::to_string(r.diagnostics.faces) + " faces)" : std::string())
             << ": mean d/r " << s.meanOverRadius << ", p95 d/r "
             << s.p95OverRadius << " over " << s.samples << " samples; branches " << s.branchesFound << "/"
             << s.branchesTotal << "; end points " << ends << " (truth " << s.trueEndPoints << "); segments "
@@ -103,11 +113,21 @@ INSTANTIATE_TEST_SUITE_P(Seeds, PhantomAxis,
                                            Case{4, 0, true}, Case{4, 1, true}, Case{5, 0, true}, Case{5, 1, true},
                                            Case{6, 0, true}, Case{7, 0, true}, Case{7, 1, true}, Case{8, 0, true},
                                            Case{8, 1, true}, Case{9, 0, true}, Case{9, 1, true}, Case{10, 0, true},
-                                           Case{10, 1, true}),
+                                           Case{10, 1, true},
+                                           // Made at 24000 faces, and remeshed at 0.5, 2 and 4.
+                                           Case{1, 0, true, 1, false, true}, Case{1, 1, true, 1, false, true},
+                                           Case{1, 0, true, 1, true, true}, Case{1, 1, true, 1, true, true},
+                                           Case{1, 0, true, 2, false, true}, Case{1, 1, true, 2, false, true},
+                                           Case{1, 0, true, 4, false, true}, Case{1, 1, true, 4, false, true},
+                                           Case{5, 0, true, 1, false, true}, Case{5, 1, true, 1, false, true},
+                                           Case{5, 0, true, 1, true, true}, Case{5, 1, true, 1, true, true},
+                                           Case{5, 0, true, 2, false, true}, Case{5, 1, true, 2, false, true},
+                                           Case{5, 0, true, 4, false, true}, Case{5, 1, true, 4, false, true}),
                          [](const ::testing::TestParamInfo<Case>& info) {
-                           return std::string(info.param.varied ? "varied_" : "") + "seed" + std::to_string(info.param.seed) +
-                                  (info.param.artery ? "_RCA" : "_LCA") +
-                                  (info.param.density != 1 ? "_density" + std::to_string(info.param.density) : "");
+                           const Case& c = info.param;
+                           return std::string(c.varied ? "varied_" : "") + "seed" + std::to_string(c.seed) +
+                                  (c.fine ? "_faces24000" : "") + (c.artery ? "_RCA" : "_LCA") +
+                                  (c.half ? "_density0p5" : c.density != 1 ? "_density" + std::to_string(c.density) : "");
                          });
 
 namespace {
