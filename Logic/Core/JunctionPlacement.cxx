@@ -294,11 +294,27 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
   }
   if (meet.index < 0)
     return false; // no parent axis to meet (fewer than two nodes)
-  const int attach = onParent[meet.index];
+  int attach = onParent[meet.index];
   if (!(meet.distance <= radius[attach]))
     return false; // the continuation misses the parent's lumen: keep the branch as it is
   if (near && !(Distance(meet.point, *near) <= within))
     return false; // not where it was to be
+  if (!tree.Contains(attach) && tree.Contains(branchPoint))
+  {
+    // An earlier move re-routed the parent's axis there (the continuation of a side branch just upstream):
+    // the take-off is on the new route, at the axis node upstream of the branch point nearest to it.
+    int best = -1;
+    double arc = 0.0;
+    for (int v = branchPoint; v >= 0 && arc < options.parentReachMm; v = tree.parent[v])
+    {
+      if (best < 0 || Distance(out.position[v], meet.point) < Distance(out.position[best], meet.point))
+        best = v;
+      if (tree.parent[v] >= 0)
+        arc += Distance(out.position[v], out.position[tree.parent[v]]);
+    }
+    if (Distance(out.position[best], meet.point) <= out.radius[best])
+      attach = best;
+  }
   if (!tree.Contains(attach) || !tree.Contains(side[part]))
     return false; // an earlier move took the nodes
   // Nodes on the straight line from the take-off to the parting, spaced as the side's nodes are.
