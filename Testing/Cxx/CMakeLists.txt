@@ -36,8 +36,9 @@ foreach(defect loop holes noise)
   set_tests_properties(phantom.make.seed1-${defect} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")
 endforeach()
 # Varied anatomy (side branches at 15-70 degrees, pairs, Murray's law): seeds 1-10 here (README, issue 13:
-# which checks run on which), 1-25 measured by scripts/bifurcation_accuracy.py.
-foreach(seed RANGE 1 10)
+# which checks run on which), 1-60 measured by scripts/bifurcation_accuracy.py; seed 23 too, whose AM1b lost
+# its take-off to AM1's re-routed continuation until `junction` took the node on the new route.
+foreach(seed 1 2 3 4 5 6 7 8 9 10 23)
   add_test(NAME phantom.make.varied-seed${seed}
            COMMAND medialabc-phantom --seed ${seed} --anatomy varied --out ${PHANTOM_DIR}/varied-seed${seed})
   set_tests_properties(phantom.make.varied-seed${seed} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")

@@ -113,7 +113,7 @@ INSTANTIATE_TEST_SUITE_P(Seeds, PhantomAxis,
                                            Case{4, 0, true}, Case{4, 1, true}, Case{5, 0, true}, Case{5, 1, true},
                                            Case{6, 0, true}, Case{7, 0, true}, Case{7, 1, true}, Case{8, 0, true},
                                            Case{8, 1, true}, Case{9, 0, true}, Case{9, 1, true}, Case{10, 0, true},
-                                           Case{10, 1, true},
+                                           Case{10, 1, true}, Case{23, 0, true}, Case{23, 1, true},
                                            // Made at 24000 faces, and remeshed at 0.5, 2 and 4.
                                            Case{1, 0, true, 1, false, true}, Case{1, 1, true, 1, false, true},
                                            Case{1, 0, true, 1, true, true}, Case{1, 1, true, 1, true, true},

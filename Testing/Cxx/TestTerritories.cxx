@@ -558,9 +558,9 @@ std::string TestName(const ::testing::TestParamInfo<std::string>& info)
 INSTANTIATE_TEST_SUITE_P(Phantoms, Territories, ::testing::ValuesIn(AllChecksPhantoms()), TestName);
 INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryLabels,
                          ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed6", "varied-seed7",
-                                           "varied-seed8", "varied-seed9", "varied-seed10"),
+                                           "varied-seed8", "varied-seed9", "varied-seed10", "varied-seed23"),
                          TestName);
 INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryAtRisk,
                          ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed7", "varied-seed9",
-                                           "varied-seed10"),
+                                           "varied-seed10", "varied-seed23"),
                          TestName);
