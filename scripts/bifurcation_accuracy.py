@@ -10,11 +10,11 @@ per branch (take-off angle, mean, p95, max d/r, the fraction within 0.5 r: a bra
 every true end (spurious).
 
     /usr/bin/python3 scripts/bifurcation_accuracy.py --build build --seeds 1-10 [--work DIR] [--density F]
-        [--classic] [-- RUN OPTIONS]
+        [--classic] [--artery-faces N] [-- RUN OPTIONS]
 
 `--density F` first remeshes each artery isotropically to F times its faces (`medialabc-remesh`, CGAL;
 the LV as it is), cached beside the phantom; `--classic` scores the classic anatomy instead of the
-varied one.
+varied one; `--artery-faces N` makes the phantoms with N faces per artery (folders seedN-facesN).
 
 Options after `--` go to `medialabc run` (e.g. `--no-junction`).
 """
@@ -121,15 +121,18 @@ def main():
     ap.add_argument("--work", default=None, help="phantoms and results (default BUILD/bifurcations)")
     ap.add_argument("--density", type=float, default=1.0, help="remesh the arteries to F times their faces")
     ap.add_argument("--classic", action="store_true", help="the classic anatomy's phantoms")
+    ap.add_argument("--artery-faces", type=int, default=None, help="medialabc-phantom --artery-faces N")
     args = ap.parse_args(argv)
     work = args.work or os.path.join(args.build, "bifurcations")
     binary = os.path.join(args.build, "bin")
     anatomy = "classic" if args.classic else "varied"
     for seed in args.seeds:
-        phantom = os.path.join(work, ("seed%d" if not args.classic else "classic%d") % seed)
+        faces = "" if args.artery_faces is None else "-faces%d" % args.artery_faces
+        phantom = os.path.join(work, ("seed%d" if not args.classic else "classic%d") % seed + faces)
         if not os.path.exists(os.path.join(phantom, "truth.json")):
             subprocess.run([os.path.join(binary, "medialabc-phantom"), "--seed", str(seed), "--anatomy", anatomy,
-                            "--out", phantom], check=True, capture_output=True)
+                            "--out", phantom] + (["--artery-faces", str(args.artery_faces)] if faces else []),
+                           check=True, capture_output=True)
         truth = json.load(open(os.path.join(phantom, "truth.json")))
         tag = "" if args.density == 1.0 else "-density%g" % args.density
         if tag:
@@ -141,7 +144,7 @@ def main():
                                     os.path.join(remeshed, a["file"]), "--density", repr(args.density)],
                                    check=True, capture_output=True)
             phantom = remeshed
-        result = os.path.join(work, ("result%d" if not args.classic else "classic-result%d") % seed + tag)
+        result = os.path.join(work, ("result%d" if not args.classic else "classic-result%d") % seed + faces + tag)
         command = [os.path.join(binary, "medialabc"), "run", "--force", "--out", result] + run_options
         for a in truth["arteries"]:
             command += ["--artery", os.path.join(phantom, a["file"]), "--root", ",".join(map(repr, a["root_click"]))]
