@@ -43,40 +43,34 @@ foreach(seed 1 2 3 4 5 6 7 8 9 10 23)
            COMMAND medialabc-phantom --seed ${seed} --anatomy varied --out ${PHANTOM_DIR}/varied-seed${seed})
   set_tests_properties(phantom.make.varied-seed${seed} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")
 endforeach()
-# Issue 13, the same tree at any mesh density: classic and varied seed 1's arteries remeshed isotropically
-# (CGAL, medialabc-remesh --density 2 and 4: the mean edge over sqrt(2) and 2, 1.3-1.5x and 2.6-3.1x the
-# faces), beside the originals (lca-density2.stl, ...).
-# Half the density of these is no test: the remeshing's 1 mm edges cut through the 0.5 mm tips (README).
-foreach(phantom seed1 varied-seed1)
+# Issue 13, the same tree at any mesh density. add_remeshed(PHANTOM F...): the phantom's arteries remeshed
+# isotropically (CGAL, medialabc-remesh --density F: the mean edge over sqrt(F)) beside the originals
+# (lca-densityF.stl, ...), part of the fixture `phantoms`, after the phantom it remeshes.
+function(add_remeshed phantom)
   foreach(artery lca rca)
-    foreach(density 2 4)
-      add_test(NAME phantom.remesh.${phantom}-${artery}-density${density}
+    foreach(density ${ARGN})
+      set(name phantom.remesh.${phantom}-${artery}-density${density})
+      add_test(NAME ${name}
                COMMAND medialabc-remesh ${PHANTOM_DIR}/${phantom}/${artery}.stl
                        ${PHANTOM_DIR}/${phantom}/${artery}-density${density}.stl --density ${density})
-      # Part of the fixture `phantoms`, after the phantom it remeshes.
-      set_tests_properties(phantom.remesh.${phantom}-${artery}-density${density} PROPERTIES
-        DEPENDS phantom.make.${phantom} FIXTURES_SETUP phantoms LABELS "phantom")
+      set_tests_properties(${name} PROPERTIES DEPENDS phantom.make.${phantom} FIXTURES_SETUP phantoms LABELS "phantom")
     endforeach()
   endforeach()
+endfunction()
+# Classic and varied seed 1 at 2 and 4 (1.3-1.5x and 2.6-3.1x the faces). Half their density is no test:
+# the remeshing's 1 mm edges cut through the 0.5 mm tips (README).
+foreach(phantom seed1 varied-seed1)
+  add_remeshed(${phantom} 2 4)
 endforeach()
-# The same at coarser and finer meshes than the phantoms' own (issue 13): varied seeds 1 and 5 made at
-# 24000 faces per artery (a mean edge of about 0.55 mm, as from 0.5 mm CT voxels) and remeshed at 0.5, 2 and 4
-# (about 0.36, 1.5 and 3 times the faces: 8.6k to 80k). At 12000 faces, half the density is not the same
-# shape any more (README); seed 5's LCA at 2 kept a groove at its D3 until the `junction` stage dropped it.
+# Varied seeds 1 and 5 made at 24000 faces per artery (a mean edge of about 0.52 mm, as from 0.5 mm CT
+# voxels) and remeshed at 0.5, 2 and 4 (8.6k to 78k faces); seed 5's LCA at 2 kept a groove at its D3
+# until the `junction` stage dropped it.
 foreach(seed 1 5)
   set(fine varied-seed${seed}-faces24000)
   add_test(NAME phantom.make.${fine}
            COMMAND medialabc-phantom --seed ${seed} --anatomy varied --artery-faces 24000 --out ${PHANTOM_DIR}/${fine})
   set_tests_properties(phantom.make.${fine} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")
-  foreach(artery lca rca)
-    foreach(density 0.5 2 4)
-      add_test(NAME phantom.remesh.${fine}-${artery}-density${density}
-               COMMAND medialabc-remesh ${PHANTOM_DIR}/${fine}/${artery}.stl
-                       ${PHANTOM_DIR}/${fine}/${artery}-density${density}.stl --density ${density})
-      set_tests_properties(phantom.remesh.${fine}-${artery}-density${density} PROPERTIES
-        DEPENDS phantom.make.${fine} FIXTURES_SETUP phantoms LABELS "phantom")
-    endforeach()
-  endforeach()
+  add_remeshed(${fine} 0.5 2 4)
 endforeach()
 # Quadric decimation left varied seed 7's RCA at 24000 faces with a non-manifold edge and a hole; the
 # generator now falls back to topology-preserving decimation, and --verify checks the result.
