@@ -71,15 +71,15 @@ Mesh IsoSurface(vtkImageData* field, int targetFaces) {
   smooth->Update();
   const double faces = static_cast<double>(smooth->GetOutput()->GetNumberOfPolys());
   // Quadric decimation can collapse an edge into a non-manifold one and leave a hole (varied seed 7's
-  // RCA at 24000 faces did, at every target near it): then without volume preservation, then with
-  // topology-preserving decimation, each checked.
-  for (int attempt = 0; attempt < 3; ++attempt) {
+  // RCA at 24000 faces did, at every target near it, with or without volume preservation): then the
+  // topology-preserving decimation, checked too.
+  const double reduction = std::clamp(1.0 - targetFaces / faces, 0.0, 0.99);
+  for (int attempt = 0; attempt < 2; ++attempt) {
     vtkSmartPointer<vtkPolyDataAlgorithm> decimate;
-    const double reduction = std::clamp(1.0 - targetFaces / faces, 0.0, 0.99);
-    if (attempt < 2) {
+    if (attempt == 0) {
       auto quadric = vtkSmartPointer<vtkQuadricDecimation>::New();
       quadric->SetTargetReduction(reduction);
-      quadric->SetVolumePreservation(attempt == 0);
+      quadric->VolumePreservationOn();
       decimate = quadric;
     } else {
       auto pro = vtkSmartPointer<vtkDecimatePro>::New();
@@ -102,7 +102,7 @@ Mesh IsoSurface(vtkImageData* field, int targetFaces) {
     return m;
   }
   throw std::runtime_error("phantom: the decimated surface is not closed and manifold at " +
-                           std::to_string(targetFaces) + " faces or a little more");
+                           std::to_string(targetFaces) + " faces");
 }
 
 } // namespace medialabc::phantom

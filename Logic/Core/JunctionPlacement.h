@@ -59,14 +59,16 @@ struct PlacedJunctions
 /// Where that line meets the parent's axis at less than `acuteDegrees`, a direction error of a degree
 /// moves the take-off by millimetres: the side branch's line is then its tangent at the parting of a
 /// quadratic fitted over `acuteFitFromRadii`..`acuteFitToRadii` of its radii past the parting. The
-/// side branch then leaves from the parent's node nearest the take-off, and its nodes before the
+/// side branch then leaves from the parent's node nearest the take-off (where an earlier move re-routed
+/// the parent's axis there, the nearest node of the new route upstream of the branch point, when the
+/// take-off lies in its ball), and its nodes before the
 /// parting are replaced by nodes of the CDT (node n is tet n) on the straight line from the take-off
 /// to the parting, each placed on that line. A move is made only when every new node lies inside the
 /// artery and no new link crosses its wall; otherwise the side branch stays as it was. A side branch
 /// is followed (for its parting and fit) through branch points whose other branches are ends shorter
-/// than `shortEndMm`; what hung from its replaced nodes hangs from the nearest node of the new route or
-/// the parent's axis, or goes if it is an unbranched end inside that node's ball (or its link would
-/// cross the wall); nodes a removal cut off from the root go too. Where the widest side branch moved
+/// than `shortEndMm`; what hung from its replaced nodes or its parting hangs from the nearest node of the
+/// new route or the parent's axis, or goes if it is an unbranched end whose leaf's ball meets that node's
+/// ball (or its link would cross the wall); nodes a removal cut off from the root go too. Where the widest side branch moved
 /// there is at least `continuationWidth` times as wide as the continuation (median radii) and has its
 /// take-off at least the continuation's radius upstream of the branch point, the
 /// continuation's axis ran through the merged lumen too, between the two daughters (it matters most in

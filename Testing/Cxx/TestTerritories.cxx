@@ -153,7 +153,7 @@ TEST_P(Territories, LabelsAgreeWithTruth)
   EXPECT_GE(LabelAgreement(), 0.98);
 }
 
-/// Varied seeds 3-10 run the label check (the obstruction checks fail on two of them, README, issue 13).
+/// Varied seeds 3-10 and 23 run the label check (the obstruction checks fail on two of them, README, issue 13).
 class TerritoryLabels : public Territories
 {
 };
@@ -263,7 +263,7 @@ TEST_P(Territories, LesionsNextToTakeOffs)
   CheckLesionsNextToTakeOffs();
 }
 
-/// Varied seeds 3-5, 7, 9 and 10 run the obstruction checks too; 6 and 8 fail them (README, issue 13).
+/// Varied seeds 3-5, 7, 9, 10 and 23 run the obstruction checks too; 6 and 8 fail them (README, issue 13).
 class TerritoryAtRisk : public Territories
 {
 };
