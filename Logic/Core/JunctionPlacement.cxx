@@ -23,6 +23,36 @@ double ChainWidth(int first, const Children& children, const std::vector<double>
   return sum / double(n);
 }
 
+/// Cosine of the angle between the parent's axis upstream of branch point `j` (the chord from 8 r to 2 r mm
+/// up the tree) and the child chain's that starts at `first` (the chord from 2 r to 6 r mm down it, or to where
+/// it branches): chords away from j, whose nodes may detour into a side branch's mouth.
+double ChordCosine(int j, int first, const Tree& tree, const Children& children, const std::vector<Vec3>& position,
+                   double r)
+{
+  Vec3 upNear = position[j], upFar = position[j];
+  double arc = 0.0;
+  for (int v = j; tree.parent[v] >= 0 && arc < 8.0 * r; v = tree.parent[v])
+  {
+    arc += Distance(position[v], position[tree.parent[v]]);
+    if (arc <= 2.0 * r)
+      upNear = position[tree.parent[v]];
+    upFar = position[tree.parent[v]];
+  }
+  Vec3 downNear = position[first], downFar = position[first];
+  arc = Distance(position[j], position[first]);
+  for (int v = first; children.Count(v) == 1 && arc < 6.0 * r;)
+  {
+    const int next = *children.begin(v);
+    arc += Distance(position[v], position[next]);
+    v = next;
+    if (arc <= 2.0 * r)
+      downNear = position[v];
+    downFar = position[v];
+  }
+  const Vec3 in = upNear - upFar, out = downFar - downNear;
+  return Dot(in, out) / std::max(1e-12, Norm(in) * Norm(out));
+}
+
 /// The length of the unbranched end that starts at `first` (infinite where it branches).
 double EndLength(int first, const Children& children, const std::vector<Vec3>& position)
 {
@@ -499,6 +529,7 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
       if (cosine > straightest)
         straightest = cosine, main = children.begin(j)[k];
     }
+    const std::size_t firstMove = out.moves.size();
     int widestMove = -1; // the move of the widest side branch moved at j (index in out.moves)
     double widestMoved = 0.0;
     for (const int* c = children.begin(j); c != children.end(j); ++c)
@@ -513,6 +544,27 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
       if (Reroute(side, sideRadius, parent, parent.size(), position, radius, children, surface, tets, options, j, out, true) &&
           sideRadius > widestMoved)
         widestMoved = sideRadius, widestMove = int(out.moves.size()) - 1;
+    }
+    // The continuation by width turns off at a wide angle while a side branch goes straight on, and no
+    // side branch's take-off moved off j (a straight daughter's axis meets the parent's all along): the
+    // widths misled (the first nodes' radii dip in the crotch), and the daughter turning off is the side
+    // branch. Its take-off is sought as any side branch's, on the parent's axis down the straight one.
+    bool stayed = true;
+    for (std::size_t m = firstMove; m < out.moves.size(); ++m)
+      stayed = stayed && out.moves[m].newBranchPoint == j;
+    double straightSide = -1.0;
+    for (const int* c = children.begin(j); c != children.end(j); ++c)
+      if (*c != main)
+        straightSide = std::max(straightSide, ChordCosine(j, *c, axis, children, position, radius[j]));
+    if (stayed && straightSide > std::cos(options.straightDegrees * M_PI / 180.0) &&
+        ChordCosine(j, main, axis, children, position, radius[j]) < std::cos(options.turningDegrees * M_PI / 180.0))
+    {
+      const std::vector<int> side = SidePath(main, children, position, options.sideReachMm, options.shortEndMm);
+      const std::vector<int> parent = ParentPath(j, main, axis, children, position, radius, options.parentReachMm);
+      if (parent.size() >= 3)
+        Reroute(side, MedianRadius(side, position, radius, options.sideRadiusReachMm), parent, parent.size(), position, radius,
+                children, surface, tets, options, j, out, true);
+      continue;
     }
     // The side branch about as wide as the continuation and its take-off moved upstream by a radius of
     // the continuation or more (radii: medians over `sideRadiusReachMm`, the first nodes' radii dip in

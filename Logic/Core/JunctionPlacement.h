@@ -26,6 +26,10 @@ struct JunctionOptions
   double acuteDegrees = 25.0;      // a side branch whose fitted axis meets the parent's at less than this
   double acuteFitFromRadii = 0.5;  // has its direction taken again, from a quadratic fitted over this many
   double acuteFitToRadii = 6.0;    // to this many of its radii past the parting: its tangent at the parting
+  double straightDegrees = 25.0; // a child labelled a side branch that goes on within this of the parent's direction,
+  double turningDegrees = 35.0;  // while the one labelled its continuation turns off by more than this (chords
+                                 // 2..8 radii up, 2..6 radii down), and no side branch moved: the turning one is
+                                 // sought as a side branch
   double detourDip = 0.85;  // parent nodes near the branch point (within detourZone x its radius plus the side
   double detourZone = 1.5;  // branch's) narrower than detourDip x the parent's median radius are a detour into the
                             // side branch's mouth, not the parent's axis: the take-off is not sought on them
@@ -50,7 +54,10 @@ struct PlacedJunctions
 
 /// For every branch point of `axis` (a node with a parent and two or more children): the child chain
 /// whose first nodes are widest continues the parent (among those within 15 % of the widest, the one
-/// that goes on most nearly in the parent's direction); each other child chain is a side branch.
+/// that goes on most nearly in the parent's direction); each other child chain is a side branch. Where
+/// no side branch moved, one goes straight on (`straightDegrees`) and the continuation turns off
+/// (`turningDegrees`), the widths misled: the continuation is sought as a side branch instead, its parent's
+/// axis going down the straight one.
 /// Its parting is its first node where a ball of the side branch's radius (the median of its nodes'
 /// wall distances over `sideRadiusReachMm`) is clear of the parent's inscribed ball; a line fitted (least squares) to its nodes over the next
 /// `fitRadii` radii is followed back to its closest approach to the parent's axis, the take-off (the parent's axis

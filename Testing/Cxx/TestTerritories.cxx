@@ -263,7 +263,7 @@ TEST_P(Territories, LesionsNextToTakeOffs)
   CheckLesionsNextToTakeOffs();
 }
 
-/// Varied seeds 3-5, 7, 9, 10 and 23 run the obstruction checks too; 6 and 8 fail them (README, issue 13).
+/// Varied seeds 3-5, 7-10 and 23 run the obstruction checks too; 6 fails them (README, issue 13).
 class TerritoryAtRisk : public Territories
 {
 };
@@ -561,6 +561,6 @@ INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryLabels,
                                            "varied-seed8", "varied-seed9", "varied-seed10", "varied-seed23"),
                          TestName);
 INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryAtRisk,
-                         ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed7", "varied-seed9",
-                                           "varied-seed10", "varied-seed23"),
+                         ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed7", "varied-seed8",
+                                           "varied-seed9", "varied-seed10", "varied-seed23"),
                          TestName);
