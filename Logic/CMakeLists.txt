@@ -14,6 +14,7 @@ add_library(MedialABCCore STATIC
   Core/HairShaving.cxx
   Core/HeartPipeline.cxx
   Core/JunctionPlacement.cxx
+  Core/MergedLumenTrace.cxx
   Core/LVSegmentation.cxx
   Core/NearestUpdate.cxx
   Core/NodeLocator.cxx

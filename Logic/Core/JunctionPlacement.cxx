@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "JunctionPlacement.h"
 
+#include "MergedLumenTrace.h"
+
 #include "TetWalk.h"
 #include "TreeUtils.h"
 
@@ -212,6 +214,36 @@ std::pair<Vec3, Vec3> FitLine(const std::vector<Vec3>& points)
   return {centroid, {u[0], u[1], u[2]}};
 }
 
+/// TangentAtParting on a polyline: the quadratic fitted from `from` to `to` mm along it, its point and unit
+/// tangent (pointing back, toward points[0]) at its start.
+bool TangentAtStart(const std::vector<Vec3>& points, double from, double to, Vec3& point, Vec3& back)
+{
+  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero(), rhs = Eigen::Matrix3d::Zero(); // basis 1, s, s^2 by x, y, z
+  int count = 0;
+  double arc = 0.0;
+  for (std::size_t k = 0; k < points.size() && arc <= to; ++k)
+  {
+    if (k > 0)
+      arc += Distance(points[k - 1], points[k]);
+    if (arc < from)
+      continue;
+    const Eigen::Vector3d phi(1.0, arc, arc * arc);
+    const Vec3& x = points[k];
+    normal += phi * phi.transpose();
+    rhs += phi * Eigen::RowVector3d(x[0], x[1], x[2]);
+    ++count;
+  }
+  if (count < 6)
+    return false;
+  const Eigen::Matrix3d c = normal.ldlt().solve(rhs);
+  const Eigen::RowVector3d d = -c.row(1);
+  if (!c.allFinite() || d.norm() < 1e-9)
+    return false;
+  point = {c(0, 0), c(0, 1), c(0, 2)};
+  back = (1.0 / d.norm()) * Vec3{d[0], d[1], d[2]};
+  return true;
+}
+
 /// Closest approach of the ray m + t u (t >= 0) to the polyline through `path`: the point of the
 /// polyline, the distance, and the path index nearest to that point.
 struct Approach
@@ -306,6 +338,7 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
   const std::vector<int> onParent = TakeOffPath(parent, searchEnd, position[branchPoint],
                                                 options.detourZone * (radius[branchPoint] + sideRadius), options.detourDip, position, radius);
   Approach meet = RayToPath(centre, u, onParent, position);
+  std::vector<Vec3> waypoints; // the route's points between the take-off and the parting (the side branch's lobe)
   if (refitAcute && meet.index >= 0)
   {
     // At an acute take-off a small error in the side branch's direction moves the take-off far along the
@@ -318,9 +351,26 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
     if (cosine > std::cos(options.acuteDegrees * M_PI / 180.0) &&
         TangentAtParting(side, part, options.acuteFitFromRadii * sideRadius, options.acuteFitToRadii * sideRadius, position,
                          point, back))
+    {
       if (const Approach tangent = RayToPath(point, back, onParent, position);
           tangent.index >= 0 && tangent.distance <= radius[onParent[tangent.index]])
         meet = tangent; // else the line's take-off stands
+      // Its own axis through the merged lumen, where its lobe stands out, is nearer the take-off still:
+      // the tangent is taken again where that trace ends.
+      std::vector<Vec3> parentLine;
+      for (int q : onParent)
+        parentLine.push_back(position[q]);
+      std::vector<Vec3> lobe = options.traceLobe ? TraceMergedSide(position[side[part]], back, sideRadius, parentLine, surface)
+                                                 : std::vector<Vec3>{};
+      std::vector<Vec3> traced(lobe.rbegin(), lobe.rend());
+      for (std::size_t k = part; k < side.size(); ++k)
+        traced.push_back(position[side[k]]);
+      if (!lobe.empty() && TangentAtStart(traced, options.acuteFitFromRadii * sideRadius, options.acuteFitToRadii * sideRadius,
+                                          point, back))
+        if (const Approach tangent = RayToPath(point, back, onParent, position);
+            tangent.index >= 0 && tangent.distance <= radius[onParent[tangent.index]])
+          meet = tangent, waypoints.assign(lobe.rbegin(), lobe.rend());
+    }
   }
   if (meet.index < 0)
     return false; // no parent axis to meet (fewer than two nodes)
@@ -347,9 +397,14 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
   }
   if (!tree.Contains(attach) || !tree.Contains(side[part]))
     return false; // an earlier move took the nodes
-  // Nodes on the straight line from the take-off to the parting, spaced as the side's nodes are.
+  // Nodes on the line from the take-off through the waypoints to the parting, spaced as the side's nodes are.
   const Vec3 from = meet.point;
-  const double length = Distance(from, to);
+  std::vector<Vec3> line{from};
+  line.insert(line.end(), waypoints.begin(), waypoints.end());
+  line.push_back(to);
+  double length = 0.0;
+  for (std::size_t k = 1; k < line.size(); ++k)
+    length += Distance(line[k - 1], line[k]);
   const double spacing = std::max(0.05, link / double(fit.size() - 1));
   const int steps = int(length / spacing);
   std::vector<int> route;
@@ -357,9 +412,15 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
   int hint = side[part];
   bool ok = true;
   Vec3 previous = out.position[attach];
+  std::size_t leg = 1;     // the line's piece the next node lies on
+  double legStart = 0.0;   // arc length at line[leg - 1]
   for (int s = 1; s < steps && ok; ++s)
   {
-    const Vec3 x = from + (double(s) / double(steps)) * (to - from);
+    const double arc = double(s) / double(steps) * length;
+    while (leg + 1 < line.size() && legStart + Distance(line[leg - 1], line[leg]) < arc)
+      legStart += Distance(line[leg - 1], line[leg]), ++leg;
+    const double legLength = Distance(line[leg - 1], line[leg]);
+    const Vec3 x = line[leg - 1] + (legLength > 0.0 ? std::min(1.0, (arc - legStart) / legLength) : 0.0) * (line[leg] - line[leg - 1]);
     const int t = LocateTet(tets, hint, x);
     if (t < 0 || tree.Contains(t) || std::find(route.begin(), route.end(), t) != route.end())
       continue;
@@ -468,30 +529,10 @@ void RerouteContinuation(int j, int main, const JunctionMove& side, const Surfac
 bool TangentAtParting(const std::vector<int>& chain, std::size_t part, double from, double to,
                       const std::vector<Vec3>& position, Vec3& point, Vec3& back)
 {
-  Eigen::Matrix3d normal = Eigen::Matrix3d::Zero(), rhs = Eigen::Matrix3d::Zero(); // basis 1, s, s^2 by x, y, z
-  int count = 0;
-  double arc = 0.0;
-  for (std::size_t k = part; k < chain.size() && arc <= to; ++k)
-  {
-    if (k > part)
-      arc += Distance(position[chain[k - 1]], position[chain[k]]);
-    if (arc < from)
-      continue;
-    const Eigen::Vector3d phi(1.0, arc, arc * arc);
-    const Vec3& x = position[chain[k]];
-    normal += phi * phi.transpose();
-    rhs += phi * Eigen::RowVector3d(x[0], x[1], x[2]);
-    ++count;
-  }
-  if (count < 6)
-    return false;
-  const Eigen::Matrix3d c = normal.ldlt().solve(rhs);
-  const Eigen::RowVector3d d = -c.row(1);
-  if (!c.allFinite() || d.norm() < 1e-9)
-    return false;
-  point = {c(0, 0), c(0, 1), c(0, 2)};
-  back = (1.0 / d.norm()) * Vec3{d[0], d[1], d[2]};
-  return true;
+  std::vector<Vec3> points;
+  for (std::size_t k = part; k < chain.size(); ++k)
+    points.push_back(position[chain[k]]);
+  return TangentAtStart(points, from, to, point, back);
 }
 
 PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& position, const std::vector<double>& radius,

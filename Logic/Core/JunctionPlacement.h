@@ -26,6 +26,8 @@ struct JunctionOptions
   double acuteDegrees = 25.0;      // a side branch whose fitted axis meets the parent's at less than this
   double acuteFitFromRadii = 0.5;  // has its direction taken again, from a quadratic fitted over this many
   double acuteFitToRadii = 6.0;    // to this many of its radii past the parting: its tangent at the parting
+  bool traceLobe = true;           // ... and, where its lobe stands out of the merged lumen (MergedLumenTrace.h),
+                                   // from where that trace ends, the route following the lobe's centres
   double straightDegrees = 25.0; // a child labelled a side branch that goes on within this of the parent's direction,
   double turningDegrees = 35.0;  // while the one labelled its continuation turns off by more than this (chords
                                  // 2..8 radii up, 2..6 radii down), and no side branch moved: the turning one is

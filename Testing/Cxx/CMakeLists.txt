@@ -5,7 +5,7 @@ add_library(MedialABCTestMeshes STATIC TestMeshes.cxx)
 target_include_directories(MedialABCTestMeshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(MedialABCTestMeshes PUBLIC vtkSlicerMedialABCModuleLogic)
 
-add_executable(MedialABCCoreTests TestAdjacencyGraph.cxx TestArterySegmentation.cxx TestAxisSegmentation.cxx TestBackwardTree.cxx TestBifurcationLesion.cxx TestCycleCuts.cxx TestDelaunayLV.cxx TestForwardTree.cxx TestHairShaving.cxx TestJunctionPlacement.cxx TestLVSegmentation.cxx TestLogNormalFit.cxx TestMedialAxis.cxx TestMeshCheck.cxx TestMeshFiles.cxx TestMeshRepair.cxx TestNodeLocator.cxx TestOutputFolder.cxx TestOutrageousRemoval.cxx TestProcessAllocator.cxx TestPropagation.cxx TestRecentering.cxx TestSpurPruning.cxx TestStraightening.cxx TestTetWalk.cxx TestTetrahedralization.cxx)
+add_executable(MedialABCCoreTests TestAdjacencyGraph.cxx TestArterySegmentation.cxx TestAxisSegmentation.cxx TestBackwardTree.cxx TestBifurcationLesion.cxx TestCycleCuts.cxx TestDelaunayLV.cxx TestForwardTree.cxx TestHairShaving.cxx TestJunctionPlacement.cxx TestLVSegmentation.cxx TestLogNormalFit.cxx TestMedialAxis.cxx TestMergedLumenTrace.cxx TestMeshCheck.cxx TestMeshFiles.cxx TestMeshRepair.cxx TestNodeLocator.cxx TestOutputFolder.cxx TestOutrageousRemoval.cxx TestProcessAllocator.cxx TestPropagation.cxx TestRecentering.cxx TestSpurPruning.cxx TestStraightening.cxx TestTetWalk.cxx TestTetrahedralization.cxx)
 target_sources(MedialABCCoreTests PRIVATE TestOffReader.cxx) # the OFF reader, Logic/IO/OffReader
 target_link_libraries(MedialABCCoreTests PRIVATE MedialABCTestMeshes GTest::gtest_main)
 gtest_discover_tests(MedialABCCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
