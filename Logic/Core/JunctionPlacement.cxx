@@ -305,7 +305,7 @@ std::vector<int> TakeOffPath(const std::vector<int>& reference, std::size_t sear
 bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<int>& reference, std::size_t searchEnd,
              const std::vector<Vec3>& position, const std::vector<double>& radius, const Children& children,
              const SurfaceQuery& surface, const TetMesh& tets, const JunctionOptions& options, int branchPoint,
-             PlacedJunctions& out, bool refitAcute, const Vec3* near = nullptr, double within = 0.0)
+             PlacedJunctions& out, bool refit, const Vec3* near = nullptr, double within = 0.0)
 {
   Tree& tree = out.axis;
   const std::vector<int>& parent = reference;
@@ -339,34 +339,29 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
                                                 options.detourZone * (radius[branchPoint] + sideRadius), options.detourDip, position, radius);
   Approach meet = RayToPath(centre, u, onParent, position);
   std::vector<Vec3> waypoints; // the route's points between the take-off and the parting (the side branch's lobe)
-  if (refitAcute && meet.index >= 0)
+  if (refit && meet.index >= 0)
   {
-    // At an acute take-off a small error in the side branch's direction moves the take-off far along the
-    // parent (by the parting's distance over the angle): its direction is taken from a longer stretch of
-    // its axis, curved as the branch is, at the parting.
-    const std::size_t k0 = std::size_t(std::max(0, meet.index - 3)), k1 = std::min(onParent.size() - 1, std::size_t(meet.index) + 3);
-    const Vec3 along = position[onParent[k1]] - position[onParent[k0]];
-    const double cosine = -Dot(u, along) / std::max(1e-12, Norm(along));
+    // An error in the side branch's direction moves the take-off along the parent by the parting's distance
+    // over the angle's sine: its direction is taken from a longer stretch of its axis, curved as the branch
+    // is, at the parting; and again where its own axis, traced back through the merged lumen while its lobe
+    // stands out, ends, nearer the take-off, the route following that trace.
     Vec3 point, back;
-    if (cosine > std::cos(options.acuteDegrees * M_PI / 180.0) &&
-        TangentAtParting(side, part, options.acuteFitFromRadii * sideRadius, options.acuteFitToRadii * sideRadius, position,
+    if (TangentAtParting(side, part, options.tangentFromRadii * sideRadius, options.tangentToRadii * sideRadius, position,
                          point, back))
     {
       if (const Approach tangent = RayToPath(point, back, onParent, position);
           tangent.index >= 0 && tangent.distance <= radius[onParent[tangent.index]])
         meet = tangent; // else the line's take-off stands
-      // Its own axis through the merged lumen, where its lobe stands out, is nearer the take-off still:
-      // the tangent is taken again where that trace ends.
       std::vector<Vec3> parentLine;
       for (int q : onParent)
         parentLine.push_back(position[q]);
-      std::vector<Vec3> lobe = options.traceLobe ? TraceMergedSide(position[side[part]], back, sideRadius, parentLine, surface)
-                                                 : std::vector<Vec3>{};
+      const std::vector<Vec3> lobe =
+        options.traceLobe ? TraceMergedSide(position[side[part]], back, sideRadius, parentLine, surface) : std::vector<Vec3>{};
       std::vector<Vec3> traced(lobe.rbegin(), lobe.rend());
       for (std::size_t k = part; k < side.size(); ++k)
         traced.push_back(position[side[k]]);
-      if (!lobe.empty() && TangentAtStart(traced, options.acuteFitFromRadii * sideRadius, options.acuteFitToRadii * sideRadius,
-                                          point, back))
+      if (!lobe.empty() &&
+          TangentAtStart(traced, options.tangentFromRadii * sideRadius, options.tangentToRadii * sideRadius, point, back))
         if (const Approach tangent = RayToPath(point, back, onParent, position);
             tangent.index >= 0 && tangent.distance <= radius[onParent[tangent.index]])
           meet = tangent, waypoints.assign(lobe.rbegin(), lobe.rend());

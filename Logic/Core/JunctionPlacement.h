@@ -23,9 +23,8 @@ struct JunctionOptions
   double shortEndMm = 6.0;         // ... passing branch points whose other branches are ends shorter than this
   double continuationWidth = 0.6;  // a moved side branch this wide (x the continuation's median radius) or wider
                                    // has the continuation re-routed too
-  double acuteDegrees = 25.0;      // a side branch whose fitted axis meets the parent's at less than this
-  double acuteFitFromRadii = 0.5;  // has its direction taken again, from a quadratic fitted over this many
-  double acuteFitToRadii = 6.0;    // to this many of its radii past the parting: its tangent at the parting
+  double tangentFromRadii = 0.5;   // a side branch's direction is taken again from a quadratic fitted over this
+  double tangentToRadii = 6.0;     // many to this many of its radii past the parting: its tangent at the parting
   bool traceLobe = true;           // ... and, where its lobe stands out of the merged lumen (MergedLumenTrace.h),
                                    // from where that trace ends, the route following the lobe's centres
   double straightDegrees = 25.0; // a child labelled a side branch that goes on within this of the parent's direction,
@@ -65,14 +64,16 @@ struct PlacedJunctions
 /// `fitRadii` radii is followed back to its closest approach to the parent's axis, the take-off (the parent's axis
 /// without its nodes near the branch point whose balls dip, `detourDip`: at wide angles it detours into the
 /// side branch's mouth, up to the medial axis's branch point, which lies on the side branch's own axis).
-/// Where that line meets the parent's axis at less than `acuteDegrees`, a direction error of a degree
-/// moves the take-off by millimetres: the side branch's line is then its tangent at the parting of a
-/// quadratic fitted over `acuteFitFromRadii`..`acuteFitToRadii` of its radii past the parting. The
+/// A direction error moves the take-off along the parent by the parting's distance over the angle's
+/// sine (millimetres per degree at acute angles): the side branch's line is then its tangent at the
+/// parting of a quadratic fitted over `tangentFromRadii`..`tangentToRadii` of its radii past the parting,
+/// where that meets the parent's lumen; and where the side branch's own axis can be traced back through
+/// the merged lumen (`traceLobe`, TraceMergedSide), the tangent of the same fit at the trace's end. The
 /// side branch then leaves from the parent's node nearest the take-off (where an earlier move re-routed
 /// the parent's axis there, the nearest node of the new route upstream of the branch point, when the
 /// take-off lies in its ball), and its nodes before the
-/// parting are replaced by nodes of the CDT (node n is tet n) on the straight line from the take-off
-/// to the parting, each placed on that line. A move is made only when every new node lies inside the
+/// parting are replaced by nodes of the CDT (node n is tet n) on the line from the take-off (straight,
+/// then through the traced centres) to the parting, each placed on that line. A move is made only when every new node lies inside the
 /// artery and no new link crosses its wall; otherwise the side branch stays as it was. A side branch
 /// is followed (for its parting and fit) through branch points whose other branches are ends shorter
 /// than `shortEndMm`; what hung from its replaced nodes or its parting hangs from the nearest node of the
@@ -90,7 +91,7 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
 /// The side branch's axis near its parting as a line: a quadratic in arc length fitted (least squares)
 /// to the chain's nodes from `from` to `to` mm past position[chain[part]], and its point and unit tangent
 /// at the parting (arc 0), the tangent pointing back up the chain. False when fewer than six nodes lie
-/// there. Used by PlaceJunctions for acute side branches.
+/// there. Used by PlaceJunctions for every side branch.
 bool TangentAtParting(const std::vector<int>& chain, std::size_t part, double from, double to,
                       const std::vector<Vec3>& position, Vec3& point, Vec3& back);
 

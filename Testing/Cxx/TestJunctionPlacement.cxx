@@ -157,7 +157,7 @@ TEST(JunctionOnASymmetricY, BothDaughtersFollowTheirOwnAxes)
   }
 }
 
-// The acute side branch's direction (`acuteDegrees`): the tangent at the parting of a quadratic fitted
+// A side branch's direction (`tangentFromRadii`..`tangentToRadii`): the tangent at the parting of a quadratic fitted
 // over 0.5-6 radii past it (a radius of 1 mm here), on a chain along a circle of radius 20 mm (answer
 // known), where a line fitted over the first 3 mm would be 4.3 degrees off.
 TEST(JunctionTangentAtParting, OnACircleArc)
