@@ -426,7 +426,8 @@ TEST_P(Territories, DelaunayTetsAgreeWithTheCdt)
   // territory within 1 % of the CDT's. Territories are compared as the volumes they cover (split
   // tets, FineTerritories): whole tets going by their centroid miss each territory by up to 2-4 %
   // with either method (the CDT's own error against its fine territories), more than the methods
-  // differ by.
+  // differ by. Split three times: at two, varied seed 1's 4.7 mm LCX segment between OM2 and OM2b
+  // (a 75 mm3 territory) differed by 1.2 %, the splitting's own error; at three, 0.18 %.
   ASSERT_EQ(heart->LV().tetsMethod, LVTets::Delaunay);
   auto wholeTets = [](const HeartPipeline& h) {
     std::vector<double> v(h.Forest().segmentEnd.size(), 0.0);
@@ -434,7 +435,7 @@ TEST_P(Territories, DelaunayTetsAgreeWithTheCdt)
       v[h.Forest().segment[g]] += h.LV().nodeVolume[g];
     return v;
   };
-  const std::vector<double> delaunay = FineTerritories(*heart, 2), delaunayWhole = wholeTets(*heart);
+  const std::vector<double> delaunay = FineTerritories(*heart, 3), delaunayWhole = wholeTets(*heart);
   const double delaunayVolume = heart->LV().volume, surfaceVolume = heart->LV().diagnostics.volume;
   HeartParameters p = heart->Parameters();
   p.lvTets = LVTets::Cdt;
@@ -442,7 +443,7 @@ TEST_P(Territories, DelaunayTetsAgreeWithTheCdt)
   heart->Update();
   ASSERT_TRUE(heart->LVRecord("tets-lv").ran);
   ASSERT_EQ(heart->LV().tetsMethod, LVTets::Cdt);
-  const std::vector<double> cdt = FineTerritories(*heart, 2), cdtWhole = wholeTets(*heart);
+  const std::vector<double> cdt = FineTerritories(*heart, 3), cdtWhole = wholeTets(*heart);
   ASSERT_EQ(cdt.size(), delaunay.size());
   EXPECT_NEAR(delaunayVolume / surfaceVolume, 1.0, 0.005);
   double worst = 0, worstWhole = 0, worstCdtWhole = 0;
