@@ -469,6 +469,15 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
     else
       tree.parent[h] = n;
   }
+  // A groove hanging just past the parting (within two side radii) that runs back beside the new route
+  // (the medial axis's own piece of the side branch's lobe, when the route follows the lobe) goes too.
+  for (std::size_t k = part + 1; k + 1 < side.size() && Distance(position[side[k]], to) <= 2.0 * sideRadius; ++k)
+    for (const int* h = children.begin(side[k]); h != children.end(side[k]); ++h)
+      if (*h != side[k + 1] && tree.parent[*h] == side[k])
+        if (const int leaf = ChainLeaf(*h, children, tree); leaf >= 0)
+          if (const int n = nearest(out.position[leaf]);
+              Distance(out.position[leaf], out.position[n]) < out.radius[n] + out.radius[leaf])
+            RemoveSubtree(*h, children, tree);
   out.moves.push_back({branchPoint, attach, side[part], from});
   return true;
 }
