@@ -49,11 +49,14 @@ std::vector<Vec3> TraceMergedSide(const Vec3& parting, const Vec3& back, double 
   for (double length = 0.0; length < options.maxLengthMm; length += step)
   {
     const Vec3 predicted = c + step * u;
-    // Climb the wall distance in the cross-section through the predicted point.
+    if (!surface.Inside(predicted))
+      break; // the wall distance outside grows without bound: no climb from there
+    // Climb the wall distance in the cross-section through the predicted point (inside, so steps of at
+    // most half the wall distance stay inside), no further than a centre may shift.
     const auto [e1, e2] = Frame(u);
     Vec3 x = predicted;
     double wall = surface.WallDistance(x);
-    for (double probe = 0.25 * r; probe > 0.02 * r;)
+    for (double probe = 0.25 * r; probe > 0.02 * r && Distance(x, predicted) <= options.maxShiftRadii * r;)
     {
       const double s = std::min(probe, 0.5 * wall);
       Vec3 best = x;

@@ -2,7 +2,7 @@
 // Stage `junction`'s trace of a side branch through the lumen it shares with its parent: on a Y whose
 // side branch leaves at 15 degrees (answer known: its axis is a straight line), the lobe's centres lie on
 // the side branch's axis (from a start off it), back from where the lumens part to near where the lobe sinks into the parent.
-// On a plain tube there is no lobe, and nothing is traced.
+// On a plain tube there is no lobe, and nothing is traced; a step out through the wall ends the trace.
 #include "MergedLumenTrace.h"
 #include "TestMeshes.h"
 
@@ -58,5 +58,15 @@ TEST(MergedLumenTrace, NoLobeOnAPlainTube)
   // A start 1.2 mm off the axis, as if a 0.5 mm side branch parted there: the climb runs to the tube's
   // axis, no lobe.
   EXPECT_TRUE(TraceMergedSide(Rotate({20, 1.2, 0}), Direction({-1, 0, 0}), 0.5, {Rotate({0, 0, 0}), Rotate({40, 0, 0})}, surface)
+                .empty());
+}
+
+TEST(MergedLumenTrace, AStepOutOfTheLumenEndsTheTrace)
+{
+  // Heading through the wall: the first step lands outside, where the wall distance grows without bound
+  // (a climb from there ran away; varied seed 2's LCA remeshed at --density 0.5 hung so).
+  const SurfaceMesh mesh = CapsuleUnion({{{0, 0, 0}, {40, 0, 0}, 1.5}});
+  const SurfaceQuery surface(mesh);
+  EXPECT_TRUE(TraceMergedSide(Rotate({20, 1.2, 0}), Direction({0, 1, 0}), 1.0, {Rotate({0, 0, 0}), Rotate({40, 0, 0})}, surface)
                 .empty());
 }
