@@ -349,9 +349,9 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
     if (TangentAtParting(side, part, options.tangentFromRadii * sideRadius, options.tangentToRadii * sideRadius, position,
                          point, back))
     {
-      if (const Approach tangent = RayToPath(point, back, onParent, position);
-          tangent.index >= 0 && tangent.distance <= radius[onParent[tangent.index]])
-        meet = tangent; // else the line's take-off stands
+      const Approach at = RayToPath(point, back, onParent, position);
+      if (at.index >= 0 && at.distance <= radius[onParent[at.index]])
+        meet = at; // else the line's take-off stands
       std::vector<Vec3> parentLine;
       for (int q : onParent)
         parentLine.push_back(position[q]);

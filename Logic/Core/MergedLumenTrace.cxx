@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 namespace medialabc {
 namespace {
@@ -25,15 +24,6 @@ Vec3 NearestOnPolyline(const Vec3& p, const std::vector<Vec3>& line)
   return best;
 }
 
-/// Two unit vectors perpendicular to the unit vector u and to each other.
-std::pair<Vec3, Vec3> Frame(const Vec3& u)
-{
-  const Vec3 seed = std::abs(u[0]) < 0.9 ? Vec3{1, 0, 0} : Vec3{0, 1, 0};
-  Vec3 e1 = Cross(u, seed);
-  e1 = (1.0 / Norm(e1)) * e1;
-  return {e1, Cross(u, e1)};
-}
-
 } // namespace
 
 std::vector<Vec3> TraceMergedSide(const Vec3& parting, const Vec3& back, double sideRadius,
@@ -51,21 +41,21 @@ std::vector<Vec3> TraceMergedSide(const Vec3& parting, const Vec3& back, double 
     const Vec3 predicted = c + step * u;
     if (!surface.Inside(predicted))
       break; // the wall distance outside grows without bound: no climb from there
-    // Climb the wall distance in the cross-section through the predicted point (inside, so steps of at
-    // most half the wall distance stay inside), no further than a centre may shift.
-    const auto [e1, e2] = Frame(u);
-    Vec3 x = predicted;
-    double wall = surface.WallDistance(x);
+    // Climb the wall distance in the cross-section through the predicted point, away from the nearest
+    // wall point (the distance's gradient, in the cross-section), halving the step where it does not
+    // rise (inside, steps of at most half the wall distance stay inside), no further than a centre may shift.
+    Vec3 x = predicted, wallPoint = surface.ClosestPoint(x);
+    double wall = Distance(x, wallPoint);
     for (double probe = 0.25 * r; probe > 0.02 * r && Distance(x, predicted) <= options.maxShiftRadii * r;)
     {
-      const double s = std::min(probe, 0.5 * wall);
-      Vec3 best = x;
-      double bestWall = wall;
-      for (const Vec3& d : {e1, -1.0 * e1, e2, -1.0 * e2})
-        if (const Vec3 y = x + s * d; surface.WallDistance(y) > bestWall)
-          best = y, bestWall = surface.WallDistance(y);
-      if (bestWall > wall)
-        x = best, wall = bestWall;
+      Vec3 away = x - wallPoint;
+      away = away - Dot(away, u) * u;
+      if (!(Norm(away) > 1e-12))
+        break;
+      const Vec3 y = x + (std::min(probe, 0.5 * wall) / Norm(away)) * away;
+      const Vec3 yWall = surface.ClosestPoint(y);
+      if (const double w = Distance(y, yWall); w > wall)
+        x = y, wallPoint = yWall, wall = w;
       else
         probe *= 0.5;
     }
@@ -78,11 +68,11 @@ std::vector<Vec3> TraceMergedSide(const Vec3& parting, const Vec3& back, double 
     if (toParent < 0.3 * r)
       break;
     const Vec3 d = (1.0 / toParent) * (p - x);
-    double waist = std::numeric_limits<double>::infinity();
     const double span = std::min(toParent, 1.5 * r);
-    for (int k = 1; k <= 8; ++k)
-      waist = std::min(waist, surface.WallDistance(x + (span * double(k) / 8.0) * d));
-    if (!(waist <= wall - options.waistRadii * r))
+    bool waist = false;
+    for (int k = 1; k <= 8 && !waist; ++k)
+      waist = surface.WallDistance(x + (span * double(k) / 8.0) * d) <= wall - options.waistRadii * r;
+    if (!waist)
       break;
     // The direction back: the last move, smoothed with the one before.
     const Vec3 moved = x - c;

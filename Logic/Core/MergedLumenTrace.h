@@ -27,11 +27,12 @@ struct LobeTraceOptions
 /// The side branch's axis from `parting` (its first node clear of the parent's lumen, `back` its unit
 /// direction back toward the parent) back through the merged lumen: each step goes `stepRadii` of the
 /// side branch's radius `sideRadius` along the direction the last centres give, then climbs the wall
-/// distance in the cross-section there (steps of at most half the wall distance, so the climb never
-/// leaves the lumen) to the lobe's centre. The trace ends where there is no lobe: the climb's point has
-/// a wall distance outside `minWall`..`maxWall` side radii, moved more than `maxShiftRadii`, or has no
-/// waist on the way to the nearest point of `parentAxis` (a polyline, the parent's axis near the branch
-/// point). Returns the centres from the parting back (the parting not among them), empty where the first
+/// distance in the cross-section there, away from the nearest wall point, halving its step where the
+/// distance does not rise (steps of at most half the wall distance, so the climb never leaves the lumen),
+/// to the lobe's centre. The trace ends where a step lands outside the lumen or there is no lobe: the
+/// climb's point has a wall distance outside `minWall`..`maxWall` side radii, moved more than
+/// `maxShiftRadii`, or has no waist on the way to the nearest point of `parentAxis` (a polyline, the
+/// parent's axis near the branch point). Returns the centres from the parting back (the parting not among them), empty where the first
 /// step finds none. O(steps x cross-section probes) wall-distance queries.
 std::vector<Vec3> TraceMergedSide(const Vec3& parting, const Vec3& back, double sideRadius,
                                   const std::vector<Vec3>& parentAxis, const SurfaceQuery& surface,
