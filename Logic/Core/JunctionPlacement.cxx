@@ -355,8 +355,7 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
       std::vector<Vec3> parentLine;
       for (int q : onParent)
         parentLine.push_back(position[q]);
-      const std::vector<Vec3> lobe =
-        options.traceLobe ? TraceMergedSide(position[side[part]], back, sideRadius, parentLine, surface) : std::vector<Vec3>{};
+      const std::vector<Vec3> lobe = TraceMergedSide(position[side[part]], back, sideRadius, parentLine, surface);
       std::vector<Vec3> traced(lobe.rbegin(), lobe.rend());
       for (std::size_t k = part; k < side.size(); ++k)
         traced.push_back(position[side[k]]);

@@ -25,7 +25,7 @@ struct JunctionOptions
                                    // has the continuation re-routed too
   double tangentFromRadii = 0.5;   // a side branch's direction is taken again from a quadratic fitted over this
   double tangentToRadii = 6.0;     // many to this many of its radii past the parting: its tangent at the parting
-  bool traceLobe = true;           // ... and, where its lobe stands out of the merged lumen (MergedLumenTrace.h),
+                                   // ... and, where its lobe stands out of the merged lumen (MergedLumenTrace.h),
                                    // from where that trace ends, the route following the lobe's centres
   double straightDegrees = 25.0; // a child labelled a side branch that goes on within this of the parent's direction,
   double turningDegrees = 35.0;  // while the one labelled its continuation turns off by more than this (chords
@@ -68,7 +68,7 @@ struct PlacedJunctions
 /// sine (millimetres per degree at acute angles): the side branch's line is then its tangent at the
 /// parting of a quadratic fitted over `tangentFromRadii`..`tangentToRadii` of its radii past the parting,
 /// where that meets the parent's lumen; and where the side branch's own axis can be traced back through
-/// the merged lumen (`traceLobe`, TraceMergedSide), the tangent of the same fit at the trace's end. The
+/// the merged lumen (TraceMergedSide), the tangent of the same fit at the trace's end. The
 /// side branch then leaves from the parent's node nearest the take-off (where an earlier move re-routed
 /// the parent's axis there, the nearest node of the new route upstream of the branch point, when the
 /// take-off lies in its ball), and its nodes before the
