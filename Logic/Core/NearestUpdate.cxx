@@ -4,9 +4,15 @@
 #include "NodeLocator.h"
 #include "Parallel.h"
 
-#include <map>
+#include <algorithm>
+#include <climits>
+#include <utility>
 
 namespace medialabc {
+namespace {
+constexpr int kBlock = 64;          // points per block
+constexpr std::size_t kFew = 32;    // new sites near a block up to which each point compares them all
+} // namespace
 
 void NearestAssignment::Clear()
 {
@@ -29,14 +35,18 @@ const std::vector<int>& NearestAssignment::Assign(const std::vector<Vec3>& point
   else
   {
     // The sites by position (the smaller id where two coincide, as a fresh search would answer).
-    std::map<Vec3, int> now;
+    std::vector<std::pair<Vec3, int>> now;
+    now.reserve(ids.size());
     for (int g : ids)
-      if (const auto [it, inserted] = now.emplace(position[g], g); !inserted && g < it->second)
-        it->second = g;
+      now.emplace_back(position[g], g);
+    std::sort(now.begin(), now.end());
+    now.erase(std::unique(now.begin(), now.end(), [](const auto& a, const auto& b) { return a.first == b.first; }),
+              now.end());
     std::vector<int> renamed(sitePosition_.size(), -1); // earlier site -> the site now at its position
     std::vector<char> kept(position.size(), 0);
     for (std::size_t k = 0; k < sitePosition_.size(); ++k)
-      if (const auto it = now.find(sitePosition_[k]); it != now.end())
+      if (const auto it = std::lower_bound(now.begin(), now.end(), std::make_pair(sitePosition_[k], INT_MIN));
+          it != now.end() && it->first == sitePosition_[k])
         kept[renamed[k] = it->second] = 1;
     std::vector<int> fresh;
     for (int g : ids)
@@ -44,14 +54,50 @@ const std::vector<int>& NearestAssignment::Assign(const std::vector<Vec3>& point
         fresh.push_back(g);
     const NodeLocator added(position, fresh);
     result_.resize(points.size());
-    ParallelFor(int(points.size()), [&](int i) {
-      const int r = renamed[site_[i]];
-      if (r < 0)
-        result_[i] = all.Nearest(points[i]);
-      else // r was the nearest earlier site, so of those still here: only a new one can be nearer
+    // In blocks of consecutive points (spatially sorted points make compact blocks): only the new
+    // sites within a block's largest current distance of its box can be nearer to any of its points.
+    // Most blocks have none near; the others compare their few with each point.
+    const int blocks = int((points.size() + kBlock - 1) / kBlock);
+    ParallelFor(blocks, [&](int b) {
+      const int begin = b * kBlock, end = std::min(int(points.size()), begin + kBlock);
+      Vec3 lo{}, hi{};
+      double reach2 = -1.0; // the largest squared distance to a kept site; < 0: no point keeps one
+      for (int i = begin; i < end; ++i)
       {
+        const int r = renamed[site_[i]];
+        if (r < 0)
+        {
+          result_[i] = all.Nearest(points[i]);
+          continue;
+        }
+        result_[i] = r;
         const Vec3 d = points[i] - position[r];
-        result_[i] = added.NearerThan(points[i], r, Dot(d, d));
+        if (reach2 < 0.0)
+          lo = hi = points[i];
+        for (int a = 0; a < 3; ++a)
+          lo[a] = std::min(lo[a], points[i][a]), hi[a] = std::max(hi[a], points[i][a]);
+        reach2 = std::max(reach2, Dot(d, d));
+      }
+      if (reach2 < 0.0)
+        return;
+      const std::vector<int> near = added.NearBox(lo, hi, reach2);
+      if (near.empty())
+        return;
+      for (int i = begin; i < end; ++i)
+      {
+        const int r = renamed[site_[i]];
+        if (r < 0)
+          continue;
+        const Vec3 d = points[i] - position[r];
+        if (near.size() > kFew) // r was the nearest earlier site, so of those still here: only a new one can be nearer
+        {
+          result_[i] = added.NearerThan(points[i], r, Dot(d, d));
+          continue;
+        }
+        double best2 = Dot(d, d);
+        for (int g : near) // (distance², id) order, as NodeLocator
+          if (const Vec3 e = points[i] - position[g]; Dot(e, e) < best2 || (Dot(e, e) == best2 && g < result_[i]))
+            best2 = Dot(e, e), result_[i] = g;
       }
     });
   }

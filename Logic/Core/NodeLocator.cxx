@@ -135,6 +135,41 @@ std::vector<int> NodeLocator::Nearest(const std::vector<Vec3>& queries) const
   return result;
 }
 
+std::vector<int> NodeLocator::NearBox(const Vec3& lo, const Vec3& hi, double r2) const
+{
+  // Squared distance between two boxes (0 where they overlap).
+  const auto gap2 = [&](const Vec3& a, const Vec3& b) {
+    double d2 = 0.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const double gap = std::max({a[k] - hi[k], lo[k] - b[k], 0.0});
+      d2 += gap * gap;
+    }
+    return d2;
+  };
+  std::vector<int> ids;
+  if (node_.empty())
+    return ids;
+  std::vector<int> stack{0};
+  while (!stack.empty())
+  {
+    const Node& node = node_[stack.back()];
+    stack.pop_back();
+    if (gap2(node.lo, node.hi) > r2)
+      continue;
+    if (node.left >= 0)
+    {
+      stack.push_back(node.left);
+      stack.push_back(node.right);
+      continue;
+    }
+    for (int k = node.begin; k < node.end; ++k)
+      if (gap2(point_[k], point_[k]) <= r2)
+        ids.push_back(id_[k]);
+  }
+  return ids;
+}
+
 std::vector<int> NodeLocator::NearestK(const Vec3& q, int k) const
 {
   std::vector<std::pair<double, int>> best; // sorted by Closer, at most k

@@ -131,6 +131,71 @@ TEST(NearestAssignment, AfterSitesMoveAppearAndVanishEqualsAFreshSearch)
   EXPECT_EQ(assignment.Assign(points, position, {}), std::vector<int>(100, -1));
 }
 
+TEST(NodeLocator, NearBoxEqualsBruteForce)
+{
+  for (bool grid : {false, true})
+  {
+    const Cloud c = MakeCloud(grid, 13);
+    const NodeLocator locator(c.position, c.ids);
+    for (std::size_t i = 0; i + 1 < c.queries.size(); i += 2)
+    {
+      Vec3 lo = c.queries[i], hi = c.queries[i + 1];
+      for (int a = 0; a < 3; ++a)
+        if (lo[a] > hi[a])
+          std::swap(lo[a], hi[a]);
+      const double r2 = grid ? double(i % 3) : 0.3 * double(i % 4); // 0 and on-the-boundary ties too
+      std::vector<int> expected;
+      for (int g : c.ids)
+      {
+        double d2 = 0.0;
+        for (int a = 0; a < 3; ++a)
+        {
+          const double gap = std::max({lo[a] - c.position[g][a], c.position[g][a] - hi[a], 0.0});
+          d2 += gap * gap;
+        }
+        if (d2 <= r2)
+          expected.push_back(g);
+      }
+      std::vector<int> got = locator.NearBox(lo, hi, r2);
+      std::sort(got.begin(), got.end());
+      ASSERT_EQ(got, expected) << "grid " << grid << " box " << i;
+    }
+  }
+  EXPECT_TRUE(NodeLocator({}, {}).NearBox({0, 0, 0}, {1, 1, 1}, 1.0).empty());
+}
+
+TEST(NearestAssignment, SortedPointsAndAFewNewSitesNearbyEqualAFreshSearch)
+{
+  // As after a threshold change: points in spatial order (a grid, row by row), most sites kept, a
+  // cluster of new ones in one corner, on grid points so that exact ties between sites occur.
+  std::vector<Vec3> points;
+  for (int x = 0; x < 40; ++x)
+    for (int y = 0; y < 40; ++y)
+      for (int z = 0; z < 10; ++z)
+        points.push_back({0.5 * x, 0.5 * y, 0.5 * z});
+  std::mt19937 rng(5);
+  std::uniform_int_distribution<int> g(0, 40);
+  std::vector<Vec3> position;
+  std::vector<int> ids;
+  for (int k = 0; k < 800; ++k)
+  {
+    ids.push_back(k);
+    position.push_back({0.5 * g(rng), 0.5 * g(rng), 0.25 * (g(rng) % 20)});
+  }
+  NearestAssignment assignment;
+  ASSERT_EQ(assignment.Assign(points, position, ids), NodeLocator(position, ids).Nearest(points));
+  for (int round = 0; round < 4; ++round)
+  {
+    for (int k = 0; k < 5 + 40 * round; ++k) // new sites near one corner, more each round
+    {
+      ids.push_back(int(position.size()));
+      position.push_back({0.25 * (g(rng) % 12), 0.25 * (g(rng) % 12), 0.25 * (g(rng) % 12)});
+    }
+    ids.erase(ids.begin() + round); // and one old site gone
+    ASSERT_EQ(assignment.Assign(points, position, ids), NodeLocator(position, ids).Nearest(points)) << "round " << round;
+  }
+}
+
 TEST(NodeLocator, NearestKInOrder)
 {
   for (bool grid : {false, true})
