@@ -245,7 +245,9 @@ bool TangentAtStart(const std::vector<Vec3>& points, double from, double to, Vec
 }
 
 /// Closest approach of the ray m + t u (t >= 0) to the polyline through `path`: the point of the
-/// polyline, the distance, and the path index nearest to that point.
+/// polyline, the distance, and the path index nearest to that point. Given `prefer`: of the segments
+/// the ray runs along (within 15 degrees) and comes within `slack` of the closest approach to, the
+/// point nearest `prefer`.
 struct Approach
 {
   Vec3 point{};
@@ -253,9 +255,14 @@ struct Approach
   int index = -1;
 };
 
-Approach RayToPath(const Vec3& m, const Vec3& u, const std::vector<int>& path, const std::vector<Vec3>& position)
+constexpr double kAlong = 0.966; // cos 15 degrees: a ray within 15 degrees of a segment runs along it
+
+Approach RayToPath(const Vec3& m, const Vec3& u, const std::vector<int>& path, const std::vector<Vec3>& position,
+                   const Vec3* prefer = nullptr, double slack = 0.0)
 {
   Approach best;
+  std::vector<Approach> each; // per segment, for the preference
+  std::vector<char> along;    // ... and whether the ray runs along it
   for (std::size_t k = 0; k + 1 < path.size(); ++k)
   {
     const Vec3 &a = position[path[k]], &b = position[path[k + 1]];
@@ -269,20 +276,30 @@ Approach RayToPath(const Vec3& m, const Vec3& u, const std::vector<int>& path, c
     t = std::max(0.0, Dot(u, a + s * v - m));
     const Vec3 onPath = a + s * v;
     const double d = Distance(m + t * u, onPath);
+    each.push_back({onPath, d, int(s < 0.5 ? k : k + 1)});
+    along.push_back(vv > 0.0 && std::abs(uv) >= kAlong * std::sqrt(vv));
     if (d < best.distance)
-      best = {onPath, d, int(s < 0.5 ? k : k + 1)};
+      best = each.back();
   }
+  const double closest = best.distance;
+  if (prefer) // a ray along the path comes about as close to many of its points: the one nearest `prefer`
+    for (std::size_t k = 0; k < each.size(); ++k)
+      if (along[k] && each[k].distance <= closest + slack &&
+          Distance(each[k].point, *prefer) < Distance(best.point, *prefer))
+        best = each[k];
   return best;
 }
 
 /// The parent's axis as the take-off is sought on it: reference[0, searchEnd) without its nodes near
-/// `centre` (within `zone` mm) whose radius dips below `dip` times the path's median radius. Where a
-/// side branch leaves at a wide angle the parent's axis detours into the side branch's mouth there (to
-/// the branch point of the medial axis, on the side branch's own axis, with the small balls of the
-/// crotch on the way), and the side branch's continuation would meet the detour, not the parent's
-/// axis; without those nodes the path bridges the mouth on the parent's own line.
+/// `centre` (within `zone` mm) whose radius dips below `dip` times the path's median radius, or that lie
+/// farther than `off` times that radius from the chord across the zone (from the path's last node before
+/// it to its first after it). Where a side branch leaves at a wide angle the parent's axis detours into
+/// the side branch's mouth there (to the branch point of the medial axis, on the side branch's own axis,
+/// with the small balls of the crotch on the way; where the side branch is wide, the balls on the way
+/// are wide too), and the side branch's continuation would meet the detour, not the parent's axis;
+/// without those nodes the path bridges the mouth on the parent's own line.
 std::vector<int> TakeOffPath(const std::vector<int>& reference, std::size_t searchEnd, const Vec3& centre, double zone,
-                             double dip, const std::vector<Vec3>& position, const std::vector<double>& radius)
+                             double dip, double off, const std::vector<Vec3>& position, const std::vector<double>& radius)
 {
   std::vector<int> path(reference.begin(), reference.begin() + long(std::min(searchEnd, reference.size())));
   std::vector<double> r;
@@ -290,10 +307,25 @@ std::vector<int> TakeOffPath(const std::vector<int>& reference, std::size_t sear
     r.push_back(radius[q]);
   std::nth_element(r.begin(), r.begin() + long(r.size() / 2), r.end());
   const double median = r[r.size() / 2];
+  // The chord across the zone, from the last node before it to the first after it (where the path has both).
+  std::size_t first = path.size(), last = 0;
+  for (std::size_t k = 0; k < path.size(); ++k)
+    if (Distance(position[path[k]], centre) < zone)
+      first = std::min(first, k), last = k;
+  const bool bridged = first > 0 && first < path.size() && last + 1 < path.size();
   std::vector<int> kept;
-  for (int q : path)
-    if (!(Distance(position[q], centre) < zone && radius[q] < dip * median))
+  for (std::size_t k = 0; k < path.size(); ++k)
+  {
+    const int q = path[k];
+    bool detour = Distance(position[q], centre) < zone && radius[q] < dip * median;
+    if (bridged && k >= first && k <= last)
+    {
+      const Vec3 &a = position[path[first - 1]], &b = position[path[last + 1]];
+      detour = detour || Distance(position[q], a + SegmentParameter(position[q], a, b) * (b - a)) > off * median;
+    }
+    if (!detour)
       kept.push_back(q);
+  }
   return kept.size() >= 2 ? kept : path;
 }
 
@@ -336,8 +368,9 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
     u = -1.0 * u; // point back, toward the parent
   const Vec3 to = position[side[part]];
   const std::vector<int> onParent = TakeOffPath(parent, searchEnd, position[branchPoint],
-                                                options.detourZone * (radius[branchPoint] + sideRadius), options.detourDip, position, radius);
-  Approach meet = RayToPath(centre, u, onParent, position);
+                                                options.detourZone * (radius[branchPoint] + sideRadius), options.detourDip,
+                                                options.detourOffRadii, position, radius);
+  Approach meet = RayToPath(centre, u, onParent, position, near, 0.1 * sideRadius);
   std::vector<Vec3> waypoints; // the route's points between the take-off and the parting (the side branch's lobe)
   if (refit && meet.index >= 0)
   {

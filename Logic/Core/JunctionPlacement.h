@@ -34,6 +34,8 @@ struct JunctionOptions
   double detourDip = 0.85;  // parent nodes near the branch point (within detourZone x its radius plus the side
   double detourZone = 1.5;  // branch's) narrower than detourDip x the parent's median radius are a detour into the
                             // side branch's mouth, not the parent's axis: the take-off is not sought on them
+  double detourOffRadii = 0.5; // ... and so are those farther than this many of the parent's median radii from
+                               // the chord across that zone
 };
 
 /// One side branch whose start was moved.
@@ -62,8 +64,9 @@ struct PlacedJunctions
 /// Its parting is its first node where a ball of the side branch's radius (the median of its nodes'
 /// wall distances over `sideRadiusReachMm`) is clear of the parent's inscribed ball; a line fitted (least squares) to its nodes over the next
 /// `fitRadii` radii is followed back to its closest approach to the parent's axis, the take-off (the parent's axis
-/// without its nodes near the branch point whose balls dip, `detourDip`: at wide angles it detours into the
-/// side branch's mouth, up to the medial axis's branch point, which lies on the side branch's own axis).
+/// without its nodes near the branch point whose balls dip, `detourDip`, or that stand off the chord across
+/// them, `detourOffRadii`: at wide angles it detours into the side branch's mouth, up to the medial axis's
+/// branch point, which lies on the side branch's own axis).
 /// A direction error moves the take-off along the parent by the parting's distance over the angle's
 /// sine (millimetres per degree at acute angles): the side branch's line is then its tangent at the
 /// parting of a quadratic fitted over `tangentFromRadii`..`tangentToRadii` of its radii past the parting,
@@ -83,7 +86,9 @@ struct PlacedJunctions
 /// take-off at least the continuation's radius upstream of the branch point, the
 /// continuation's axis ran through the merged lumen too, between the two daughters (it matters most in
 /// a near-symmetric Y): it is re-routed the same way from where it parts from the side branch's new
-/// route, its take-off sought on the parent upstream of (or at) the side branch's.
+/// route, its take-off sought on the parent upstream of (or at) the side branch's, within its radius of
+/// it (where its line runs along the parent's axis, within 15 degrees, and so comes about as close to
+/// many of its points, within a tenth of its radius: the one nearest the side branch's take-off).
 /// O(branch points x (parent reach + chain length)) plus a walk through `tets` per new node.
 PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& position, const std::vector<double>& radius,
                                const SurfaceQuery& surface, const TetMesh& tets, const JunctionOptions& options = {});

@@ -2,6 +2,7 @@
 // Stage `junction`: on a Y whose side branch leaves at a known angle, the branch point lies at the
 // true take-off within half a parent radius at every angle from 15 to 90 degrees (at 60-80 degrees the
 // parent's axis detours into the side branch's mouth, 1.5-1.9 mm off without the stage).
+// The same on Ys with wide side branches (0.65-0.76 of the parent's radius, 35 to 90 degrees).
 // On a symmetric Y (20 and 30 degrees between the daughters) both follow their own axes (d/r <= 0.1).
 #include "ArteryPipeline.h"
 #include "TestMeshes.h"
@@ -180,3 +181,39 @@ TEST(JunctionTangentAtParting, OnACircleArc)
   // Fewer than six nodes in the window: no fit.
   EXPECT_FALSE(TangentAtParting(chain, 76, 0.5, 6.0, position, point, back));
 }
+
+namespace {
+
+/// A Y whose side branch is wide (0.65-0.76 of the parent's radius), as a diagonal or a marginal off a
+/// 1.84 mm LAD or LCX: (degrees, side radius).
+class JunctionOnAWideY : public ::testing::TestWithParam<std::pair<double, double>>
+{
+};
+
+} // namespace
+
+TEST_P(JunctionOnAWideY, BranchPointAtTheTrueTakeOff)
+{
+  const auto [degrees, side] = GetParam();
+  const double parentRadius = 1.84, a = degrees * M_PI / 180.0;
+  const Vec3 tip = kTakeOff + 20.0 * Vec3{std::cos(a), std::sin(a), 0.0};
+  const SurfaceMesh mesh = CapsuleUnion({{{0, 0, 0}, {40, 0, 0}, parentRadius}, {kTakeOff, tip, side}});
+  const YRun placed = BranchPointsOf(mesh, true);
+  ASSERT_EQ(placed.branchPoints.size(), 1u);
+  const double error = Distance(placed.branchPoints[0], Rotate(kTakeOff));
+  std::cout << degrees << " degrees, side radius " << side << ": branch point " << error << " mm from the true take-off"
+            << std::endl;
+  EXPECT_LE(error, 0.5 * parentRadius);
+}
+
+// 43 degrees at 1.2 mm: the parent's axis detoured 2 mm into the side branch's mouth on balls too wide to dip
+// (1.52 mm off before the chord rule); 55 degrees at 1.2 and 1.4 mm: the continuation's line, along the
+// parent's axis, met it anywhere (1.22 and 1.32 mm off before it went to the side branch's take-off).
+INSTANTIATE_TEST_SUITE_P(AnglesAndRadii, JunctionOnAWideY,
+                         ::testing::Values(std::pair{35.0, 1.4}, std::pair{43.0, 1.2}, std::pair{45.0, 1.4},
+                                           std::pair{55.0, 1.2}, std::pair{55.0, 1.4}, std::pair{65.0, 1.2},
+                                           std::pair{75.0, 1.4}, std::pair{90.0, 1.2}),
+                         [](const ::testing::TestParamInfo<std::pair<double, double>>& info) {
+                           return std::to_string(int(info.param.first)) + "deg_side" +
+                                  std::to_string(int(std::lround(10.0 * info.param.second)));
+                         });
