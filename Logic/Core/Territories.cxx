@@ -111,10 +111,24 @@ AtRisk TerritoryIndex::Query(const Vec3& p, double maxDistance) const
         << " mm from every artery (more than " << maxDistance << " mm)";
     throw Error(msg.str());
   }
-  const double tie = Distance(p, forest_.position[nearest]) + 0.5 * forest_.radius[nearest];
-  int node = nearest;
+  // Where a link (node to parent) of the near nodes is longer than its node's radius (sparse nodes, as
+  // on a re-routed first part where the CDT's tets are taken), the point may lie on it while a node of
+  // a sibling branch alongside is nearer than either of its ends: the distance to such a link counts,
+  // and the obstruction is at its downstream node.
+  int onLink = nearest;
+  double linkDistance = Distance(p, forest_.position[nearest]);
   for (int v : near)
-    if (Distance(p, forest_.position[v]) <= tie && Below(v, nearest) && depth_[v] < depth_[node])
+    if (const int u = forest_.parent[v]; u >= 0 && Distance(forest_.position[u], forest_.position[v]) > forest_.radius[v])
+    {
+      const Vec3 &a = forest_.position[u], &b = forest_.position[v], ab = b - a;
+      const double t = std::clamp(Dot(p - a, ab) / Dot(ab, ab), 0.0, 1.0);
+      if (const double d = Distance(p, a + t * ab); d < linkDistance && t > 0.0)
+        linkDistance = d, onLink = v;
+    }
+  const double tie = linkDistance + 0.5 * forest_.radius[onLink];
+  int node = onLink;
+  for (int v : near)
+    if (Distance(p, forest_.position[v]) <= tie && Below(v, onLink) && depth_[v] < depth_[node])
       node = v;
   AtRisk a = Answer({node});
   a.distanceMm = distance;

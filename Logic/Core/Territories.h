@@ -50,8 +50,10 @@ public:
   TerritoryIndex(AxisForest forest, std::vector<double> nodeVolume, double lvVolume);
   ~TerritoryIndex();
 
-  /// The obstruction at p: its nearest axis node and everything distal to it. Where nodes upstream of
-  /// it on its own path are nearly as near (within half the nearest node's radius: close to a junction,
+  /// The obstruction at p: its nearest axis node and everything distal to it; where a link (node to
+  /// parent) longer than its node's radius passes nearer than every near node, that link's downstream
+  /// node (sparse nodes, as on a re-routed continuation, beside a sibling branch's dense ones). Where
+  /// nodes upstream of it on its own path are nearly as near (within half its radius: close to a junction,
   /// where a side branch's first nodes hug the parent's axis), the most proximal of them is taken, so
   /// moving the point downstream never puts more at risk; a node on a sibling branch (a side branch's
   /// first nodes, near a point on the parent past the branch point) is never taken instead. Throws

@@ -123,3 +123,35 @@ TEST(BifurcationLesion, APointOnTheParentPastAnAcuteSideBranchStaysOnTheParent)
   for (int k = 41; k <= 45; ++k)
     EXPECT_FALSE(index.Below(q.nodes[0], k)) << "side branch node " << k;
 }
+
+TEST(BifurcationLesion, APointOnASparseLinkOfTheParentStaysOnTheParent)
+{
+  // As on a continuation re-routed through the lumen it shares with a side branch, where the CDT's tets
+  // along it were taken: a parent 0-10 along x, radius 1 mm, with one 3 mm link (nodes 2 at x = 2 and
+  // 3 at x = 5) and nodes 0.25 mm apart elsewhere, and a side branch leaving node 2 at 20 degrees, its
+  // nodes 0.25 mm apart. The point (3.6, 0, 0) on the parent's long link is 1.6 mm from node 2, 1.4 mm
+  // from node 3, and 0.55 mm from the side branch's node nearest it: the answer is the link's
+  // downstream end, node 3, not the side branch.
+  AxisForest f;
+  const std::vector<double> x{0.0, 1.0, 2.0, 5.0, 5.25, 5.5, 5.75, 6.0, 6.25, 6.5, 6.75, 7.0};
+  for (std::size_t i = 0; i < x.size(); ++i)
+  {
+    f.position.push_back({x[i], 0, 0});
+    f.parent.push_back(int(i) - 1);
+    f.segment.push_back(0);
+  }
+  const int first = int(f.position.size());
+  const double a = 20.0 * M_PI / 180.0;
+  for (int k = 1; k <= 20; ++k)
+  {
+    f.position.push_back({2.0 + 0.25 * k * std::cos(a), 0.25 * k * std::sin(a), 0});
+    f.parent.push_back(k == 1 ? 2 : first + k - 2);
+    f.segment.push_back(1);
+  }
+  const TerritoryIndex index = Index(f, 1.0, {int(x.size()) - 1, first + 19});
+  const AtRisk q = index.Query({3.6, 0.0, 0.0});
+  ASSERT_EQ(q.nodes.size(), 1u);
+  EXPECT_EQ(q.nodes[0], 3);
+  for (int k = first; k < first + 20; ++k)
+    EXPECT_FALSE(index.Below(q.nodes[0], k)) << "side branch node " << k;
+}
