@@ -244,10 +244,8 @@ bool TangentAtStart(const std::vector<Vec3>& points, double from, double to, Vec
   return true;
 }
 
-/// Closest approach of the ray m + t u (t >= 0) to the polyline through `path`: the point of the
-/// polyline, the distance, and the path index nearest to that point. Given `prefer`: of the segments
-/// the ray runs along (within 15 degrees) and comes within `slack` of the closest approach to, the
-/// point nearest `prefer`.
+/// Closest approach of the ray m + t u (t >= 0) to a polyline: the point of the polyline, the distance, and
+/// the path index nearest to that point.
 struct Approach
 {
   Vec3 point{};
@@ -257,16 +255,16 @@ struct Approach
 
 constexpr double kAlong = 0.966; // cos 15 degrees: a ray within 15 degrees of a segment runs along it
 
+/// Closest approach of the ray m + t u (t >= 0, u a unit vector) to the polyline through `path`. Given
+/// `prefer`: of the segments the ray runs along (within 15 degrees) and comes within `slack` of the
+/// closest approach to, the point nearest `prefer` (a ray along the path comes about as close to many
+/// of its points).
 Approach RayToPath(const Vec3& m, const Vec3& u, const std::vector<int>& path, const std::vector<Vec3>& position,
                    const Vec3* prefer = nullptr, double slack = 0.0)
 {
-  Approach best;
-  std::vector<Approach> each; // per segment, for the preference
-  std::vector<char> along;    // ... and whether the ray runs along it
-  for (std::size_t k = 0; k + 1 < path.size(); ++k)
-  {
+  // Minimise |m + t u - (a + s (b - a))| over t >= 0, s in [0, 1] for the segment from path[k].
+  const auto toSegment = [&](std::size_t k) {
     const Vec3 &a = position[path[k]], &b = position[path[k + 1]];
-    // Minimise |m + t u - (a + s (b - a))| over t >= 0, s in [0, 1] (u is a unit vector).
     const Vec3 v = b - a, w = m - a;
     const double vv = Dot(v, v), uv = Dot(u, v), uw = Dot(u, w), vw = Dot(v, w);
     const double den = vv - uv * uv;
@@ -275,18 +273,23 @@ Approach RayToPath(const Vec3& m, const Vec3& u, const std::vector<int>& path, c
     s = vv > 0.0 ? std::clamp(Dot(m + t * u - a, v) / vv, 0.0, 1.0) : 0.0;
     t = std::max(0.0, Dot(u, a + s * v - m));
     const Vec3 onPath = a + s * v;
-    const double d = Distance(m + t * u, onPath);
-    each.push_back({onPath, d, int(s < 0.5 ? k : k + 1)});
-    along.push_back(vv > 0.0 && std::abs(uv) >= kAlong * std::sqrt(vv));
-    if (d < best.distance)
-      best = each.back();
-  }
+    return Approach{onPath, Distance(m + t * u, onPath), int(s < 0.5 ? k : k + 1)};
+  };
+  Approach best;
+  for (std::size_t k = 0; k + 1 < path.size(); ++k)
+    if (const Approach a = toSegment(k); a.distance < best.distance)
+      best = a;
+  if (!prefer)
+    return best;
   const double closest = best.distance;
-  if (prefer) // a ray along the path comes about as close to many of its points: the one nearest `prefer`
-    for (std::size_t k = 0; k < each.size(); ++k)
-      if (along[k] && each[k].distance <= closest + slack &&
-          Distance(each[k].point, *prefer) < Distance(best.point, *prefer))
-        best = each[k];
+  for (std::size_t k = 0; k + 1 < path.size(); ++k)
+  {
+    const Vec3 v = position[path[k + 1]] - position[path[k]];
+    if (const Approach a = toSegment(k); Dot(v, v) > 0.0 && std::abs(Dot(u, v)) >= kAlong * Norm(v) &&
+                                         a.distance <= closest + slack &&
+                                         Distance(a.point, *prefer) < Distance(best.point, *prefer))
+      best = a;
+  }
   return best;
 }
 
