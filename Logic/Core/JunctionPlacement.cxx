@@ -140,13 +140,14 @@ double MedianRadius(const std::vector<int>& chain, const std::vector<Vec3>& posi
   return r[r.size() / 2];
 }
 
-/// The parent's axis through branch point `j`: up to `reach` mm upstream, then down the widest child
+/// The parent's axis through branch point `j`: up to `upReach` mm upstream, then down the widest child
 /// (through further branch points) up to `reach` mm; `skip` is not taken downstream at `j`.
 std::vector<int> ParentPath(int j, int skip, const Tree& tree, const Children& children,
-                            const std::vector<Vec3>& position, const std::vector<double>& radius, double reach)
+                            const std::vector<Vec3>& position, const std::vector<double>& radius, double upReach,
+                            double reach)
 {
   std::vector<int> up{j};
-  for (double arc = 0.0; tree.parent[up.back()] >= 0 && arc < reach;)
+  for (double arc = 0.0; tree.parent[up.back()] >= 0 && arc < upReach;)
   {
     const int p = tree.parent[up.back()];
     arc += Distance(position[p], position[up.back()]);
@@ -617,7 +618,7 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
       if (*c == main)
         continue;
       const std::vector<int> side = SidePath(*c, children, position, options.sideReachMm, options.shortEndMm);
-      const std::vector<int> parent = ParentPath(j, *c, axis, children, position, radius, options.parentReachMm);
+      const std::vector<int> parent = ParentPath(j, *c, axis, children, position, radius, options.parentUpReachMm, options.parentReachMm);
       if (parent.size() < 3)
         continue;
       const double sideRadius = MedianRadius(side, position, radius, options.sideRadiusReachMm);
@@ -640,7 +641,7 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
         ChordCosine(j, main, axis, children, position, radius[j]) < std::cos(options.turningDegrees * M_PI / 180.0))
     {
       const std::vector<int> side = SidePath(main, children, position, options.sideReachMm, options.shortEndMm);
-      const std::vector<int> parent = ParentPath(j, main, axis, children, position, radius, options.parentReachMm);
+      const std::vector<int> parent = ParentPath(j, main, axis, children, position, radius, options.parentUpReachMm, options.parentReachMm);
       if (parent.size() >= 3)
         Reroute(side, MedianRadius(side, position, radius, options.sideRadiusReachMm), parent, parent.size(), position, radius,
                 children, surface, tets, options, j, out, true);

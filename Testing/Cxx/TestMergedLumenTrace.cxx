@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Stage `junction`'s trace of a side branch through the lumen it shares with its parent: on a Y whose
 // side branch leaves at 15 degrees (answer known: its axis is a straight line), the lobe's centres lie on
-// the side branch's axis (from a start off it), back from where the lumens part to near where the lobe sinks into the parent.
+// the side branch's axis (from a start off it), back from where the lumens part to near where the lobe sinks into the parent,
+// and on by the bulge its wall makes on the parent's lumen (at 30 degrees too, where that bulge is an ellipse).
 // On a plain tube there is no lobe, and nothing is traced; a step out through the wall ends the trace.
 #include "MergedLumenTrace.h"
 #include "TestMeshes.h"
@@ -19,36 +20,73 @@ namespace {
 
 Vec3 Direction(const Vec3& v) { return Rotate(v) - Rotate({0, 0, 0}); }
 
-} // namespace
-
-TEST(MergedLumenTrace, FollowsTheSideBranchsAxisBackFromTheParting)
+/// On a Y (parent 1.5 mm along x, a 1 mm side branch leaving at `degrees` from x = 15 mm), the trace
+/// started 0.15 mm and 3 degrees off the side branch's axis where the lumens part (as a fitted parting may be):
+/// how far its centres lie off the side branch's axis at most, and how near the take-off the nearest is (mm
+/// along the side branch). Parting at (R + r) / sin(a) mm past the take-off.
+struct Traced
 {
-  const double parentRadius = 1.5, sideRadius = 1.0, a = 15.0 * M_PI / 180.0;
+  std::size_t count = 0;
+  double worst = 0.0, nearest = 0.0, parting = 0.0;
+};
+
+Traced TraceOnAY(double degrees, const LobeTraceOptions& options)
+{
+  const double parentRadius = 1.5, sideRadius = 1.0, a = degrees * M_PI / 180.0;
   const Vec3 takeOff{15.0, 0.0, 0.0}, along{std::cos(a), std::sin(a), 0.0};
   const SurfaceMesh mesh = CapsuleUnion({{{0, 0, 0}, {40, 0, 0}, parentRadius}, {takeOff, takeOff + 20.0 * along, sideRadius}});
   const SurfaceQuery surface(mesh);
-  // The lumens part where the axes are parentRadius + sideRadius apart; the lobe stands out of the parent's
-  // lumen while they are more than sqrt(parentRadius^2 - sideRadius^2) = 1.12 mm apart (4.3 mm from the take-off).
-  const double parting = (parentRadius + sideRadius) / std::sin(a);
-  // Started 0.15 mm off the side branch's axis and 3 degrees off its direction, as a fitted parting may be.
+  Traced t;
+  t.parting = (parentRadius + sideRadius) / std::sin(a);
   const double off = 3.0 * M_PI / 180.0;
   const Vec3 back{-std::cos(a + off), -std::sin(a + off), 0.0};
-  const std::vector<Vec3> centres = TraceMergedSide(Rotate(takeOff + parting * along + Vec3{0, 0, 0.15}), Direction(back),
-                                                    sideRadius, {Rotate({0, 0, 0}), Rotate({40, 0, 0})}, surface);
-  ASSERT_FALSE(centres.empty());
-  double worst = 0.0, nearest = parting;
+  const std::vector<Vec3> centres = TraceMergedSide(Rotate(takeOff + t.parting * along + Vec3{0, 0, 0.15}), Direction(back),
+                                                    sideRadius, {Rotate({0, 0, 0}), Rotate({40, 0, 0})}, surface, options);
+  t.count = centres.size();
+  t.nearest = t.parting;
   for (const Vec3& c : centres)
   {
     const Vec3 q = c - Rotate(takeOff);
     const double s = Dot(q, Direction(along));
-    worst = std::max(worst, Norm(q - s * Direction(along)));
-    nearest = std::min(nearest, s);
+    t.worst = std::max(t.worst, Norm(q - s * Direction(along)));
+    t.nearest = std::min(t.nearest, s);
   }
-  std::cout << centres.size() << " centres, from " << parting << " back to " << nearest
-            << " mm from the take-off, at most " << worst << " mm off the side branch's axis" << std::endl;
-  EXPECT_LE(worst, 0.1 * sideRadius);
-  EXPECT_LE(nearest, 0.75 * parting); // traced well into the merged lumen
-  EXPECT_GE(nearest, 4.0);            // and no further than the lobe stands out
+  std::cout << degrees << " degrees: " << t.count << " centres, from " << t.parting << " back to " << t.nearest
+            << " mm from the take-off, at most " << t.worst << " mm off the side branch's axis" << std::endl;
+  return t;
+}
+
+} // namespace
+
+TEST(MergedLumenTrace, FollowsTheSideBranchsAxisBackFromTheParting)
+{
+  // The lobe stands out of the parent's lumen (its wall spans more than half a circle) while the axes are
+  // more than sqrt(R^2 - r^2) = 1.12 mm apart: 4.3 mm from the take-off at 15 degrees.
+  LobeTraceOptions lobeOnly;
+  lobeOnly.minBulgeRadii = 0.0;
+  const Traced lobe = TraceOnAY(15.0, lobeOnly);
+  ASSERT_GT(lobe.count, 0u);
+  EXPECT_LE(lobe.worst, 0.1);               // a tenth of the side radius
+  EXPECT_LE(lobe.nearest, 0.75 * lobe.parting); // traced well into the merged lumen
+  EXPECT_GE(lobe.nearest, 4.0);             // and no further than the lobe stands out
+  // Past the waist, by the bulge: the side branch's wall stands out of the parent's circle by 0.2 r
+  // while the axes are more than R - r + 0.2 r = 0.7 mm apart, 2.70 mm from the take-off; a step is 0.5 mm.
+  const Traced bulge = TraceOnAY(15.0, {});
+  EXPECT_GT(bulge.count, lobe.count);
+  EXPECT_LE(bulge.worst, 0.1);
+  EXPECT_LE(bulge.nearest, 2.7 + 0.5);
+  EXPECT_GE(bulge.nearest, 2.7 - 0.5);
+}
+
+TEST(MergedLumenTrace, TheBulgeOfASteeperSideBranchIsAnEllipse)
+{
+  // At 30 degrees the side branch's tube cuts the parent's cross-section in an ellipse 1/cos(30) = 1.15
+  // times as long toward the lobe: taken for a circle, the centres would lie 0.15 r too far out. The
+  // bulge's 0.2 r lies 0.7 mm from the parent's axis, 1.4 mm from the take-off.
+  const Traced t = TraceOnAY(30.0, {});
+  ASSERT_GT(t.count, 0u);
+  EXPECT_LE(t.worst, 0.1);
+  EXPECT_LE(t.nearest, 1.4 + 0.5);
 }
 
 TEST(MergedLumenTrace, NoLobeOnAPlainTube)
