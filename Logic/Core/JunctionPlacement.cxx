@@ -295,7 +295,8 @@ Approach RayToPath(const Vec3& m, const Vec3& u, const std::vector<int>& path, c
 }
 
 /// The parent's axis as the take-off is sought on it: reference[0, searchEnd) without its nodes near
-/// `centre` (within `zone` mm) whose radius dips below `dip` times the path's median radius, or that lie
+/// `centre` (within `zone` mm) whose radius dips below `dip` times the path's median radius (of its nodes
+/// within `reach` mm of `centre`, however far upstream the path goes), or that lie
 /// farther than `off` times that radius from the chord across the zone (from the path's last node before
 /// it to its first after it). Where a side branch leaves at a wide angle the parent's axis detours into
 /// the side branch's mouth there (to the branch point of the medial axis, on the side branch's own axis,
@@ -303,12 +304,16 @@ Approach RayToPath(const Vec3& m, const Vec3& u, const std::vector<int>& path, c
 /// are wide too), and the side branch's continuation would meet the detour, not the parent's axis;
 /// without those nodes the path bridges the mouth on the parent's own line.
 std::vector<int> TakeOffPath(const std::vector<int>& reference, std::size_t searchEnd, const Vec3& centre, double zone,
-                             double dip, double off, const std::vector<Vec3>& position, const std::vector<double>& radius)
+                             double reach, double dip, double off, const std::vector<Vec3>& position,
+                             const std::vector<double>& radius)
 {
   std::vector<int> path(reference.begin(), reference.begin() + long(std::min(searchEnd, reference.size())));
   std::vector<double> r;
   for (int q : path)
-    r.push_back(radius[q]);
+    if (Distance(position[q], centre) <= reach)
+      r.push_back(radius[q]);
+  if (r.empty())
+    r.push_back(radius[path.front()]);
   std::nth_element(r.begin(), r.begin() + long(r.size() / 2), r.end());
   const double median = r[r.size() / 2];
   // The chord across the zone, from the last node before it to the first after it (where the path has both).
@@ -372,7 +377,8 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
     u = -1.0 * u; // point back, toward the parent
   const Vec3 to = position[side[part]];
   const std::vector<int> onParent = TakeOffPath(parent, searchEnd, position[branchPoint],
-                                                options.detourZone * (radius[branchPoint] + sideRadius), options.detourDip,
+                                                options.detourZone * (radius[branchPoint] + sideRadius),
+                                                options.parentReachMm, options.detourDip,
                                                 options.detourOffRadii, position, radius);
   Approach meet = RayToPath(centre, u, onParent, position, near, 0.1 * sideRadius);
   std::vector<Vec3> waypoints; // the route's points between the take-off and the parting (the side branch's lobe)

@@ -108,10 +108,10 @@ INSTANTIATE_TEST_SUITE_P(Seeds, PhantomAxis,
                                            Case{1, 1, false, 2}, Case{1, 0, false, 4}, Case{1, 1, false, 4},
                                            Case{1, 0, true, 2}, Case{1, 1, true, 2}, Case{1, 0, true, 4},
                                            Case{1, 1, true, 4},
-                                           // Varied seeds 4-10, every artery but seed 6's RCA, which fails
-                                           // (AM1b not found: README, issue 13).
+                                           // Varied seeds 4-10, every artery (seed 6's RCA since its AM1b,
+                                           // 19 degrees, is traced by its bulge: README, issue 13).
                                            Case{4, 0, true}, Case{4, 1, true}, Case{5, 0, true}, Case{5, 1, true},
-                                           Case{6, 0, true}, Case{7, 0, true}, Case{7, 1, true}, Case{8, 0, true},
+                                           Case{6, 0, true}, Case{6, 1, true}, Case{7, 0, true}, Case{7, 1, true}, Case{8, 0, true},
                                            Case{8, 1, true}, Case{9, 0, true}, Case{9, 1, true}, Case{10, 0, true},
                                            Case{10, 1, true}, Case{23, 0, true}, Case{23, 1, true},
                                            // Made at 24000 faces, and remeshed at 0.5, 2 and 4.

@@ -562,6 +562,6 @@ INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryLabels,
                                            "varied-seed8", "varied-seed9", "varied-seed10", "varied-seed23"),
                          TestName);
 INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryAtRisk,
-                         ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed7", "varied-seed8",
-                                           "varied-seed9", "varied-seed10", "varied-seed23"),
+                         ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed6", "varied-seed7",
+                                           "varied-seed8", "varied-seed9", "varied-seed10", "varied-seed23"),
                          TestName);
