@@ -140,8 +140,12 @@ double MedianRadius(const std::vector<int>& chain, const std::vector<Vec3>& posi
   return r[r.size() / 2];
 }
 
-/// The parent's axis through branch point `j`: up to `upReach` mm upstream, then down the widest child
-/// (through further branch points) up to `reach` mm; `skip` is not taken downstream at `j`.
+/// The parent's axis through branch point `j`: up to `upReach` mm upstream (past `reach` mm not through a
+/// further branch point), then down the widest child (through further branch points) up to `reach` mm;
+/// `skip` is not taken downstream at `j`. Where the widths mislabel a branch point's daughters, the
+/// parent's own continuation is sought as a side branch, and its line runs back along the parent's axis:
+/// on through the previous branch point, its take-off would be met there (varied seed 30: the LAD's at
+/// the LM's end, 12 mm up, leaving the LAD's first 12 mm to D1).
 std::vector<int> ParentPath(int j, int skip, const Tree& tree, const Children& children,
                             const std::vector<Vec3>& position, const std::vector<double>& radius, double upReach,
                             double reach)
@@ -150,6 +154,8 @@ std::vector<int> ParentPath(int j, int skip, const Tree& tree, const Children& c
   for (double arc = 0.0; tree.parent[up.back()] >= 0 && arc < upReach;)
   {
     const int p = tree.parent[up.back()];
+    if (arc >= reach && children.Count(p) >= 2)
+      break;
     arc += Distance(position[p], position[up.back()]);
     up.push_back(p);
   }

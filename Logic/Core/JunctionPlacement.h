@@ -18,6 +18,7 @@ struct JunctionOptions
   double parentReachMm = 12.0; // how far up- and downstream of a branch point the parent's axis is followed
   double parentUpReachMm = 16.0; // ... but upstream, where a side branch's take-off is sought: the medial axis's
                                  // branch point of a side branch at 19 degrees lay 14 mm past its take-off
+                                 // (past parentReachMm, not through a further branch point)
   double fitRadii = 3.0;       // the side branch's axis is fitted over this many of its radii past the parting
   double minFitMm = 2.0;       // ... and over at least this length
   double sideRadiusReachMm = 10.0; // a side branch's radius: the median over this length of its chain

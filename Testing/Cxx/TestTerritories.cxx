@@ -533,7 +533,9 @@ namespace {
 /// names under MEDIALABC_PHANTOM_DIR, for measuring beyond the suite, e.g. varied-seed3,...,varied-seed25).
 std::vector<std::string> AllChecksPhantoms()
 {
-  std::vector<std::string> names{"seed1", "seed2", "varied-seed1", "varied-seed2"};
+  // Varied seed 30: its LAD's take-off, sought as a side branch's at D1 (the widths mislabel it), was met
+  // at the LM's end until the parent's path stopped at a branch point past 12 mm (QueryInvariants).
+  std::vector<std::string> names{"seed1", "seed2", "varied-seed1", "varied-seed2", "varied-seed30"};
   if (const char* more = std::getenv("MEDIALABC_MORE_PHANTOMS"))
     for (std::string rest = more; !rest.empty();)
     {
