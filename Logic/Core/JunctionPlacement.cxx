@@ -572,8 +572,14 @@ void RerouteContinuation(int j, int main, const JunctionMove& side, const Surfac
                                     out.radius, options.sideRadiusReachMm);
   // Both daughters leave from one take-off: the continuation's must be the side branch's, within its
   // radius. The geometry is out's own (Reroute writes only the new route's nodes, which it does not read).
-  Reroute(chain, width, reference, searchEnd, out.position, out.radius, now, surface, tets, options, j, out, false, &side.takeOff,
-          width);
+  if (Reroute(chain, width, reference, searchEnd, out.position, out.radius, now, surface, tets, options, j, out, false,
+              &side.takeOff, width))
+    return;
+  // Else the widths may have misled: the continuation a side branch leaving near j, the side branch the
+  // parent going on, its take-off upstream met on its own axis. The continuation's take-off is sought down
+  // the side branch's new route too, within its radius of j; its old first part, beside that route, goes.
+  Reroute(chain, width, reference, reference.size(), out.position, out.radius, now, surface, tets, options, j, out, false,
+          &position[j], width);
 }
 
 } // namespace

@@ -91,7 +91,10 @@ struct PlacedJunctions
 /// a near-symmetric Y): it is re-routed the same way from where it parts from the side branch's new
 /// route, its take-off sought on the parent upstream of (or at) the side branch's, within its radius of
 /// it (where its line runs along the parent's axis, within 15 degrees, and so comes about as close to
-/// many of its points, within a tenth of its radius: the one nearest the side branch's take-off).
+/// many of its points, within a tenth of its radius: the one nearest the side branch's take-off); where its
+/// line misses the parent there, the widths may have misled (the continuation a side branch leaving near the
+/// branch point, the side branch the parent going on): its take-off is then sought down the side branch's
+/// new route too, within its radius of the branch point.
 /// O(branch points x (parent reach + chain length)) plus a walk through `tets` per new node.
 PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& position, const std::vector<double>& radius,
                                const SurfaceQuery& surface, const TetMesh& tets, const JunctionOptions& options = {});

@@ -534,8 +534,10 @@ namespace {
 std::vector<std::string> AllChecksPhantoms()
 {
   // Varied seed 30: its LAD's take-off, sought as a side branch's at D1 (the widths mislabel it), was met
-  // at the LM's end until the parent's path stopped at a branch point past 12 mm (QueryInvariants).
-  std::vector<std::string> names{"seed1", "seed2", "varied-seed1", "varied-seed2", "varied-seed30"};
+  // at the LM's end until the parent's path stopped at a branch point past 12 mm (QueryInvariants). Varied
+  // seed 47: the LAD, sought so at D2, moved 1.25 mm upstream of D2's take-off, and D2 kept the old axis
+  // beside the LAD's new route until its take-off was sought on that route (QueryInvariants).
+  std::vector<std::string> names{"seed1", "seed2", "varied-seed1", "varied-seed2", "varied-seed30", "varied-seed47"};
   if (const char* more = std::getenv("MEDIALABC_MORE_PHANTOMS"))
     for (std::string rest = more; !rest.empty();)
     {
