@@ -578,8 +578,9 @@ void RerouteContinuation(int j, int main, const JunctionMove& side, const Surfac
   // Else the widths may have misled: the continuation a side branch leaving near j, the side branch the
   // parent going on, its take-off upstream met on its own axis. The continuation's take-off is sought down
   // the side branch's new route too, within its radius of j; its old first part, beside that route, goes.
+  const Vec3 at = position[j]; // a copy: Reroute writes out.position
   Reroute(chain, width, reference, reference.size(), out.position, out.radius, now, surface, tets, options, j, out, false,
-          &position[j], width);
+          &at, width);
 }
 
 } // namespace
