@@ -425,10 +425,11 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
   if (!tree.Contains(attach) && tree.Contains(branchPoint))
   {
     // An earlier move re-routed the parent's axis there (the continuation of a side branch just upstream):
-    // the take-off is on the new route, at the axis node upstream of the branch point nearest to it.
+    // the take-off is on the new route, at the axis node upstream of the branch point nearest to it (as far
+    // up as the take-off was sought: varied seed 6's RCA at 24000 faces, AM1b's 14 mm up).
     int best = -1;
     double arc = 0.0;
-    for (int v = branchPoint; v >= 0 && arc < options.parentReachMm; v = tree.parent[v])
+    for (int v = branchPoint; v >= 0 && arc < options.parentUpReachMm; v = tree.parent[v])
     {
       if (best < 0 || Distance(out.position[v], meet.point) < Distance(out.position[best], meet.point))
         best = v;

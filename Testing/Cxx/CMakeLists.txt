@@ -73,6 +73,12 @@ foreach(seed 1 5)
   set_tests_properties(phantom.make.${fine} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")
   add_remeshed(${fine} 0.5 2 4)
 endforeach()
+# Varied seed 6 at 24000 faces as made: its RCA's AM1b (19 degrees) lost its take-off when AM1's re-routed
+# continuation had taken the parent's node there, 14 mm up from AM1b's branch point (the search for the
+# node on the new route reached 12 mm).
+add_test(NAME phantom.make.varied-seed6-faces24000
+         COMMAND medialabc-phantom --seed 6 --anatomy varied --artery-faces 24000 --out ${PHANTOM_DIR}/varied-seed6-faces24000)
+set_tests_properties(phantom.make.varied-seed6-faces24000 PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")
 # Quadric decimation left varied seed 7's RCA at 24000 faces with a non-manifold edge and a hole; the
 # generator now falls back to topology-preserving decimation, and --verify checks the result.
 add_test(NAME phantom.verify.varied-seed7-faces24000

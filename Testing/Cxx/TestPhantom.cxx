@@ -114,7 +114,7 @@ INSTANTIATE_TEST_SUITE_P(Seeds, PhantomAxis,
                                            Case{6, 0, true}, Case{6, 1, true}, Case{7, 0, true}, Case{7, 1, true}, Case{8, 0, true},
                                            Case{8, 1, true}, Case{9, 0, true}, Case{9, 1, true}, Case{10, 0, true},
                                            Case{10, 1, true}, Case{23, 0, true}, Case{23, 1, true},
-                                           // Made at 24000 faces, and remeshed at 0.5, 2 and 4.
+                                           // Made at 24000 faces, and remeshed at 0.5, 2 and 4 (seed 6: as made).
                                            Case{1, 0, true, 1, false, true}, Case{1, 1, true, 1, false, true},
                                            Case{1, 0, true, 1, true, true}, Case{1, 1, true, 1, true, true},
                                            Case{1, 0, true, 2, false, true}, Case{1, 1, true, 2, false, true},
@@ -122,7 +122,8 @@ INSTANTIATE_TEST_SUITE_P(Seeds, PhantomAxis,
                                            Case{5, 0, true, 1, false, true}, Case{5, 1, true, 1, false, true},
                                            Case{5, 0, true, 1, true, true}, Case{5, 1, true, 1, true, true},
                                            Case{5, 0, true, 2, false, true}, Case{5, 1, true, 2, false, true},
-                                           Case{5, 0, true, 4, false, true}, Case{5, 1, true, 4, false, true}),
+                                           Case{5, 0, true, 4, false, true}, Case{5, 1, true, 4, false, true},
+                                           Case{6, 0, true, 1, false, true}, Case{6, 1, true, 1, false, true}),
                          [](const ::testing::TestParamInfo<Case>& info) {
                            const Case& c = info.param;
                            return std::string(c.varied ? "varied_" : "") + "seed" + std::to_string(c.seed) +
