@@ -22,6 +22,22 @@ namespace {
 
 using namespace medialabc;
 
+/// This process's scratch folder, removed when its tests end.
+std::filesystem::path ScratchDir()
+{
+  return std::filesystem::temp_directory_path() / ("medialabc-meshfiles-" + std::to_string(getpid()));
+}
+
+struct RemoveScratch : ::testing::Environment
+{
+  void TearDown() override
+  {
+    std::error_code ignored;
+    std::filesystem::remove_all(ScratchDir(), ignored);
+  }
+};
+const auto* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
+
 const double kCorner[4][3] = {{1, 2, 3}, {11, 2, 3}, {1, 12, 3}, {1, 2, 13}};
 
 /// A closed tetrahedron surface.
@@ -42,7 +58,7 @@ vtkNew<vtkPolyData> Tetrahedron()
 
 std::string TempPath(const std::string& name)
 {
-  const auto dir = std::filesystem::temp_directory_path() / ("medialabc-meshfiles-" + std::to_string(getpid()));
+  const std::filesystem::path dir = ScratchDir();
   std::filesystem::create_directories(dir);
   return (dir / name).string();
 }

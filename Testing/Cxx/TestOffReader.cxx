@@ -13,10 +13,26 @@ namespace {
 
 using namespace medialabc;
 
+/// This process's scratch folder, removed when its tests end.
+std::filesystem::path ScratchDir()
+{
+  return std::filesystem::temp_directory_path() / ("medialabc-offreader-" + std::to_string(getpid()));
+}
+
+struct RemoveScratch : ::testing::Environment
+{
+  void TearDown() override
+  {
+    std::error_code ignored;
+    std::filesystem::remove_all(ScratchDir(), ignored);
+  }
+};
+const auto* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
+
 /// Writes `text` to a fresh file `name` in this process's scratch folder and returns its path.
 std::string OffFile(const std::string& name, const std::string& text)
 {
-  const auto dir = std::filesystem::temp_directory_path() / ("medialabc-offreader-" + std::to_string(getpid()));
+  const std::filesystem::path dir = ScratchDir();
   std::filesystem::create_directories(dir);
   const std::string path = (dir / name).string();
   std::ofstream(path, std::ios::binary) << text;
