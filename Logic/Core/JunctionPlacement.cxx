@@ -68,6 +68,17 @@ double EndLength(int first, const Children& children, const std::vector<Vec3>& p
   return length;
 }
 
+/// The length of the chain from `first` to its first branch point when that is shorter than the least
+/// length a side branch is fitted over (`minFitMm`), else -1.
+double StubLength(int first, const Children& children, const std::vector<Vec3>& position, const JunctionOptions& options)
+{
+  double length = 0.0;
+  int v = first;
+  for (; children.Count(v) == 1 && length < options.minFitMm; v = *children.begin(v))
+    length += Distance(position[v], position[*children.begin(v)]);
+  return children.Count(v) > 1 && length < options.minFitMm ? length : -1.0;
+}
+
 /// The side branch's axis from `first` down, up to `reach` mm, a leaf or a branch point; through a
 /// branch point where all but one of its branches are short unbranched ends (shorter than `shortEnd`
 /// mm: grooves of the merged lumen hanging from the side branch near its parent are no reason to stop).
@@ -654,11 +665,19 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
     for (std::size_t m = firstMove; m < out.moves.size(); ++m)
       stayed = stayed && out.moves[m].newBranchPoint == j;
     double straightSide = -1.0;
+    bool stub = false; // a side branch that branches again before it could be fitted
     for (const int* c = children.begin(j); c != children.end(j); ++c)
       if (*c != main)
+      {
         straightSide = std::max(straightSide, ChordCosine(j, *c, axis, children, position, radius[j]));
-    if (stayed && straightSide > std::cos(options.straightDegrees * M_PI / 180.0) &&
-        ChordCosine(j, main, axis, children, position, radius[j]) < std::cos(options.turningDegrees * M_PI / 180.0))
+        stub = stub || StubLength(*c, children, position, options) >= 0.0;
+      }
+    // Or the side branch is a stub that branches at once while the continuation is an unbranched end: the
+    // stub is the parent going on to its next branch point (varied seed 27's RCA, through AM1b's mouth).
+    const bool stubbed = stub && std::isfinite(EndLength(main, children, position));
+    if (stayed && (stubbed || (straightSide > std::cos(options.straightDegrees * M_PI / 180.0) &&
+                               ChordCosine(j, main, axis, children, position, radius[j]) <
+                                 std::cos(options.turningDegrees * M_PI / 180.0))))
     {
       const std::vector<int> side = SidePath(main, children, position, options.sideReachMm, options.shortEndMm);
       const std::vector<int> parent = ParentPath(j, main, axis, children, position, radius, options.parentUpReachMm, options.parentReachMm);

@@ -62,8 +62,9 @@ struct PlacedJunctions
 /// whose first nodes are widest continues the parent (among those within 15 % of the widest, the one
 /// that goes on most nearly in the parent's direction); each other child chain is a side branch. Where
 /// no side branch moved, one goes straight on (`straightDegrees`) and the continuation turns off
-/// (`turningDegrees`), the widths misled: the continuation is sought as a side branch instead, its parent's
-/// axis going down the straight one.
+/// (`turningDegrees`), or the side branch is a stub reaching a further branch point within `minFitMm` (too
+/// short to fit) while the continuation is an unbranched end, the widths misled: the continuation is sought
+/// as a side branch instead, its parent's axis going down the other one.
 /// Its parting is its first node where a ball of the side branch's radius (the median of its nodes'
 /// wall distances over `sideRadiusReachMm`) is clear of the parent's inscribed ball; a line fitted (least squares) to its nodes over the next
 /// `fitRadii` radii is followed back to its closest approach to the parent's axis, the take-off (the parent's axis
