@@ -9,6 +9,7 @@ add_library(MedialABCCore STATIC
   Core/BackwardTree.cxx
   Core/BifurcationLesion.cxx
   Core/CycleCuts.cxx
+  Core/LoopRecut.cxx
   Core/DelaunayLV.cxx
   Core/ForwardTree.cxx
   Core/HairShaving.cxx

@@ -71,9 +71,14 @@ void CheckTree(const ArteryTruth& a) {
 // Parses one artery object of the schema.
 ArteryTruth ReadArtery(const Json& j) {
   ArteryTruth a{j.at("name").get<std::string>(), j.at("file").get<std::string>(),
-                ReadPoint(j.at("ostium")), ReadPoint(j.at("root_click")), {}};
+                ReadPoint(j.at("ostium")), ReadPoint(j.at("root_click")), {}, {}};
   for (const Json& b : j.at("branches")) a.branches.push_back(ReadBranch(b));
   if (a.branches.empty()) throw std::runtime_error(a.name + ": no branches");
+  if (j.contains("loops"))
+    for (const Json& l : j.at("loops")) {
+      a.loops.emplace_back();
+      for (const Json& p : l.at("points")) a.loops.back().push_back(ReadPoint(p));
+    }
   CheckTree(a);
   return a;
 }

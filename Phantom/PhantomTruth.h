@@ -28,6 +28,7 @@ struct ArteryTruth {
   std::string name, file;
   Point ostium, rootClick; // first centerline point; a point on the surface at the ostium cap
   std::vector<Branch> branches;
+  std::vector<std::vector<Point>> loops; // the centerlines of vessels that join two branches (a handle)
 };
 
 struct LVTruth {

@@ -4,6 +4,7 @@
 #include "ArterySegmentation.h"
 #include "BackwardTree.h"
 #include "CycleCuts.h"
+#include "LoopRecut.h"
 #include "OutrageousRemoval.h"
 #include "Parallel.h"
 #include "Propagation.h"
@@ -14,7 +15,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace medialabc {
 
@@ -172,7 +175,22 @@ void ArteryPipeline::Run(Stage stage)
       size = (long long)r.straightened.Size();
       break;
     case Stage::Prune:
-      r.pruned = parameters_.prune ? PruneSpurs(r.straightened, r.graph.position, *query_, kSpurFactor, &graphWall_) : r.straightened;
+      r.loopCuts.clear();
+      if (parameters_.prune)
+      {
+        // On a surface with handles the loops are opened at their narrowest first (LoopRecut.h).
+        graphWall_.resize(r.graph.position.size(), std::numeric_limits<double>::quiet_NaN());
+        auto wall = [&](int v) {
+          if (std::isnan(graphWall_[v]))
+            graphWall_[v] = query_->WallDistance(r.graph.position[v]);
+          return graphWall_[v];
+        };
+        const Tree opened =
+          r.diagnostics.genus > 0 ? RecutLoops(r.straightened, r.graph.position, wall, *query_, &r.loopCuts) : r.straightened;
+        r.pruned = PruneSpurs(opened, r.graph.position, *query_, kSpurFactor, &graphWall_);
+      }
+      else
+        r.pruned = r.straightened;
       size = (long long)r.pruned.Size();
       break;
     case Stage::Recenter:
@@ -208,7 +226,12 @@ void ArteryPipeline::Run(Stage stage)
       const std::vector<int> splits = NearestNodes(parameters_.splitPoints, axisNodes, r.axisPosition);
       r.segments = SegmentAxis(r.axis, splits);
       size = r.segments.Count();
-      r.cycleCuts = r.diagnostics.genus > 0 ? FindCycleCuts(r.axis, r.axisPosition, r.radius) : std::vector<Vec3>{};
+      // Where loops were cut: where `prune` opened them, and the cut ends it left (none near those).
+      r.cycleCuts = r.loopCuts;
+      if (r.diagnostics.genus > 0)
+        for (const Vec3& c : FindCycleCuts(r.axis, r.axisPosition, r.radius))
+          if (std::none_of(r.loopCuts.begin(), r.loopCuts.end(), [&](const Vec3& o) { return Distance(c, o) < 3.0; }))
+            r.cycleCuts.push_back(c);
       break;
     }
     case Stage::SegmentArtery:

@@ -92,7 +92,8 @@ struct ArteryResult
   NodalAngles nodalAngles;
   LogNormal angleFit;
   double thetaMax = 0.0;
-  Tree pruned;                     // straightened, then pruned
+  std::vector<Vec3> loopCuts;      // with genus > 0: where `prune` opened the axis's loops at their narrowest
+  Tree pruned;                     // straightened, loops re-opened, then pruned
   std::vector<Vec3> centred;       // node positions after `recenter` (circumcentres where it is off)
   std::vector<double> centredRadius; // per node of `pruned`: distance to the wall at `centred`, mm
   Tree axis;                       // the medial axis: `pruned` with branch points at the take-offs

@@ -5,7 +5,7 @@ add_library(MedialABCTestMeshes STATIC TestMeshes.cxx)
 target_include_directories(MedialABCTestMeshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(MedialABCTestMeshes PUBLIC vtkSlicerMedialABCModuleLogic)
 
-add_executable(MedialABCCoreTests TestAdjacencyGraph.cxx TestArterySegmentation.cxx TestAxisSegmentation.cxx TestBackwardTree.cxx TestBifurcationLesion.cxx TestCycleCuts.cxx TestDelaunayLV.cxx TestForwardTree.cxx TestHairShaving.cxx TestJunctionPlacement.cxx TestLVSegmentation.cxx TestLogNormalFit.cxx TestMedialAxis.cxx TestMergedLumenTrace.cxx TestMeshCheck.cxx TestMeshFiles.cxx TestMeshRepair.cxx TestNodeLocator.cxx TestOutputFolder.cxx TestOutrageousRemoval.cxx TestProcessAllocator.cxx TestPropagation.cxx TestRecentering.cxx TestSpurPruning.cxx TestStraightening.cxx TestTetWalk.cxx TestTetrahedralization.cxx)
+add_executable(MedialABCCoreTests TestAdjacencyGraph.cxx TestArterySegmentation.cxx TestAxisSegmentation.cxx TestBackwardTree.cxx TestBifurcationLesion.cxx TestCycleCuts.cxx TestDelaunayLV.cxx TestForwardTree.cxx TestHairShaving.cxx TestJunctionPlacement.cxx TestLVSegmentation.cxx TestLogNormalFit.cxx TestLoopRecut.cxx TestMedialAxis.cxx TestMergedLumenTrace.cxx TestMeshCheck.cxx TestMeshFiles.cxx TestMeshRepair.cxx TestNodeLocator.cxx TestOutputFolder.cxx TestOutrageousRemoval.cxx TestProcessAllocator.cxx TestPropagation.cxx TestRecentering.cxx TestSpurPruning.cxx TestStraightening.cxx TestTetWalk.cxx TestTetrahedralization.cxx)
 target_sources(MedialABCCoreTests PRIVATE TestOffReader.cxx) # the OFF reader, Logic/IO/OffReader
 target_link_libraries(MedialABCCoreTests PRIVATE MedialABCTestMeshes GTest::gtest_main)
 gtest_discover_tests(MedialABCCoreTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
@@ -38,8 +38,8 @@ endforeach()
 # Varied anatomy (side branches at 15-70 degrees, pairs, Murray's law): seeds 1-10 here (README, issue 13:
 # which checks run on which), 1-60 measured by scripts/bifurcation_accuracy.py; seed 23 too, whose AM1b lost
 # its take-off to AM1's re-routed continuation until `junction` took the node on the new route, and seeds 30
-# and 47 (TestTerritories.cxx, AllChecksPhantoms) and 27 (TerritoryAtRisk).
-foreach(seed 1 2 3 4 5 6 7 8 9 10 23 27 30 47)
+# and 47 (TestTerritories.cxx, AllChecksPhantoms), 27 (TerritoryAtRisk) and 120 (TerritoryLoop: a handle).
+foreach(seed 1 2 3 4 5 6 7 8 9 10 23 27 30 47 120)
   add_test(NAME phantom.make.varied-seed${seed}
            COMMAND medialabc-phantom --seed ${seed} --anatomy varied --out ${PHANTOM_DIR}/varied-seed${seed})
   set_tests_properties(phantom.make.varied-seed${seed} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")

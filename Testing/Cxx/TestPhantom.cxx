@@ -179,16 +179,16 @@ TEST(PhantomDefects, LoopGivesGenusOneWarningAndStillATree)
     std::cout << " (" << c[0] << ", " << c[1] << ", " << c[2] << ")";
   std::cout << std::endl;
   ASSERT_EQ(r.cycleCuts.size(), 1u);
-  // The cut lies on the loop's cycle: LAD -> D1 -> connecting vessel -> D2 -> LAD (the connecting
-  // vessel joins branches 3 and 4, D1 and D2; truth.json lists it under "loops").
+  // The cut lies on the loop's narrowest vessel: of LAD -> D1 -> connecting vessel -> D2 -> LAD, the
+  // connecting vessel (0.5 mm, joining D1 and D2; truth.json lists it under "loops"). The backward pass
+  // alone cut the loop on D1, 9.5 mm from it.
   const char* base = std::getenv("MEDIALABC_PHANTOM_DIR");
   const phantom::Truth truth = phantom::LoadTruth(std::string(base ? base : "phantoms") + "/seed1-loop/truth.json");
+  ASSERT_EQ(truth.arteries[0].loops.size(), 1u);
   double nearest = std::numeric_limits<double>::infinity();
-  for (const phantom::Branch& b : truth.arteries[0].branches)
-    if (b.name == "LAD" || b.name == "D1" || b.name == "D2")
-      for (const phantom::Point& q : b.points)
-        nearest = std::min(nearest, Distance(q, r.cycleCuts[0]));
-  EXPECT_LT(nearest, 1.5);
+  for (const phantom::Point& q : truth.arteries[0].loops[0])
+    nearest = std::min(nearest, Distance(q, r.cycleCuts[0]));
+  EXPECT_LT(nearest, 0.5);
   // The clean phantom has no handle, hence no cut.
   EXPECT_TRUE(RunDefect("seed1", 0, false)->Result().cycleCuts.empty());
 }

@@ -263,7 +263,7 @@ TEST_P(Territories, LesionsNextToTakeOffs)
   CheckLesionsNextToTakeOffs();
 }
 
-/// Varied seeds 3-5, 7-10 and 23 run the obstruction checks too; 6 fails them (README, issue 13).
+/// Varied seeds 3-10, 23 and 27 run the obstruction checks too (README, issue 13).
 class TerritoryAtRisk : public Territories
 {
 };
@@ -276,6 +276,19 @@ TEST_P(TerritoryAtRisk, ObstructionsMatchTruth)
 TEST_P(TerritoryAtRisk, LesionsNextToTakeOffs)
 {
   CheckLesionsNextToTakeOffs();
+}
+
+/// Varied seed 120 (held out): its LCA's OM1b and OM2 cross, a handle, and the backward pass cut the loop
+/// mid-LCX, so the LCX's far part hung from OM2 and an obstruction at mid-LCX put 0.2 % of the LV at risk
+/// against 11.5 % (Dice 0.03) until `prune` opened the loop at its narrowest. Its OM2 still hangs from the
+/// crossing on OM1b's side (a lesion 2 mm upstream of OM2's take-off puts 43 % of OM2 at risk): not run.
+class TerritoryLoop : public Territories
+{
+};
+
+TEST_P(TerritoryLoop, ObstructionsMatchTruth)
+{
+  CheckObstructions();
 }
 
 TEST_P(Territories, QueryInvariants)
@@ -568,6 +581,7 @@ INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryLabels,
 // Varied seed 27: the RCA ran into AM1b's mouth, whose branch point's other daughter, labelled the side
 // branch, was the RCA's 3 mm stretch to AM1's branch point, too short to fit: nothing moved, and an
 // obstruction 2 mm downstream of AM1b's take-off put 99.1 % of AM1b at risk.
+INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryLoop, ::testing::Values("varied-seed120"), TestName);
 INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryAtRisk,
                          ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed6", "varied-seed7",
                                            "varied-seed8", "varied-seed9", "varied-seed10", "varied-seed23",
