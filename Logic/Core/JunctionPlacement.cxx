@@ -612,7 +612,9 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
   PlacedJunctions out{axis, position, radius, {}};
   const Children children = BuildChildren(axis);
   Tree& tree = out.axis;
-  for (int j : Members(axis))
+  // From the roots down: a side branch's take-off is sought on its parent's axis as the moves upstream left it
+  // (an earlier move that re-routed it there gives the take-off the node on the new route).
+  for (int j : TopDownOrder(axis, children))
   {
     if (axis.parent[j] < 0 || children.Count(j) < 2)
       continue;

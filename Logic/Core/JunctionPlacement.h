@@ -58,7 +58,7 @@ struct PlacedJunctions
   std::vector<JunctionMove> moves;
 };
 
-/// For every branch point of `axis` (a node with a parent and two or more children): the child chain
+/// For every branch point of `axis` (a node with a parent and two or more children), from the roots down: the child chain
 /// whose first nodes are widest continues the parent (among those within 15 % of the widest, the one
 /// that goes on most nearly in the parent's direction); each other child chain is a side branch. Where
 /// no side branch moved, one goes straight on (`straightDegrees`) and the continuation turns off

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Coordinate-system tags as 3D Slicer writes them into model files, and the conversion to LPS.
 #include "MedialABCIO.h"
+#include "TestScratch.h"
 
 #include <gtest/gtest.h>
 #include <vtkCellArray.h>
@@ -22,22 +23,6 @@ namespace {
 
 using namespace medialabc;
 
-/// This process's scratch folder, removed when its tests end.
-std::filesystem::path ScratchDir()
-{
-  return std::filesystem::temp_directory_path() / ("medialabc-meshfiles-" + std::to_string(getpid()));
-}
-
-struct RemoveScratch : ::testing::Environment
-{
-  void TearDown() override
-  {
-    std::error_code ignored;
-    std::filesystem::remove_all(ScratchDir(), ignored);
-  }
-};
-const auto* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
-
 const double kCorner[4][3] = {{1, 2, 3}, {11, 2, 3}, {1, 12, 3}, {1, 2, 13}};
 
 /// A closed tetrahedron surface.
@@ -58,8 +43,7 @@ vtkNew<vtkPolyData> Tetrahedron()
 
 std::string TempPath(const std::string& name)
 {
-  const std::filesystem::path dir = ScratchDir();
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = medialabc::testing::ScratchFolder("medialabc-meshfiles-");
   return (dir / name).string();
 }
 

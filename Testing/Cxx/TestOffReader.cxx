@@ -2,6 +2,7 @@
 // The OFF reader (Logic/IO/OffReader), the one format with no VTK writer to make its test files:
 // polygons, comments, the COFF / NOFF variants, and the one-line refusals of malformed files.
 #include "MedialABCIO.h"
+#include "TestScratch.h"
 
 #include <gtest/gtest.h>
 
@@ -13,27 +14,10 @@ namespace {
 
 using namespace medialabc;
 
-/// This process's scratch folder, removed when its tests end.
-std::filesystem::path ScratchDir()
-{
-  return std::filesystem::temp_directory_path() / ("medialabc-offreader-" + std::to_string(getpid()));
-}
-
-struct RemoveScratch : ::testing::Environment
-{
-  void TearDown() override
-  {
-    std::error_code ignored;
-    std::filesystem::remove_all(ScratchDir(), ignored);
-  }
-};
-const auto* const kRemoveScratch = ::testing::AddGlobalTestEnvironment(new RemoveScratch);
-
 /// Writes `text` to a fresh file `name` in this process's scratch folder and returns its path.
 std::string OffFile(const std::string& name, const std::string& text)
 {
-  const std::filesystem::path dir = ScratchDir();
-  std::filesystem::create_directories(dir);
+  const std::filesystem::path dir = medialabc::testing::ScratchFolder("medialabc-offreader-");
   const std::string path = (dir / name).string();
   std::ofstream(path, std::ios::binary) << text;
   return path;

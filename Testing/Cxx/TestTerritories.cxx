@@ -578,12 +578,14 @@ INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryLabels,
                          ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed6", "varied-seed7",
                                            "varied-seed8", "varied-seed9", "varied-seed10", "varied-seed23"),
                          TestName);
+INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryLoop, ::testing::Values("varied-seed120"), TestName);
 // Varied seed 27: the RCA ran into AM1b's mouth, whose branch point's other daughter, labelled the side
 // branch, was the RCA's 3 mm stretch to AM1's branch point, too short to fit: nothing moved, and an
-// obstruction 2 mm downstream of AM1b's take-off put 99.1 % of AM1b at risk.
-INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryLoop, ::testing::Values("varied-seed120"), TestName);
+// obstruction 2 mm downstream of AM1b's take-off put 99.1 % of AM1b at risk. Varied seeds 136 and 143 (held
+// out until then): a wide first side branch of a pair (OM1, D1), the parent's axis detouring into its mouth,
+// and the second's take-off met on the first's axis, until the branch points were taken from the roots down.
 INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryAtRisk,
                          ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed6", "varied-seed7",
                                            "varied-seed8", "varied-seed9", "varied-seed10", "varied-seed23",
-                                           "varied-seed27"),
+                                           "varied-seed27", "varied-seed136", "varied-seed143"),
                          TestName);
