@@ -18,73 +18,70 @@ Tree RecutLoops(const Tree& tree, const std::vector<Vec3>& position, const std::
                 const SurfaceQuery& surface, std::vector<Vec3>* cuts)
 {
   Tree out = tree;
-  std::vector<char> tried(tree.parent.size(), 0);
-  for (bool changed = true; changed;)
+  // One pass over the leaves as they were: a re-cut changes only the links of its loop's chain, and the
+  // nodes whose leafhood it changes (the leaf, the node it ends against, the two ends of the new cut) are
+  // not visited again.
+  const Children children = BuildChildren(out);
+  const std::vector<int> nodes = Members(out);
+  const NodeLocator locator(position, nodes);
+  std::vector<char> done(tree.parent.size(), 0);
+  for (int leaf : nodes)
   {
-    changed = false;
-    const Children children = BuildChildren(out);
-    const std::vector<int> nodes = Members(out);
-    const NodeLocator locator(position, nodes);
-    for (int leaf : nodes)
+    if (done[leaf] || out.parent[leaf] < 0 || children.Count(leaf) != 0)
+      continue;
+    done[leaf] = 1;
+    // The leaf's own branch, and the node it ends against (as FindCycleCuts finds them).
+    const double reach = 2.0 * wall(leaf) + 1.0;
+    std::unordered_set<int> own{leaf};
+    double walked = 0.0;
+    for (int v = leaf; out.parent[v] >= 0 && walked < 4.0 * reach + 10.0; v = out.parent[v])
     {
-      if (tried[leaf] || out.parent[leaf] < 0 || children.Count(leaf) != 0)
-        continue;
-      tried[leaf] = 1;
-      // The leaf's own branch, and the node it ends against (as FindCycleCuts finds them).
-      const double reach = 2.0 * wall(leaf) + 1.0;
-      std::unordered_set<int> own{leaf};
-      double walked = 0.0;
-      for (int v = leaf; out.parent[v] >= 0 && walked < 4.0 * reach + 10.0; v = out.parent[v])
-      {
-        walked += Distance(position[v], position[out.parent[v]]);
-        own.insert(out.parent[v]);
-      }
-      int against = -1;
-      for (int other : locator.NearestK(position[leaf], 64))
-        if (!own.count(other) && Distance(position[leaf], position[other]) < wall(leaf) + wall(other) + 1.0)
-        {
-          against = other;
-          break;
-        }
-      if (against < 0 || surface.Crosses(position[leaf], position[against]))
-        continue;
-      // The loop: the leaf's path up and the other node's path up to where they meet.
-      std::vector<int> up;
-      std::unordered_map<int, std::size_t> depth;
-      for (int v = leaf; v >= 0; v = out.parent[v])
-        depth[v] = up.size(), up.push_back(v);
-      std::vector<int> down;
-      int common = against;
-      for (; common >= 0 && !depth.count(common); common = out.parent[common])
-        down.push_back(common);
-      if (common < 0)
-        continue; // another root's tree
-      // Its narrowest node, but those near the common ancestor: the loop leaves that branch point by two of
-      // its daughters, whose first nodes stand in the crotch, near the wall.
-      const double crotch = kCrotchWalls * wall(common);
-      double least = std::numeric_limits<double>::infinity();
-      const std::vector<int>* chain = nullptr;
-      std::size_t at = 0;
-      for (const std::vector<int>* path : {&up, &down})
-        for (std::size_t i = 0; i < (path == &up ? depth[common] : down.size()); ++i)
-          if (const double w = wall((*path)[i]);
-              w < least && Distance(position[(*path)[i]], position[common]) > crotch)
-            least = w, chain = path, at = i;
-      if (!chain || at == 0)
-        continue; // the loop is open at its narrowest already
-      // Open it there: the chain from the loop's end to the narrowest node turns round and hangs from the
-      // node at the other end.
-      const std::vector<int>& c = *chain;
-      const int formerParent = out.parent[c[at]];
-      out.parent[c[0]] = chain == &up ? against : leaf;
-      for (std::size_t i = 1; i <= at; ++i)
-        out.parent[c[i]] = c[i - 1];
-      tried[formerParent] = 1; // it may be a leaf now, ending against the narrowest node: that is the cut
-      if (cuts)
-        cuts->push_back(position[c[at]]);
-      changed = true;
-      break; // the children and the leaves changed
+      walked += Distance(position[v], position[out.parent[v]]);
+      own.insert(out.parent[v]);
     }
+    int against = -1;
+    for (int other : locator.NearestK(position[leaf], 64))
+      if (!own.count(other) && Distance(position[leaf], position[other]) < wall(leaf) + wall(other) + 1.0)
+      {
+        against = other;
+        break;
+      }
+    if (against < 0 || surface.Crosses(position[leaf], position[against]))
+      continue;
+    // The loop: the leaf's path up and the other node's path up to where they meet.
+    std::vector<int> up;
+    std::unordered_map<int, std::size_t> depth;
+    for (int v = leaf; v >= 0; v = out.parent[v])
+      depth[v] = up.size(), up.push_back(v);
+    std::vector<int> down;
+    int common = against;
+    for (; common >= 0 && !depth.count(common); common = out.parent[common])
+      down.push_back(common);
+    if (common < 0)
+      continue; // another root's tree
+    // Its narrowest node, but those near the common ancestor: the loop leaves that branch point by two of
+    // its daughters, whose first nodes stand in the crotch, near the wall.
+    const double crotch = kCrotchWalls * wall(common);
+    double least = std::numeric_limits<double>::infinity();
+    const std::vector<int>* chain = nullptr;
+    std::size_t at = 0;
+    for (const std::vector<int>* path : {&up, &down})
+      for (std::size_t i = 0; i < (path == &up ? depth[common] : down.size()); ++i)
+        if (const double w = wall((*path)[i]);
+            w < least && Distance(position[(*path)[i]], position[common]) > crotch)
+          least = w, chain = path, at = i;
+    if (!chain || at == 0)
+      continue; // the loop is open at its narrowest already
+    // Open it there: the chain from the loop's end to the narrowest node turns round and hangs from the
+    // node at the other end.
+    const std::vector<int>& c = *chain;
+    const int formerParent = out.parent[c[at]];
+    out.parent[c[0]] = chain == &up ? against : leaf;
+    for (std::size_t i = 1; i <= at; ++i)
+      out.parent[c[i]] = c[i - 1];
+    done[against] = done[formerParent] = done[c[at]] = 1; // the new cut's ends may be leaves now: they stay
+    if (cuts)
+      cuts->push_back(position[c[at]]);
   }
   return out;
 }

@@ -20,8 +20,9 @@ namespace medialabc {
 /// by that link) is opened instead at its narrowest node (the least wall distance on it, the common
 /// ancestor left out): the link from that node towards the common ancestor goes, the link from the leaf
 /// to the node it ends against comes, and the chain between turns round. Where the leaf or the node it
-/// ends against is the narrowest, the tree stays. Repeated until no cut leaf is left to move (at most once
-/// per leaf). `wall` gives a node's wall distance. Returns the re-cut tree; `cuts` (when given) receives,
+/// ends against is the narrowest, the tree stays. One pass over the tree's leaves (a leaf whose loop an
+/// earlier one opened ends against its own branch then); O(|N| log |N|) plus the loops' lengths. `wall`
+/// gives a node's wall distance. Returns the re-cut tree; `cuts` (when given) receives,
 /// per loop re-opened, the position of the node where it was opened.
 Tree RecutLoops(const Tree& tree, const std::vector<Vec3>& position, const std::function<double(int)>& wall,
                 const SurfaceQuery& surface, std::vector<Vec3>* cuts = nullptr);
