@@ -15,3 +15,9 @@ foreach(name session tuning obstructions bad_input hostile_input parameter_node 
   set_tests_properties(python.${name} PROPERTIES LABELS "python" FIXTURES_REQUIRED phantoms
                        ENVIRONMENT "${_medialabc_python_test_env}")
 endforeach()
+# The research script that measures the at-risk checks beyond the suite, on one seed it makes itself.
+add_test(NAME python.territory_accuracy_script
+         COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/territory_accuracy.py --build ${CMAKE_BINARY_DIR}
+                 --seeds 3 --work ${CMAKE_CURRENT_BINARY_DIR}/territory-accuracy)
+set_tests_properties(python.territory_accuracy_script PROPERTIES LABELS "python"
+                     PASS_REGULAR_EXPRESSION "lesion cases: [0-9]+ of [0-9]+ pass on 1 phantoms.*query invariants: 1 of 1 pass")
