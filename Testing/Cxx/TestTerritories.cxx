@@ -263,7 +263,7 @@ TEST_P(Territories, LesionsNextToTakeOffs)
   CheckLesionsNextToTakeOffs();
 }
 
-/// Varied seeds 3-10, 23 and 27 run the obstruction checks too (README, issue 13).
+/// Varied seeds 3-10, 23, 27, 136 and 143 run the obstruction checks too (README, issue 13).
 class TerritoryAtRisk : public Territories
 {
 };
