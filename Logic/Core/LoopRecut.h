@@ -17,8 +17,9 @@ namespace medialabc {
 /// loop, often mid-vessel (two branches that touch make a handle, and the cut lands on their parent, whose
 /// far part then hangs from the touching branch). For each such leaf whose link to that node stays inside
 /// the surface and that shares a root with it, the loop (the two paths up to their common ancestor, closed
-/// by that link) is opened instead at its narrowest node (the least wall distance on it, the common
-/// ancestor left out): the link from that node towards the common ancestor goes, the link from the leaf
+/// by that link) is opened instead at its narrowest node (the least wall distance on it, leaving out the
+/// nodes within 3 of the common ancestor's wall distances of it: its crotch, where its daughters' first
+/// nodes lie near the wall): the link from that node towards the common ancestor goes, the link from the leaf
 /// to the node it ends against comes, and the chain between turns round. Where the leaf or the node it
 /// ends against is the narrowest, the tree stays. One pass over the tree's leaves (a leaf whose loop an
 /// earlier one opened ends against its own branch then); O(|N| log |N|) plus the loops' lengths. `wall`
