@@ -42,6 +42,10 @@ def main(argv):
     ap.add_argument("--work", default=None, help="phantoms (default BUILD/bifurcations)")
     ap.add_argument("--jobs", type=int, default=2, help="test processes run at once")
     args = ap.parse_args(argv)
+    if not args.seeds:
+        ap.error("--seeds: an empty range")
+    if not os.path.isfile(os.path.join(args.build, "bin", "MedialABCTerritoryTests")):
+        ap.error("--build %s: no bin/MedialABCTerritoryTests (build the project first)" % args.build)
     work = os.path.abspath(args.work or os.path.join(args.build, "bifurcations"))
     binary = os.path.join(os.path.abspath(args.build), "bin")
     os.makedirs(work, exist_ok=True)
@@ -50,8 +54,12 @@ def main(argv):
         for seed in args.seeds:
             phantom = os.path.join(work, "seed%d" % seed)
             if not os.path.exists(os.path.join(phantom, "truth.json")):
-                subprocess.run([os.path.join(binary, "medialabc-phantom"), "--seed", str(seed), "--anatomy", "varied",
-                                "--out", phantom], check=True, capture_output=True)
+                made = subprocess.run([os.path.join(binary, "medialabc-phantom"), "--seed", str(seed), "--anatomy",
+                                       "varied", "--out", phantom], capture_output=True, text=True)
+                if made.returncode != 0:
+                    print("territory_accuracy: seed %d: %s" % (seed, (made.stderr.strip().splitlines() or ["medialabc-phantom failed"])[-1]),
+                          file=sys.stderr)
+                    return 1
             os.symlink(phantom, os.path.join(links, "varied-seed%d" % seed))
         # The suite's own phantoms are not under WORK: only the seeds asked for are run.
         only = ":".join("Phantoms/Territories.%s/varied_seed%d" % (check, seed) for seed in args.seeds
