@@ -130,6 +130,8 @@ def main():
         faces = "" if args.artery_faces is None else "-faces%d" % args.artery_faces
         phantom = os.path.join(work, ("seed%d" if not args.classic else "classic%d") % seed + faces)
         if not os.path.exists(os.path.join(phantom, "truth.json")):
+            if os.path.lexists(phantom) and not (os.path.isdir(phantom) and not os.listdir(phantom)):
+                sys.exit("bifurcation_accuracy: %s exists and holds no phantom: not writing into it" % phantom)
             subprocess.run([os.path.join(binary, "medialabc-phantom"), "--seed", str(seed), "--anatomy", anatomy,
                             "--out", phantom] + (["--artery-faces", str(args.artery_faces)] if faces else []),
                            check=True, capture_output=True)

@@ -54,6 +54,10 @@ def main(argv):
         for seed in args.seeds:
             phantom = os.path.join(work, "seed%d" % seed)
             if not os.path.exists(os.path.join(phantom, "truth.json")):
+                if os.path.lexists(phantom) and not (os.path.isdir(phantom) and not os.listdir(phantom)):
+                    print("territory_accuracy: %s exists and holds no phantom: not writing into it" % phantom,
+                          file=sys.stderr)
+                    return 1
                 made = subprocess.run([os.path.join(binary, "medialabc-phantom"), "--seed", str(seed), "--anatomy",
                                        "varied", "--out", phantom], capture_output=True, text=True)
                 if made.returncode != 0:
@@ -62,9 +66,7 @@ def main(argv):
                     return 1
             os.symlink(phantom, os.path.join(links, "varied-seed%d" % seed))
         # The suite's own phantoms are not under WORK: only the seeds asked for are run.
-        only = ":".join("Phantoms/Territories.%s/varied_seed%d" % (check, seed) for seed in args.seeds
-                        for check in ("LesionsNextToTakeOffs", "ObstructionsMatchTruth", "LabelsAgreeWithTruth",
-                                      "QueryInvariants"))
+        checks = ("LesionsNextToTakeOffs", "ObstructionsMatchTruth", "LabelsAgreeWithTruth", "QueryInvariants")
         jobs = max(1, min(args.jobs, len(args.seeds)))
         parts = [args.seeds[k::jobs] for k in range(jobs)]
         running = []
@@ -72,7 +74,8 @@ def main(argv):
             # Seeds the suite runs by default are instantiated already (a repeat would abort the binary).
             env = dict(os.environ, MEDIALABC_PHANTOM_DIR=links,
                        MEDIALABC_MORE_PHANTOMS=",".join("varied-seed%d" % s for s in part if s not in SUITE_SEEDS))
-            part_filter = ":".join(f for f in only.split(":") if int(f.rsplit("seed", 1)[1]) in part)
+            part_filter = ":".join("Phantoms/Territories.%s/varied_seed%d" % (check, seed) for seed in part
+                                   for check in checks)
             running.append(subprocess.Popen([os.path.join(binary, "MedialABCTerritoryTests"),
                                              "--gtest_filter=" + part_filter], env=env, stdout=subprocess.PIPE,
                                             stderr=subprocess.STDOUT, text=True))

@@ -2,7 +2,10 @@
 // Where the medial axis of a surface with handles (genus > 0) was cut open into a tree.
 #pragma once
 
+#include "NodeLocator.h"
 #include "Types.h"
+
+#include <functional>
 
 namespace medialabc {
 
@@ -11,5 +14,10 @@ namespace medialabc {
 /// axis (within both radii + 1 mm of a node that is not on the leaf's own branch). Returns those
 /// leaves' positions. Meant for genus > 0: on a tree-like surface no leaf ends against the axis.
 std::vector<Vec3> FindCycleCuts(const Tree& axis, const std::vector<Vec3>& position, const std::vector<double>& radius);
+
+/// The node leaf `leaf` ends against, as FindCycleCuts tests it (`radius` per node; `locator` over the
+/// tree's nodes), or -1 when it ends against none.
+int CutPartner(const Tree& axis, const std::vector<Vec3>& position, const NodeLocator& locator, int leaf,
+               const std::function<double(int)>& radius);
 
 } // namespace medialabc

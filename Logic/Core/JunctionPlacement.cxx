@@ -68,15 +68,15 @@ double EndLength(int first, const Children& children, const std::vector<Vec3>& p
   return length;
 }
 
-/// The length of the chain from `first` to its first branch point when that is shorter than the least
-/// length a side branch is fitted over (`minFitMm`), else -1.
-double StubLength(int first, const Children& children, const std::vector<Vec3>& position, const JunctionOptions& options)
+/// Whether the chain from `first` reaches a branch point within the least length a side branch is fitted
+/// over (`minFitMm`).
+bool IsStub(int first, const Children& children, const std::vector<Vec3>& position, const JunctionOptions& options)
 {
   double length = 0.0;
   int v = first;
   for (; children.Count(v) == 1 && length < options.minFitMm; v = *children.begin(v))
     length += Distance(position[v], position[*children.begin(v)]);
-  return children.Count(v) > 1 && length < options.minFitMm ? length : -1.0;
+  return children.Count(v) > 1 && length < options.minFitMm;
 }
 
 /// The side branch's axis from `first` down, up to `reach` mm, a leaf or a branch point; through a
@@ -672,7 +672,7 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
       if (*c != main)
       {
         straightSide = std::max(straightSide, ChordCosine(j, *c, axis, children, position, radius[j]));
-        stub = stub || StubLength(*c, children, position, options) >= 0.0;
+        stub = stub || IsStub(*c, children, position, options);
       }
     // Or the side branch is a stub that branches at once while the continuation is an unbranched end: the
     // stub is the parent going on to its next branch point (varied seed 27's RCA, through AM1b's mouth).

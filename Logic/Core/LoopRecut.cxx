@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "LoopRecut.h"
 
+#include "CycleCuts.h"
 #include "NodeLocator.h"
 #include "TreeUtils.h"
 
 #include <limits>
 #include <unordered_map>
-#include <unordered_set>
 
 namespace medialabc {
 
@@ -30,22 +30,7 @@ Tree RecutLoops(const Tree& tree, const std::vector<Vec3>& position, const std::
     if (done[leaf] || out.parent[leaf] < 0 || children.Count(leaf) != 0)
       continue;
     done[leaf] = 1;
-    // The leaf's own branch, and the node it ends against (as FindCycleCuts finds them).
-    const double reach = 2.0 * wall(leaf) + 1.0;
-    std::unordered_set<int> own{leaf};
-    double walked = 0.0;
-    for (int v = leaf; out.parent[v] >= 0 && walked < 4.0 * reach + 10.0; v = out.parent[v])
-    {
-      walked += Distance(position[v], position[out.parent[v]]);
-      own.insert(out.parent[v]);
-    }
-    int against = -1;
-    for (int other : locator.NearestK(position[leaf], 64))
-      if (!own.count(other) && Distance(position[leaf], position[other]) < wall(leaf) + wall(other) + 1.0)
-      {
-        against = other;
-        break;
-      }
+    const int against = CutPartner(out, position, locator, leaf, wall);
     if (against < 0 || surface.Crosses(position[leaf], position[against]))
       continue;
     // The loop: the leaf's path up and the other node's path up to where they meet.
