@@ -113,8 +113,8 @@ bool IsQueryAnswer(const fs::path& file)
 }
 
 /// What a MedialABC output written before manifests existed holds: a result folder (summary.json by
-/// "medialabc ..."), a query folder (query.json beside at_risk.vtu) or a scene (Scene.mrml with the
-/// MedialABC parameter node, and its Data/). Only the files MedialABC writes there count as its own.
+/// "medialabc ..."), a phantom (truth.json by "medialabc-phantom"), a query folder (query.json beside
+/// at_risk.vtu) or a scene (Scene.mrml with the MedialABC parameter node, and its Data/). Only the files MedialABC writes there count as its own.
 std::optional<Manifest> LegacyManifest(const fs::path& dir)
 {
   std::error_code ec;
@@ -140,6 +140,14 @@ std::optional<Manifest> LegacyManifest(const fs::path& dir)
     m.generator = "medialabc run (before manifests)";
     for (const char* f : {"centerline.vtp", "arteries.vtp", "lv_territories.vtu", "lv_territories.vtp", "segments.tsv",
                           "segments.schema.tsv", "summary.json"})
+      if (has(f))
+        m.files.push_back(f);
+    return m;
+  }
+  if (has("truth.json") && generator("truth.json") == "medialabc-phantom")
+  {
+    m.generator = "medialabc-phantom (before manifests)";
+    for (const char* f : {"lca.stl", "rca.stl", "lv.stl", "truth.json", "labelmap.json"})
       if (has(f))
         m.files.push_back(f);
     return m;
@@ -411,7 +419,14 @@ void WriteOutputFolder(const std::string& dir, const std::string& generator,
       }
     }
     else if (existing == Existing::OwnShared || policy.force)
+    {
+      if (!policy.force) // a user's file added to MedialABC's folder is never replaced unasked
+        for (const std::string& f : files)
+          if (fs::exists(fs::symlink_status(target / f, ec)) &&
+              std::find(old->files.begin(), old->files.end(), f) == old->files.end())
+            throw Error((target / f).string() + ": a file MedialABC did not write is in the way (--force replaces it)");
       Merge(tmp, target, old, files);
+    }
     else // a stranger's files appeared since RequireOutputFolder
       throw Error(dir + ": exists and is not a MedialABC output folder");
     fs::remove_all(tmp, ec);

@@ -31,7 +31,7 @@ target_link_libraries(MedialABCPhantomLabelmap PUBLIC MedialABCPhantom PRIVATE $
 target_include_directories(MedialABCPhantomLabelmap SYSTEM PRIVATE ${ITK_INCLUDE_DIRS})
 
 add_executable(medialabc-phantom PhantomMain.cxx)
-target_link_libraries(medialabc-phantom PRIVATE MedialABCPhantomLabelmap)
+target_link_libraries(medialabc-phantom PRIVATE MedialABCPhantomLabelmap vtkSlicerMedialABCModuleLogic)
 
 # The same surface at another density (CGAL isotropic remeshing or midpoint subdivision).
 add_executable(medialabc-remesh Remesh.cxx)

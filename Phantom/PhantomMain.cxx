@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // medialabc-phantom: writes the synthetic heart phantom of the MedialABCPhantom library (LV shell + LCA and
-// RCA trees, truth.json) to a folder, and with --verify checks what it wrote.
+// RCA trees, truth.json) to a folder, and with --verify checks what it wrote. The folder is written as
+// every MedialABC output folder is (OutputFolder.h): a stranger's folder is refused without --force.
+#include "OutputFolder.h"
 #include "PhantomGenerator.h"
 #include "PhantomLabelmap.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -23,6 +26,7 @@ namespace ph = medialabc::phantom;
 struct Options {
   std::string out;
   bool verify = false;
+  bool force = false;
   ph::PhantomOptions phantom;
   std::vector<std::string> labelmaps; // file names in `out`
   ph::LabelmapGrid grid;
@@ -35,8 +39,9 @@ struct UsageError : std::runtime_error {
 const char* kUsage =
     "usage: medialabc-phantom --out DIR [--seed N] [--artery-faces N] [--lv-faces N] [--loop]\n"
     "                         [--holes N] [--noise SIGMA_MM] [--anatomy classic|varied] [--verify]\n"
-    "                         [--labelmap NAME ... [--voxel MM[,MM,MM]] [--oblique DEG]] [--help]\n"
+    "                         [--labelmap NAME ... [--voxel MM[,MM,MM]] [--oblique DEG]] [--force] [--help]\n"
     "Writes DIR/lca.stl, DIR/rca.stl, DIR/lv.stl and DIR/truth.json (mm, LPS); same seed, same bytes.\n"
+    "DIR is written whole or not at all; an existing folder MedialABC did not write is refused.\n"
     "  --seed N          random seed (default 1)\n"
     "  --artery-faces N  faces per artery mesh, 2000..200000 (default 12000)\n"
     "  --lv-faces N      faces of the LV mesh, 2000..1000000 (default 70000)\n"
@@ -45,6 +50,8 @@ const char* kUsage =
     "  --noise SIGMA     displace artery vertices along their normals by U[-SIGMA, SIGMA] mm, 0..0.1\n"
     "  --anatomy A       classic (default): side branches leave at 42-68 degrees; varied: at 15-70 degrees\n"
     "                    on either side, some in pairs 2.5-5 mm apart, radii by Murray's law +-20 %\n"
+    "  --force           write into an existing folder MedialABC did not write, replacing only files\n"
+    "                    of the names it writes\n"
     "  --verify          re-read the outputs and check topology/geometry; exit 1 on failure\n"
     "  --labelmap NAME   also write the phantom as a labelmap DIR/NAME (repeatable): .nii, .nii.gz, .nrrd,\n"
     "                    .seg.nrrd, .mha or .mhd; labels 1 LCA, 2 RCA, 3 LV, 4 aortic root; DIR/labelmap.json\n"
@@ -100,6 +107,7 @@ std::optional<Options> ParseOptions(int argc, char** argv) {
       o.phantom.anatomy = v == "varied" ? ph::Anatomy::Varied : ph::Anatomy::Classic;
     }
     else if (a == "--verify") o.verify = true;
+    else if (a == "--force") o.force = true;
     else if (a == "--labelmap") {
       const std::string name = value();
       if (name.empty() || name.find('/') != std::string::npos || name == "." || name == "..")
@@ -137,21 +145,30 @@ void PrintLine(const std::string& line) {
 // Generates (and with --verify checks) the phantom; returns the exit status.
 int Run(const Options& o) {
   const auto t0 = std::chrono::steady_clock::now();
-  std::filesystem::create_directories(o.out);
+  const medialabc::OutputPolicy policy{o.force, {}, {}};
+  medialabc::RequireOutputFolder(o.out, policy); // before the seconds of meshing
   const ph::Phantom phantom = ph::GeneratePhantom(o.phantom, PrintLine);
-  ph::WritePhantom(phantom, o.out);
-  std::printf("generated %s in %.2f s\n", o.out.c_str(), Seconds(t0));
-  if (!o.labelmaps.empty()) {
+  double labelmapSeconds = -1.0;
+  std::array<int, 3> dims{};
+  std::array<double, 3> spacing{};
+  medialabc::WriteOutputFolder(o.out, "medialabc-phantom", [&](const std::string& dir) {
+    ph::WritePhantom(phantom, dir);
+    if (o.labelmaps.empty()) return;
     const auto t1 = std::chrono::steady_clock::now();
     const ph::PhantomLabelmap map = ph::RasterizePhantom(phantom, o.grid);
-    for (const std::string& name : o.labelmaps) ph::WritePhantomLabelmap(map, o.out + "/" + name);
-    std::ofstream json(o.out + "/labelmap.json");
+    for (const std::string& name : o.labelmaps) ph::WritePhantomLabelmap(map, dir + "/" + name);
+    std::ofstream json(dir + "/labelmap.json");
     json << ph::LabelmapJson(map, o.grid, o.labelmaps);
     if (!json.flush()) throw std::runtime_error("cannot write " + o.out + "/labelmap.json");
-    std::printf("labelmap: %d x %d x %d voxels of %g x %g x %g mm, %d labelmap files in %.2f s\n", map.dims[0],
-                map.dims[1], map.dims[2], map.spacing[0], map.spacing[1], map.spacing[2], int(o.labelmaps.size()),
-                Seconds(t1));
-  }
+    dims = {map.dims[0], map.dims[1], map.dims[2]};
+    spacing = map.spacing;
+    labelmapSeconds = Seconds(t1);
+  }, policy);
+  std::printf("generated %s in %.2f s\n", o.out.c_str(), Seconds(t0));
+  if (labelmapSeconds >= 0.0)
+    std::printf("labelmap: %d x %d x %d voxels of %g x %g x %g mm, %d labelmap files in %.2f s\n", dims[0], dims[1],
+                dims[2], spacing[0], spacing[1], spacing[2], int(o.labelmaps.size()),
+                labelmapSeconds);
   if (!o.verify) return 0;
   const bool ok = ph::VerifyPhantom(phantom, o.out, PrintLine);
   std::printf("verify: %s (%.2f s total)\n", ok ? "all checks passed" : "FAILED", Seconds(t0));

@@ -19,13 +19,17 @@
 #include <vtkSTLWriter.h>
 
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <string>
 
+#include <unistd.h>
+
 namespace {
 
 using namespace medialabc; // Vec3 arithmetic
+namespace fs = std::filesystem;
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Mesh = CGAL::Surface_mesh<Kernel::Point_3>;
 namespace PMP = CGAL::Polygon_mesh_processing;
@@ -112,24 +116,63 @@ void WriteStl(const medialabc::SurfaceMesh& mesh, const std::string& path)
 
 int main(int argc, char** argv)
 {
-  const std::string usage = "usage: medialabc-remesh IN.stl OUT.stl (--density F | --subdivide N)\n";
+  const std::string usage = "usage: medialabc-remesh IN.stl OUT.stl (--density F | --subdivide N) [--force]\n"
+                            "OUT is written whole or not at all; an existing OUT is replaced only with --force.\n";
   try
   {
-    if (argc != 5)
+    const bool force = argc == 6 && std::string(argv[5]) == "--force";
+    if (argc != 5 && !force)
       throw medialabc::Error(usage);
-    const std::string option = argv[3];
-    const double value = std::stod(argv[4]);
+    const std::string option = argv[3], in = argv[1], out = argv[2];
+    if (option != "--density" && option != "--subdivide")
+      throw medialabc::Error(usage);
+    std::size_t used = 0;
+    double value = 0.0;
+    try
+    {
+      value = std::stod(argv[4], &used);
+    }
+    catch (const std::exception&)
+    {
+    }
+    const bool density = option == "--density";
+    if (used == 0 || used != std::string(argv[4]).size() ||
+        !(density ? value > 0 && value <= 16 : value >= 0 && value <= 3 && value == std::floor(value)))
+      throw medialabc::Error(option + (density ? " expects a number in (0, 16]" : " expects 0, 1, 2 or 3") +
+                             ", got '" + argv[4] + "'");
+    std::error_code ec;
+    if (fs::exists(out, ec))
+    {
+      if (fs::equivalent(out, in, ec))
+        throw medialabc::Error(out + ": is the input itself");
+      if (!fs::is_regular_file(out, ec))
+        throw medialabc::Error(out + ": not a regular file; it is never replaced");
+      if (!force)
+        throw medialabc::Error(out + ": exists (--force replaces it)");
+    }
+    const fs::path folder = fs::path(out).parent_path();
+    if (!folder.empty() && !fs::is_directory(folder, ec))
+      throw medialabc::Error(out + ": its folder does not exist");
     medialabc::MeshDiagnostics diagnostics;
-    medialabc::SurfaceMesh mesh = medialabc::CleanMesh(medialabc::ReadSurfaceMesh(argv[1]), diagnostics);
-    if (option == "--density" && value > 0 && value <= 16)
+    medialabc::SurfaceMesh mesh = medialabc::CleanMesh(medialabc::ReadSurfaceMesh(in), diagnostics);
+    if (density)
       mesh = Remesh(mesh, value);
-    else if (option == "--subdivide" && value >= 0 && value <= 3 && value == std::floor(value))
+    else
       for (int k = 0; k < int(value); ++k)
         mesh = Subdivide(mesh);
-    else
-      throw medialabc::Error(usage);
-    WriteStl(mesh, argv[2]);
-    std::cout << argv[2] << ": " << mesh.points.size() << " vertices, " << mesh.triangles.size() << " faces\n";
+    // Written beside OUT and renamed over it, so a failure leaves no half-written OUT.
+    const std::string partial = out + ".partial-" + std::to_string(getpid()) + ".stl";
+    try
+    {
+      WriteStl(mesh, partial);
+      fs::rename(partial, out);
+    }
+    catch (...)
+    {
+      fs::remove(partial, ec);
+      throw;
+    }
+    std::cout << out << ": " << mesh.points.size() << " vertices, " << mesh.triangles.size() << " faces\n";
     return 0;
   }
   catch (const std::exception& e)

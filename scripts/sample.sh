@@ -11,7 +11,7 @@ sample=build/sample
 out=build/sample-result
 query=build/sample-query
 scene=build/sample-scene
-build/bin/medialabc-phantom --seed 1 --out "$sample" >/dev/null
+build/bin/medialabc-phantom --seed 1 --force --out "$sample" >/dev/null # build/ is the script's own
 truth() { /usr/bin/python3 - "$sample/truth.json" "$@" <<'PY'
 import json, sys
 t = json.load(open(sys.argv[1]))

@@ -160,6 +160,29 @@ PY
 expect_error nan-lv-points "must be finite" -- "$bin" query --result heart-nan-lv --obstruction "$lad"
 expect_error nan-radius "Radius" -- "$bin" query --result heart-nan-radius --obstruction "$lad"
 
+# --- The phantom and remesh tools' outputs ------------------------------------------------------
+phantom_bin=$bindir/medialabc-phantom; remesh_bin=$bindir/medialabc-remesh
+mkdir users-folder; echo precious > precious.txt; cp precious.txt users-folder/lca.stl
+expect_error phantom-stranger "not a MedialABC output folder" -- "$phantom_bin" --seed 1 --out users-folder
+check "phantom kept a stranger's lca.stl" '[ "$(cat users-folder/lca.stl)" = precious ] && [ "$(ls -A users-folder)" = lca.stl ]'
+echo x > users-file
+expect_error phantom-file "not a folder" -- "$phantom_bin" --out users-file
+expect_ok phantom-new -- "$phantom_bin" --seed 1 --out phantom-out
+echo mine > phantom-out/notes.txt
+expect_ok phantom-again -- "$phantom_bin" --seed 2 --out phantom-out
+check "phantom rewrote its own folder, kept the user's file" \
+  '[ "$(cat phantom-out/notes.txt)" = mine ] && grep -q "\"seed\": 2" phantom-out/truth.json'
+expect_ok phantom-force -- "$phantom_bin" --seed 1 --force --out users-folder
+check "phantom --force wrote the phantom" '[ -f users-folder/truth.json ] && ! cmp -s users-folder/lca.stl precious.txt'
+expect_error remesh-itself "is the input itself" -- "$remesh_bin" phantom-out/lca.stl phantom-out/lca.stl --density 2
+cp users-file kept.stl
+expect_error remesh-exists "exists (--force" -- "$remesh_bin" phantom-out/lca.stl kept.stl --density 2
+check "remesh kept an existing file" '[ "$(cat kept.stl)" = x ]'
+expect_error remesh-no-folder "its folder does not exist" -- "$remesh_bin" phantom-out/lca.stl nowhere/x.stl --density 2
+expect_error remesh-nan "expects a number" -- "$remesh_bin" phantom-out/lca.stl new.stl --density nan
+expect_ok remesh-force -- "$remesh_bin" phantom-out/lca.stl kept.stl --density 2 --force
+check "remesh --force replaced the file, left no partial" '! cmp -s kept.stl users-file && ! ls | grep -q partial'
+
 # --- Misleading messages -------------------------------------------------------------------------
 /usr/bin/python3 -c "
 import random; random.seed(1)

@@ -16,11 +16,13 @@ add_executable(MedialABCLabelmapTests TestLabelmap.cxx TestLabelmapOstium.cxx)
 target_link_libraries(MedialABCLabelmapTests PRIVATE vtkSlicerMedialABCModuleLogic ZLIB::ZLIB GTest::gtest_main)
 gtest_discover_tests(MedialABCLabelmapTests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "cxx")
 
-# Phantom accuracy: the fixture makes the phantoms once, the tests read them.
+# Phantom accuracy: the fixture makes the phantoms once, the tests read them. --force: the build tree's
+# phantom folders are the tests' own, made again on every run (and by builds before the phantom tool
+# wrote MedialABC's output marker).
 set(PHANTOM_DIR ${CMAKE_BINARY_DIR}/Testing/phantoms)
 foreach(seed 1 2 3)
   add_test(NAME phantom.make.seed${seed}
-           COMMAND medialabc-phantom --seed ${seed} --out ${PHANTOM_DIR}/seed${seed})
+           COMMAND medialabc-phantom --force --seed ${seed} --out ${PHANTOM_DIR}/seed${seed})
   set_tests_properties(phantom.make.seed${seed} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")
 endforeach()
 foreach(defect loop holes noise)
@@ -32,7 +34,7 @@ foreach(defect loop holes noise)
     set(flags --noise 0.05)
   endif()
   add_test(NAME phantom.make.seed1-${defect}
-           COMMAND medialabc-phantom --seed 1 ${flags} --out ${PHANTOM_DIR}/seed1-${defect})
+           COMMAND medialabc-phantom --force --seed 1 ${flags} --out ${PHANTOM_DIR}/seed1-${defect})
   set_tests_properties(phantom.make.seed1-${defect} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")
 endforeach()
 # Varied anatomy (side branches at 15-70 degrees, pairs, Murray's law): seeds 1-10 here (README, issue 13:
@@ -42,7 +44,7 @@ endforeach()
 # (TerritoryLoop: a handle).
 foreach(seed 1 2 3 4 5 6 7 8 9 10 23 27 30 47 120 136 143)
   add_test(NAME phantom.make.varied-seed${seed}
-           COMMAND medialabc-phantom --seed ${seed} --anatomy varied --out ${PHANTOM_DIR}/varied-seed${seed})
+           COMMAND medialabc-phantom --force --seed ${seed} --anatomy varied --out ${PHANTOM_DIR}/varied-seed${seed})
   set_tests_properties(phantom.make.varied-seed${seed} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")
 endforeach()
 # Issue 13, the same tree at any mesh density. add_remeshed(PHANTOM F...): the phantom's arteries remeshed
@@ -54,7 +56,7 @@ function(add_remeshed phantom)
       set(name phantom.remesh.${phantom}-${artery}-density${density})
       add_test(NAME ${name}
                COMMAND medialabc-remesh ${PHANTOM_DIR}/${phantom}/${artery}.stl
-                       ${PHANTOM_DIR}/${phantom}/${artery}-density${density}.stl --density ${density})
+                       ${PHANTOM_DIR}/${phantom}/${artery}-density${density}.stl --density ${density} --force)
       set_tests_properties(${name} PROPERTIES DEPENDS phantom.make.${phantom} FIXTURES_SETUP phantoms LABELS "phantom")
     endforeach()
   endforeach()
@@ -70,7 +72,7 @@ endforeach()
 foreach(seed 1 5)
   set(fine varied-seed${seed}-faces24000)
   add_test(NAME phantom.make.${fine}
-           COMMAND medialabc-phantom --seed ${seed} --anatomy varied --artery-faces 24000 --out ${PHANTOM_DIR}/${fine})
+           COMMAND medialabc-phantom --force --seed ${seed} --anatomy varied --artery-faces 24000 --out ${PHANTOM_DIR}/${fine})
   set_tests_properties(phantom.make.${fine} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")
   add_remeshed(${fine} 0.5 2 4)
 endforeach()
@@ -78,12 +80,12 @@ endforeach()
 # continuation had taken the parent's node there, 14 mm up from AM1b's branch point (the search for the
 # node on the new route reached 12 mm).
 add_test(NAME phantom.make.varied-seed6-faces24000
-         COMMAND medialabc-phantom --seed 6 --anatomy varied --artery-faces 24000 --out ${PHANTOM_DIR}/varied-seed6-faces24000)
+         COMMAND medialabc-phantom --force --seed 6 --anatomy varied --artery-faces 24000 --out ${PHANTOM_DIR}/varied-seed6-faces24000)
 set_tests_properties(phantom.make.varied-seed6-faces24000 PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")
 # Quadric decimation left varied seed 7's RCA at 24000 faces with a non-manifold edge and a hole; the
 # generator now falls back to topology-preserving decimation, and --verify checks the result.
 add_test(NAME phantom.verify.varied-seed7-faces24000
-         COMMAND medialabc-phantom --seed 7 --anatomy varied --artery-faces 24000 --verify
+         COMMAND medialabc-phantom --force --seed 7 --anatomy varied --artery-faces 24000 --verify
                  --out ${PHANTOM_DIR}/varied-seed7-faces24000)
 set_tests_properties(phantom.verify.varied-seed7-faces24000 PROPERTIES LABELS "phantom")
 add_executable(MedialABCPhantomTests TestPhantom.cxx)
@@ -103,7 +105,7 @@ foreach(spec "seed1|--seed 1 --voxel 0.4 --oblique 25"
   list(GET spec 1 flags)
   separate_arguments(flags)
   add_test(NAME phantom.labelmap.${name}
-           COMMAND medialabc-phantom ${flags} ${LABELMAP_FILES} --out ${PHANTOM_DIR}/labelmap-${name})
+           COMMAND medialabc-phantom --force ${flags} ${LABELMAP_FILES} --out ${PHANTOM_DIR}/labelmap-${name})
   set_tests_properties(phantom.labelmap.${name} PROPERTIES FIXTURES_SETUP labelmap_phantoms LABELS "phantom")
 endforeach()
 add_executable(MedialABCLabelmapPhantomTests TestLabelmapPhantom.cxx)

@@ -125,6 +125,24 @@ TEST_F(OutputFolderTest, AStrangersFolderIsRefusedAndWithForceKeepsItsFiles)
   EXPECT_TRUE(NoLeftovers());
 }
 
+TEST_F(OutputFolderTest, AUsersFileInMedialABCsFolderIsNotReplacedUnasked)
+{
+  // The user put a.txt into a MedialABC folder whose earlier run did not write it; this run does.
+  WriteOutputFolder((root / "out").string(), "medialabc test", [](const std::string& dir) {
+    Put(fs::path(dir) / "sub" / "b.txt", "1");
+  });
+  Put(root / "out" / "a.txt", "the user's");
+  EXPECT_THROW(WriteOutputFolder((root / "out").string(), "medialabc test", Writer("2")), Error);
+  EXPECT_EQ(Slurp(root / "out" / "a.txt"), "the user's");
+  EXPECT_EQ(Slurp(root / "out" / "sub" / "b.txt"), "1");
+  EXPECT_TRUE(fs::exists(root / "out" / kOutputManifest)); // still MedialABC's earlier result
+  EXPECT_TRUE(NoLeftovers());
+  OutputPolicy force;
+  force.force = true;
+  WriteOutputFolder((root / "out").string(), "medialabc test", Writer("2"), force);
+  EXPECT_EQ(Slurp(root / "out" / "a.txt"), "2");
+}
+
 TEST_F(OutputFolderTest, AnEmptyFolderIsTaken)
 {
   fs::create_directories(root / "empty");
@@ -220,6 +238,13 @@ TEST_F(OutputFolderTest, ResultsWrittenBeforeManifestsAreMedialABCs)
   WriteOutputFolder((root / "scene").string(), "medialabc test", Writer("1"));
   EXPECT_FALSE(fs::exists(root / "scene" / "Scene.mrml"));
   EXPECT_EQ(Slurp(root / "scene" / "a.txt"), "1");
+  // A phantom of an earlier medialabc-phantom: truth.json by it beside its meshes.
+  Put(root / "phantom" / "truth.json", R"j({"generator": "medialabc-phantom", "arteries": []})j");
+  Put(root / "phantom" / "lca.stl", "old");
+  Put(root / "phantom" / "notes.txt", "keep");
+  WriteOutputFolder((root / "phantom").string(), "medialabc test", Writer("1"));
+  EXPECT_FALSE(fs::exists(root / "phantom" / "lca.stl"));
+  EXPECT_EQ(Slurp(root / "phantom" / "notes.txt"), "keep");
   // A summary.json by someone else is no such folder.
   Put(root / "theirs" / "summary.json", R"j({"generator": "their tool"})j");
   EXPECT_THROW(RequireOutputFolder((root / "theirs").string(), {}), Error);

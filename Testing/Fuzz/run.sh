@@ -34,7 +34,7 @@ build() {
 make_corpora() {
   for t in "${TARGETS[@]}"; do "$BUILD/bin/$t" --make-corpus "$BUILD/corpus/$t"; done
   if [[ -x "$ROOT/build/bin/medialabc-phantom" ]]; then
-    "$ROOT/build/bin/medialabc-phantom" --seed 1 --out "$BUILD/phantom" >/dev/null
+    "$ROOT/build/bin/medialabc-phantom" --seed 1 --force --out "$BUILD/phantom" >/dev/null
     cp "$BUILD/phantom/truth.json" "$BUILD/corpus/FuzzTruthReader/phantom-seed1.json"
   fi
   local exts=(stl obj ply off vtk vtp)
