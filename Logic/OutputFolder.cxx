@@ -114,7 +114,8 @@ bool IsQueryAnswer(const fs::path& file)
 
 /// What a MedialABC output written before manifests existed holds: a result folder (summary.json by
 /// "medialabc ..."), a phantom (truth.json by "medialabc-phantom"), a query folder (query.json beside
-/// at_risk.vtu) or a scene (Scene.mrml with the MedialABC parameter node, and its Data/). Only the files MedialABC writes there count as its own.
+/// at_risk.vtu) or a scene (Scene.mrml with the MedialABC parameter node, and its Data/). Only the files
+/// MedialABC writes there count as its own.
 std::optional<Manifest> LegacyManifest(const fs::path& dir)
 {
   std::error_code ec;

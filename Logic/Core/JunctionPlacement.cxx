@@ -545,9 +545,10 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
 /// The continuing chain `main` of branch point `j` ran through the merged lumen too, between the two
 /// daughters (most in a near-symmetric Y), when `side`'s take-off moved well upstream. It is re-routed as a side branch of the axis made of
 /// the parent upstream of the new take-off and the side branch's new route, its take-off sought upstream
-/// of (or at) that take-off, so both daughters leave from there. On the current tree.
-void RerouteContinuation(int j, int main, const JunctionMove& side, const SurfaceQuery& surface, const TetMesh& tets,
-                         const JunctionOptions& options, PlacedJunctions& out)
+/// of (or at) that take-off, so both daughters leave from there. `sideRadius`: the side branch's median radius.
+/// On the current tree.
+void RerouteContinuation(int j, int main, const JunctionMove& side, double sideRadius, const SurfaceQuery& surface,
+                         const TetMesh& tets, const JunctionOptions& options, PlacedJunctions& out)
 {
   const Tree& tree = out.axis;
   const std::vector<Vec3>& position = out.position;
@@ -589,10 +590,12 @@ void RerouteContinuation(int j, int main, const JunctionMove& side, const Surfac
     return;
   // Else the widths may have misled: the continuation a side branch leaving near j, the side branch the
   // parent going on, its take-off upstream met on its own axis. The continuation's take-off is sought down
-  // the side branch's new route too, within its radius of j; its old first part, beside that route, goes.
+  // the side branch's new route too, within its radius of j, or where the side branch is the wider (their
+  // median radii) within both radii (as far as the medial branch point of the merged lumen may lie from
+  // where the lumens part: varied seed 153's D2b, 1.3 mm); its old first part, beside that route, goes.
   const Vec3 at = position[j]; // a copy: Reroute writes out.position
   Reroute(chain, width, reference, reference.size(), out.position, out.radius, now, surface, tets, options, j, out, false,
-          &at, width);
+          &at, sideRadius >= width ? width + sideRadius : width);
 }
 
 } // namespace
@@ -697,7 +700,7 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
                                     radius, options.sideRadiusReachMm);
     if (widestMove >= 0 && widestMoved >= options.continuationWidth * mainRadius &&
         Distance(out.moves[std::size_t(widestMove)].takeOff, position[j]) >= mainRadius)
-      RerouteContinuation(j, main, out.moves[std::size_t(widestMove)], surface, tets, options, out);
+      RerouteContinuation(j, main, out.moves[std::size_t(widestMove)], widestMoved, surface, tets, options, out);
   }
   if (!out.moves.empty())
   {

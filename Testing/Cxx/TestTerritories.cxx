@@ -263,7 +263,7 @@ TEST_P(Territories, LesionsNextToTakeOffs)
   CheckLesionsNextToTakeOffs();
 }
 
-/// Varied seeds 3-10, 23, 27, 136 and 143 run the obstruction checks too (README, issue 13).
+/// Varied seeds 3-10, 23, 27, 136, 143 and 153 run the obstruction checks too (README, issue 13).
 class TerritoryAtRisk : public Territories
 {
 };
@@ -584,8 +584,12 @@ INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryLoop, ::testing::Values("varied-seed
 // obstruction 2 mm downstream of AM1b's take-off put 99.1 % of AM1b at risk. Varied seeds 136 and 143 (held
 // out until then): a wide first side branch of a pair (OM1, D1), the parent's axis detouring into its mouth,
 // and the second's take-off met on the first's axis, until the branch points were taken from the roots down.
+// Varied seed 153 (held out until then): D2b, 4 mm past D2, labelled the LAD's continuation by its first
+// nodes' radii; the LAD's take-off moved 3.5 mm up and D2b kept its first part beside the LAD, so an
+// obstruction 2 mm upstream of D2b's take-off put none of D2b at risk, until the continuation's take-off
+// was sought within both radii of the branch point where the side branch is the wider.
 INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryAtRisk,
                          ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed6", "varied-seed7",
                                            "varied-seed8", "varied-seed9", "varied-seed10", "varied-seed23",
-                                           "varied-seed27", "varied-seed136", "varied-seed143"),
+                                           "varied-seed27", "varied-seed136", "varied-seed143", "varied-seed153"),
                          TestName);
