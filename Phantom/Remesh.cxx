@@ -161,7 +161,7 @@ int main(int argc, char** argv)
       for (int k = 0; k < int(value); ++k)
         mesh = Subdivide(mesh);
     // Written beside OUT and renamed over it, so a failure leaves no half-written OUT.
-    const std::string partial = out + ".partial-" + std::to_string(getpid()) + ".stl";
+    const std::string partial = out + ".partial-" + std::to_string(getpid()); // not named like a mesh
     try
     {
       WriteStl(mesh, partial);
