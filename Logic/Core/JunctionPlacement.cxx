@@ -355,6 +355,27 @@ std::vector<int> TakeOffPath(const std::vector<int>& reference, std::size_t sear
   return kept.size() >= 2 ? kept : path;
 }
 
+/// The parent's node for a take-off met on the path TakeOffPath made from `reference`: of the reference's
+/// nodes from the path's node before the nearest to the one after it, the nearest to the take-off. Where the
+/// path bridges a detour with one segment, the segment's nearer end may lie millimetres along from the
+/// take-off, and the branch would leave the parent there (varied seed 184's OM1b, 2 mm downstream; seed
+/// 185's RCA, re-routed as AM1b's continuation, 2 mm upstream of AM1b's take-off).
+int NearestBridged(const Approach& meet, const std::vector<int>& path, const std::vector<int>& reference,
+                   const std::vector<Vec3>& position)
+{
+  const std::size_t i = std::size_t(meet.index);
+  const auto where = [&](int node) {
+    return std::size_t(std::find(reference.begin(), reference.end(), node) - reference.begin());
+  };
+  const std::size_t from = where(path[i > 0 ? i - 1 : i]);
+  const std::size_t to = std::min(where(path[i + 1 < path.size() ? i + 1 : i]), reference.size() - 1);
+  int best = path[i];
+  for (std::size_t k = from; k <= to; ++k)
+    if (Distance(position[reference[k]], meet.point) < Distance(position[best], meet.point))
+      best = reference[k];
+  return best;
+}
+
 /// The junction's move of one chain (stage docs in the header): `side` leaves `reference` (the axis it
 /// parts from, nodes in order from upstream), of radius `sideRadius`; its take-off is sought on
 /// reference[0, searchEnd), and within `within` mm of `near` when that is given. `position`, `radius` and
@@ -433,6 +454,7 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
     return false; // the continuation misses the parent's lumen: keep the branch as it is
   if (near && !(Distance(meet.point, *near) <= within))
     return false; // not where it was to be
+  attach = NearestBridged(meet, onParent, parent, position);
   if (!tree.Contains(attach) && tree.Contains(branchPoint))
   {
     // An earlier move re-routed the parent's axis there (the continuation of a side branch just upstream):
@@ -623,11 +645,17 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
       continue;
     // The widest child continues the parent; where two are about as wide (within 15 %), the one that
     // goes on most nearly in the parent's direction (a side branch's axis turns off where the lumens part).
+    // The direction in: along the parent's axis as the moves upstream left it (a continuation re-routed
+    // there comes in along the parent, not across the merged lumen from the old branch point: varied
+    // seed 184's LCX at OM1b, 4 mm past OM1).
     const double reach = 2.0 * radius[j];
-    Vec3 in = position[j];
-    for (int v = j; axis.parent[v] >= 0 && Distance(in, position[j]) < reach;)
-      v = axis.parent[v], in = position[v];
-    in = position[j] - in;
+    const bool inTree = tree.Contains(j);
+    const Tree& upstream = inTree ? tree : axis;
+    const std::vector<Vec3>& at = inTree ? out.position : position;
+    Vec3 in = at[j];
+    for (int v = j; upstream.parent[v] >= 0 && Distance(in, at[j]) < reach;)
+      v = upstream.parent[v], in = at[v];
+    in = at[j] - in;
     std::vector<double> width;
     for (const int* c = children.begin(j); c != children.end(j); ++c)
       width.push_back(ChainWidth(*c, children, radius));
