@@ -589,9 +589,9 @@ INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryLoop, ::testing::Values("varied-seed
 // obstruction 2 mm upstream of D2b's take-off put none of D2b at risk, until the continuation's take-off
 // was sought within both radii of the branch point where the side branch is the wider.
 // Varied seeds 184 and 185 (held out until then): the second side branch of a pair 3-4 mm past the first
-// (OM1b, AM1b), an obstruction 2 mm upstream of its take-off putting none of it at risk: the parent's
-// direction into OM1b's branch point was taken across the merged lumen from the first's old branch
-// point, not along the parent's re-routed axis, and a take-off met on a segment bridging a detour
+// (OM1b, AM1b), an obstruction 2 mm upstream of its take-off putting none of it at risk. At 184 the
+// parent's direction into OM1b's branch point was taken across the merged lumen from OM1's old branch
+// point, not along the LCX's re-routed axis; at both, a take-off met on a segment bridging a detour
 // went to the segment's nearer end, 2 mm away, not to the parent's node nearest to it.
 INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryAtRisk,
                          ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed6", "varied-seed7",
