@@ -10,8 +10,7 @@
 
 namespace medialabc {
 namespace {
-constexpr int kBlock = 64;          // points per block
-constexpr std::size_t kFew = 32;    // new sites near a block up to which each point compares them all
+constexpr int kBlock = 32; // points per block
 } // namespace
 
 void NearestAssignment::Clear()
@@ -56,7 +55,7 @@ const std::vector<int>& NearestAssignment::Assign(const std::vector<Vec3>& point
     result_.resize(points.size());
     // In blocks of consecutive points (spatially sorted points make compact blocks): only the new
     // sites within a block's largest current distance of its box can be nearer to any of its points.
-    // Most blocks have none near; the others compare their few with each point.
+    // Many blocks have none near; the others compare them with each point.
     const int blocks = int((points.size() + kBlock - 1) / kBlock);
     ParallelFor(blocks, [&](int b) {
       const int begin = b * kBlock, end = std::min(int(points.size()), begin + kBlock);
@@ -88,12 +87,10 @@ const std::vector<int>& NearestAssignment::Assign(const std::vector<Vec3>& point
         const int r = renamed[site_[i]];
         if (r < 0)
           continue;
+        // r was the nearest earlier site, so of those still here: only a new one can be nearer. Comparing
+        // each with every new site near the block beats a search of the new sites' tree per point, even
+        // for hundreds of them (a θ_max change on the benchmark phantom: 9 against 12 ms).
         const Vec3 d = points[i] - position[r];
-        if (near.size() > kFew) // r was the nearest earlier site, so of those still here: only a new one can be nearer
-        {
-          result_[i] = added.NearerThan(points[i], r, Dot(d, d));
-          continue;
-        }
         double best2 = Dot(d, d);
         for (int g : near) // (distance², id) order, as NodeLocator
           if (const Vec3 e = points[i] - position[g]; Dot(e, e) < best2 || (Dot(e, e) == best2 && g < result_[i]))
