@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
+#include <tuple>
 
 namespace medialabc {
 namespace {
@@ -376,6 +378,168 @@ int NearestBridged(const Approach& meet, const std::vector<int>& path, const std
   return best;
 }
 
+/// A side branch's own axis: past its parting (the first node of `side` a ball of `sideRadius` around which
+/// is clear of the balls of `reference`'s nearest node: node radii dip in the crotch, so the branch's median
+/// radius is used), the line fitted over fitRadii x sideRadius (minFitMm at least).
+struct OwnAxis
+{
+  std::size_t part = 0;  // the parting's index in the side chain
+  std::vector<Vec3> fit; // the nodes fitted, from the parting on
+  double length = 0.0;   // their path length
+  Vec3 centre{}, back{}; // the line: a point and the unit direction back toward the reference
+};
+
+std::optional<OwnAxis> FitOwnAxis(const std::vector<int>& side, double sideRadius, const std::vector<int>& reference,
+                                  const std::vector<Vec3>& position, const std::vector<double>& radius,
+                                  const JunctionOptions& options)
+{
+  OwnAxis own;
+  for (; own.part < side.size(); ++own.part)
+  {
+    const auto [d, k] = NearestOnPath(position[side[own.part]], reference, position);
+    if (d >= radius[reference[k]] + sideRadius)
+      break;
+  }
+  if (own.part == side.size())
+    return std::nullopt;
+  const double fitLength = std::max(options.minFitMm, options.fitRadii * sideRadius);
+  own.fit.push_back(position[side[own.part]]);
+  for (std::size_t k = own.part + 1; k < side.size() && own.length < fitLength; ++k)
+  {
+    own.length += Distance(position[side[k - 1]], position[side[k]]);
+    own.fit.push_back(position[side[k]]);
+  }
+  if (own.fit.size() < 3)
+    return std::nullopt;
+  std::tie(own.centre, own.back) = FitLine(own.fit);
+  if (Dot(own.back, own.fit.back() - own.fit.front()) > 0.0)
+    own.back = -1.0 * own.back; // point back, toward the reference
+  return own;
+}
+
+/// The chain from `first` for `reach` mm down the tree, on through branch points along the child that goes
+/// on most nearly in the chain's direction (its last 2 mm against the child's first 1 mm).
+std::vector<int> StraightPath(int first, const Children& children, const std::vector<Vec3>& position, double reach)
+{
+  std::vector<int> path{first};
+  auto back = [&](std::size_t from, double mm) { // the path's node `mm` up from path[from]
+    double arc = 0.0;
+    std::size_t k = from;
+    while (k > 0 && arc < mm)
+      arc += Distance(position[path[k]], position[path[k - 1]]), --k;
+    return path[k];
+  };
+  for (double arc = 0.0; arc < reach && children.Count(path.back()) > 0;)
+  {
+    const int at = path.back();
+    int next = *children.begin(at);
+    if (children.Count(at) > 1)
+    {
+      const Vec3 in = position[at] - position[back(path.size() - 1, 2.0)];
+      double straightest = -2.0;
+      for (const int* c = children.begin(at); c != children.end(at); ++c)
+      {
+        int v = *c;
+        while (children.Count(v) == 1 && Distance(position[v], position[at]) < 1.0)
+          v = *children.begin(v);
+        const Vec3 ahead = position[v] - position[at];
+        const double cosine = Dot(in, ahead) / std::max(1e-12, Norm(in) * Norm(ahead));
+        if (cosine > straightest)
+          straightest = cosine, next = *c;
+      }
+    }
+    arc += Distance(position[at], position[next]);
+    path.push_back(next);
+  }
+  return path;
+}
+
+/// Of branch point j's two daughters, the one that continues the parent by their own axes: each the line
+/// fitted from 2 to 8 of its radii (median radii) past its parting from the other (FitOwnAxis), followed on
+/// through branch points (StraightPath). Where the two are within ownWidth of each other's width, one goes on
+/// within ownStraightDegrees of the parent's direction above the Y's apex (where the two lines come
+/// closest; the chord from 7 to 1 of the parent's radii up the tree `upstream`, positions `at` and radii
+/// `atRadius`, from its node nearest the apex) and the other turns off by ownMarginDegrees more: the straight
+/// one, and `reference` is then the axis the other is to be sought on. `main` otherwise.
+int StraightOwnAxis(int j, int main, const Tree& axis, const Children& children, const std::vector<Vec3>& position,
+                    const std::vector<double>& radius, const Tree& upstream, const std::vector<Vec3>& at,
+                    const std::vector<double>& atRadius, const JunctionOptions& options, std::vector<int>& reference)
+{
+  constexpr double kDegree = M_PI / 180.0;
+  double width[2];
+  std::size_t part[2];
+  Vec3 centre[2], back[2];
+  std::vector<int> sides[2], others[2];
+  for (int k = 0; k < 2; ++k)
+  {
+    const int d = children.begin(j)[k];
+    const std::vector<int>& side = sides[k] = StraightPath(d, children, position, options.sideReachMm);
+    others[k] = ParentPath(j, d, axis, children, position, radius, options.parentUpReachMm, options.parentReachMm);
+    if (others[k].size() < 3)
+      return main;
+    width[k] = MedianRadius(side, position, radius, options.sideRadiusReachMm);
+    const std::optional<OwnAxis> own = FitOwnAxis(side, width[k], others[k], position, radius, options);
+    if (!own)
+      return main;
+    part[k] = own->part;
+    std::vector<Vec3> far; // farther on than the fit: a side branch's first part curves
+    double along = 0.0;
+    for (std::size_t q = part[k] + 1; q < side.size() && along < 8.0 * width[k]; ++q)
+      if ((along += Distance(position[side[q - 1]], position[side[q]])) >= 2.0 * width[k])
+        far.push_back(position[side[q]]);
+    if (far.size() < 3)
+      return main;
+    std::tie(centre[k], back[k]) = FitLine(far);
+    if (Dot(back[k], far.back() - far.front()) > 0.0)
+      back[k] = -1.0 * back[k]; // point back, toward j
+  }
+  if (std::min(width[0], width[1]) < options.ownWidth * std::max(width[0], width[1]))
+    return main;
+  // The apex: the midpoint of the two lines' closest points (none for lines within 5 degrees of parallel).
+  const Vec3 w = centre[0] - centre[1];
+  const double uv = Dot(back[0], back[1]), den = 1.0 - uv * uv;
+  if (!(den > std::pow(std::sin(5.0 * kDegree), 2)))
+    return main;
+  const double s0 = (uv * Dot(back[1], w) - Dot(back[0], w)) / den, s1 = (Dot(back[1], w) - uv * Dot(back[0], w)) / den;
+  const Vec3 apex = 0.5 * ((centre[0] + s0 * back[0]) + (centre[1] + s1 * back[1]));
+  int start = j;
+  for (int q = upstream.parent[j]; q >= 0 && Distance(at[q], at[j]) <= options.parentUpReachMm; q = upstream.parent[q])
+    if (Distance(at[q], apex) < Distance(at[start], apex))
+      start = q;
+  const double r = atRadius[start];
+  int nearer = start, farther = start;
+  double arc = 0.0;
+  for (int q = start; upstream.parent[q] >= 0 && arc < 7.0 * r; q = upstream.parent[q])
+  {
+    arc += Distance(at[q], at[upstream.parent[q]]);
+    if (arc <= 1.0 * r)
+      nearer = upstream.parent[q];
+    farther = upstream.parent[q];
+  }
+  const Vec3 in = at[nearer] - at[farther];
+  if (!(Norm(in) > r))
+    return main;
+  double angle[2];
+  for (int k = 0; k < 2; ++k)
+    angle[k] = std::acos(std::clamp(-Dot(in, back[k]) / Norm(in), -1.0, 1.0)) / kDegree;
+  const int m = children.begin(j)[0] == main ? 0 : 1;
+  if (!(angle[1 - m] <= options.ownStraightDegrees && angle[m] >= angle[1 - m] + options.ownMarginDegrees))
+    return main;
+  // The one turning off is sought on the parent's axis down to its node nearest the apex, then on the
+  // straight one's own axis from its parting: not on the medial axis between, which runs along the one
+  // turning off through the merged lumen (varied seed 142's D2, 20 degrees: the medial branch point 5 mm
+  // along it).
+  const std::vector<int>& path = others[m];
+  const std::size_t atJ = std::size_t(std::find(path.begin(), path.end(), j) - path.begin());
+  std::size_t cut = 0;
+  for (std::size_t k = 0; k <= atJ && k < path.size(); ++k)
+    if (Distance(position[path[k]], apex) < Distance(position[path[cut]], apex))
+      cut = k;
+  reference.assign(path.begin(), path.begin() + long(cut) + 1);
+  reference.insert(reference.end(), sides[1 - m].begin() + long(part[1 - m]), sides[1 - m].end());
+  return children.begin(j)[1 - m];
+}
+
 /// The junction's move of one chain (stage docs in the header): `side` leaves `reference` (the axis it
 /// parts from, nodes in order from upstream), of radius `sideRadius`; its take-off is sought on
 /// reference[0, searchEnd), and within `within` mm of `near` when that is given. `position`, `radius` and
@@ -388,31 +552,13 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
 {
   Tree& tree = out.axis;
   const std::vector<int>& parent = reference;
-  // The parting: the first side node a ball of the side branch's own radius around which is
-  // clear of the parent's (node radii dip in the crotch, so the branch's median radius is used).
-  std::size_t part = 0;
-  for (; part < side.size(); ++part)
-  {
-    const auto [d, k] = NearestOnPath(position[side[part]], parent, position);
-    if (d >= radius[parent[k]] + sideRadius)
-      break;
-  }
-  if (part == side.size())
+  const std::optional<OwnAxis> own = FitOwnAxis(side, sideRadius, parent, position, radius, options);
+  if (!own)
     return false;
-  // The side branch's own axis past the parting, followed back to the parent's axis.
-  const double fitLength = std::max(options.minFitMm, options.fitRadii * sideRadius);
-  std::vector<Vec3> fit{position[side[part]]};
-  double link = 0.0;
-  for (std::size_t k = part + 1; k < side.size() && link < fitLength; ++k)
-  {
-    link += Distance(position[side[k - 1]], position[side[k]]);
-    fit.push_back(position[side[k]]);
-  }
-  if (fit.size() < 3)
-    return false;
-  auto [centre, u] = FitLine(fit);
-  if (Dot(u, fit.back() - fit.front()) > 0.0)
-    u = -1.0 * u; // point back, toward the parent
+  const std::size_t part = own->part;
+  const double link = own->length;
+  const std::vector<Vec3>& fit = own->fit;
+  const Vec3 centre = own->centre, u = own->back;
   const Vec3 to = position[side[part]];
   const std::vector<int> onParent = TakeOffPath(parent, searchEnd, position[branchPoint],
                                                 options.detourZone * (radius[branchPoint] + sideRadius),
@@ -674,6 +820,10 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
       if (cosine > straightest)
         straightest = cosine, main = children.begin(j)[k];
     }
+    std::vector<int> ownReference; // the side branch's reference where StraightOwnAxis relabelled
+    if (children.Count(j) == 2)
+      main = StraightOwnAxis(j, main, axis, children, position, radius, upstream, at, inTree ? out.radius : radius,
+                             options, ownReference);
     const std::size_t firstMove = out.moves.size();
     int widestMove = -1; // the move of the widest side branch moved at j (index in out.moves)
     double widestMoved = 0.0;
@@ -682,7 +832,9 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
       if (*c == main)
         continue;
       const std::vector<int> side = SidePath(*c, children, position, options.sideReachMm, options.shortEndMm);
-      const std::vector<int> parent = ParentPath(j, *c, axis, children, position, radius, options.parentUpReachMm, options.parentReachMm);
+      const std::vector<int> parent =
+        ownReference.empty() ? ParentPath(j, *c, axis, children, position, radius, options.parentUpReachMm, options.parentReachMm)
+                             : ownReference;
       if (parent.size() < 3)
         continue;
       const double sideRadius = MedianRadius(side, position, radius, options.sideRadiusReachMm);

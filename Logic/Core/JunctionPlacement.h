@@ -34,6 +34,10 @@ struct JunctionOptions
   double turningDegrees = 35.0;  // while the one labelled its continuation turns off by more than this (chords
                                  // 2..8 radii up, 2..6 radii down), and no side branch moved: the turning one is
                                  // sought as a side branch
+  double ownWidth = 0.7;            // of two daughters this wide (x the wider) or wider, one whose own axis goes on
+  double ownStraightDegrees = 15.0; // within this of the parent's direction above the Y while the other's turns off by
+  double ownMarginDegrees = 5.0;    // this much more continues the parent (where the medial branch point lies far down
+                                    // a merged lumen, the axis there comes in toward the side branch)
   double detourDip = 0.85;  // parent nodes near the branch point (within detourZone x its radius plus the side
   double detourZone = 1.5;  // branch's) narrower than detourDip x the parent's median radius are a detour into the
                             // side branch's mouth, not the parent's axis: the take-off is not sought on them
@@ -60,7 +64,13 @@ struct PlacedJunctions
 
 /// For every branch point of `axis` (a node with a parent and two or more children), from the roots down: the child chain
 /// whose first nodes are widest continues the parent (among those within 15 % of the widest, the one
-/// that goes on most nearly in the parent's direction); each other child chain is a side branch. Where
+/// that goes on most nearly in the parent's direction); but of two daughters within `ownWidth` of each other's
+/// width (median radii), one whose own axis (fitted from 2 to 8 of its radii past where it parts from the
+/// other) goes on within `ownStraightDegrees` of the parent's direction above the Y's apex (where the two
+/// axes come closest) while the other turns off by `ownMarginDegrees` more continues it, and the other is
+/// sought on the parent's axis down to the apex and on the straight one's own axis past its parting (not on
+/// the medial axis between, which runs along the one turning off through the merged lumen). Each other
+/// child chain is a side branch. Where
 /// no side branch moved, one goes straight on (`straightDegrees`) and the continuation turns off
 /// (`turningDegrees`), or the side branch is a stub reaching a further branch point within `minFitMm` (too
 /// short to fit) while the continuation is an unbranched end, the widths misled: the continuation is sought

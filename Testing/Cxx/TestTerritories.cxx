@@ -263,7 +263,7 @@ TEST_P(Territories, LesionsNextToTakeOffs)
   CheckLesionsNextToTakeOffs();
 }
 
-/// Varied seeds 3-10, 23, 27, 136, 143, 153, 184 and 185 run the obstruction checks too (README, issue 13).
+/// Varied seeds 3-10, 23, 27, 136, 142, 143, 153, 184 and 185 run the obstruction checks too (README, issue 13).
 class TerritoryAtRisk : public Territories
 {
 };
@@ -593,9 +593,14 @@ INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryLoop, ::testing::Values("varied-seed
 // parent's direction into OM1b's branch point was taken across the merged lumen from OM1's old branch
 // point, not along the LCX's re-routed axis; at both, a take-off met on a segment bridging a detour
 // went to the segment's nearer end, 2 mm away, not to the parent's node nearest to it.
+// Varied seed 142 (held out until then): D2 (20 degrees, 0.90 mm off a 1.21 mm LAD going on at 0.95 mm)
+// labelled the LAD's continuation, the medial branch point 5 mm along D2 and the LAD's take-off met 4 mm
+// along it, so an obstruction 2 mm downstream of D2's take-off put 98 % of D2 at risk, until the
+// daughters' own axes decided which goes on (StraightOwnAxis).
 INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryAtRisk,
                          ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed6", "varied-seed7",
                                            "varied-seed8", "varied-seed9", "varied-seed10", "varied-seed23",
-                                           "varied-seed27", "varied-seed136", "varied-seed143", "varied-seed153",
+                                           "varied-seed27", "varied-seed136", "varied-seed142", "varied-seed143",
+                                           "varied-seed153",
                                            "varied-seed184", "varied-seed185"),
                          TestName);
