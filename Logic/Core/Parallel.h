@@ -3,13 +3,16 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <thread>
 #include <vector>
 
 namespace medialabc {
 
-/// Calls body(i) for every i in [0, n), split into contiguous blocks, one thread per core.
-/// body must only read shared data and write its own item.
+/// Calls body(i) for every i in [0, n), one thread per core, each taking the next chunk of items
+/// (about 1/32 of a thread's share) as it finishes one: items whose cost varies (a spatially sorted
+/// range with the changes in one part) still share the cores evenly. body must only read shared data
+/// and write its own item.
 template <typename Body>
 void ParallelFor(int n, Body&& body)
 {
@@ -20,11 +23,14 @@ void ParallelFor(int n, Body&& body)
       body(i);
     return;
   }
+  const int chunk = std::max(1, n / (threads * 32));
+  std::atomic<int> next{0};
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t)
-    pool.emplace_back([&, t] {
-      for (int i = n * t / threads; i < n * (t + 1) / threads; ++i)
-        body(i);
+    pool.emplace_back([&] {
+      for (int begin; (begin = next.fetch_add(chunk)) < n;)
+        for (int i = begin; i < std::min(n, begin + chunk); ++i)
+          body(i);
     });
   for (auto& th : pool)
     th.join();
