@@ -472,12 +472,18 @@ int StraightOwnAxis(int j, int main, const Tree& axis, const Children& children,
   std::vector<int> sides[2], others[2];
   for (int k = 0; k < 2; ++k)
   {
-    const int d = children.begin(j)[k];
-    const std::vector<int>& side = sides[k] = StraightPath(d, children, position, options.sideReachMm);
-    others[k] = ParentPath(j, d, axis, children, position, radius, options.parentUpReachMm, options.parentReachMm);
+    sides[k] = StraightPath(children.begin(j)[k], children, position, options.sideReachMm);
+    width[k] = MedianRadius(sides[k], position, radius, options.sideRadiusReachMm);
+  }
+  if (std::min(width[0], width[1]) < options.ownWidth * std::max(width[0], width[1]))
+    return main;
+  for (int k = 0; k < 2; ++k)
+  {
+    const std::vector<int>& side = sides[k];
+    others[k] = ParentPath(j, children.begin(j)[k], axis, children, position, radius, options.parentUpReachMm,
+                           options.parentReachMm);
     if (others[k].size() < 3)
       return main;
-    width[k] = MedianRadius(side, position, radius, options.sideRadiusReachMm);
     const std::optional<OwnAxis> own = FitOwnAxis(side, width[k], others[k], position, radius, options);
     if (!own)
       return main;
@@ -493,8 +499,6 @@ int StraightOwnAxis(int j, int main, const Tree& axis, const Children& children,
     if (Dot(back[k], far.back() - far.front()) > 0.0)
       back[k] = -1.0 * back[k]; // point back, toward j
   }
-  if (std::min(width[0], width[1]) < options.ownWidth * std::max(width[0], width[1]))
-    return main;
   // The apex: the midpoint of the two lines' closest points (none for lines within 5 degrees of parallel).
   const Vec3 w = centre[0] - centre[1];
   const double uv = Dot(back[0], back[1]), den = 1.0 - uv * uv;
