@@ -27,23 +27,31 @@ double ChainWidth(int first, const Children& children, const std::vector<double>
   return sum / double(n);
 }
 
+/// The chord of the tree's path up from node `from`: from its last node within `farMm` of arc to its last
+/// within `nearMm` (near minus far; zero where `from` is a root).
+Vec3 UpChord(int from, const Tree& tree, const std::vector<Vec3>& position, double nearMm, double farMm)
+{
+  Vec3 upNear = position[from], upFar = position[from];
+  double arc = 0.0;
+  for (int v = from; tree.parent[v] >= 0 && arc < farMm; v = tree.parent[v])
+  {
+    arc += Distance(position[v], position[tree.parent[v]]);
+    if (arc <= nearMm)
+      upNear = position[tree.parent[v]];
+    upFar = position[tree.parent[v]];
+  }
+  return upNear - upFar;
+}
+
 /// Cosine of the angle between the parent's axis upstream of branch point `j` (the chord from 8 r to 2 r mm
 /// up the tree) and the child chain's that starts at `first` (the chord from 2 r to 6 r mm down it, or to where
 /// it branches): chords away from j, whose nodes may detour into a side branch's mouth.
 double ChordCosine(int j, int first, const Tree& tree, const Children& children, const std::vector<Vec3>& position,
                    double r)
 {
-  Vec3 upNear = position[j], upFar = position[j];
-  double arc = 0.0;
-  for (int v = j; tree.parent[v] >= 0 && arc < 8.0 * r; v = tree.parent[v])
-  {
-    arc += Distance(position[v], position[tree.parent[v]]);
-    if (arc <= 2.0 * r)
-      upNear = position[tree.parent[v]];
-    upFar = position[tree.parent[v]];
-  }
+  const Vec3 in = UpChord(j, tree, position, 2.0 * r, 8.0 * r);
   Vec3 downNear = position[first], downFar = position[first];
-  arc = Distance(position[j], position[first]);
+  double arc = Distance(position[j], position[first]);
   for (int v = first; children.Count(v) == 1 && arc < 6.0 * r;)
   {
     const int next = *children.begin(v);
@@ -53,7 +61,7 @@ double ChordCosine(int j, int first, const Tree& tree, const Children& children,
       downNear = position[v];
     downFar = position[v];
   }
-  const Vec3 in = upNear - upFar, out = downFar - downNear;
+  const Vec3 out = downFar - downNear;
   return Dot(in, out) / std::max(1e-12, Norm(in) * Norm(out));
 }
 
@@ -216,7 +224,8 @@ std::pair<double, int> NearestOnPath(const Vec3& p, const std::vector<int>& path
   return {best, node};
 }
 
-/// Least-squares line through the points: centroid and unit direction (the principal axis).
+/// Least-squares line through the points: centroid and unit direction (the principal axis), pointing back
+/// from the last point toward the first.
 std::pair<Vec3, Vec3> FitLine(const std::vector<Vec3>& points)
 {
   Vec3 centroid{0, 0, 0};
@@ -231,7 +240,10 @@ std::pair<Vec3, Vec3> FitLine(const std::vector<Vec3>& points)
   }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(scatter);
   const Eigen::Vector3d u = solver.eigenvectors().col(2); // the largest eigenvalue's
-  return {centroid, {u[0], u[1], u[2]}};
+  Vec3 back{u[0], u[1], u[2]};
+  if (Dot(back, points.back() - points.front()) > 0.0)
+    back = -1.0 * back;
+  return {centroid, back};
 }
 
 /// TangentAtParting on a polyline: the quadratic fitted from `from` to `to` mm along it, its point and unit
@@ -411,9 +423,7 @@ std::optional<OwnAxis> FitOwnAxis(const std::vector<int>& side, double sideRadiu
   }
   if (own.fit.size() < 3)
     return std::nullopt;
-  std::tie(own.centre, own.back) = FitLine(own.fit);
-  if (Dot(own.back, own.fit.back() - own.fit.front()) > 0.0)
-    own.back = -1.0 * own.back; // point back, toward the reference
+  std::tie(own.centre, own.back) = FitLine(own.fit); // back toward the reference
   return own;
 }
 
@@ -495,9 +505,7 @@ int StraightOwnAxis(int j, int main, const Tree& axis, const Children& children,
         far.push_back(position[side[q]]);
     if (far.size() < 3)
       return main;
-    std::tie(centre[k], back[k]) = FitLine(far);
-    if (Dot(back[k], far.back() - far.front()) > 0.0)
-      back[k] = -1.0 * back[k]; // point back, toward j
+    std::tie(centre[k], back[k]) = FitLine(far); // back toward j
   }
   // The apex: the midpoint of the two lines' closest points (none for lines within 5 degrees of parallel).
   const Vec3 w = centre[0] - centre[1];
@@ -511,16 +519,7 @@ int StraightOwnAxis(int j, int main, const Tree& axis, const Children& children,
     if (Distance(at[q], apex) < Distance(at[start], apex))
       start = q;
   const double r = atRadius[start];
-  int nearer = start, farther = start;
-  double arc = 0.0;
-  for (int q = start; upstream.parent[q] >= 0 && arc < 7.0 * r; q = upstream.parent[q])
-  {
-    arc += Distance(at[q], at[upstream.parent[q]]);
-    if (arc <= 1.0 * r)
-      nearer = upstream.parent[q];
-    farther = upstream.parent[q];
-  }
-  const Vec3 in = at[nearer] - at[farther];
+  const Vec3 in = UpChord(start, upstream, at, r, 7.0 * r);
   if (!(Norm(in) > r))
     return main;
   double angle[2];
