@@ -2,6 +2,7 @@
 #include "Territories.h"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 #include <sstream>
 
@@ -130,10 +131,57 @@ AtRisk TerritoryIndex::Query(const Vec3& p, double maxDistance) const
   for (int v : near)
     if (Distance(p, forest_.position[v]) <= tie && Below(v, onLink) && depth_[v] < depth_[node])
       node = v;
+  // Up from the nearest node to the tie's, a branch point that the point lies past, on the daughter that
+  // supplies the most myocardium (some link of its first part passes nearer the point than the branch
+  // point itself, and nearer than the other daughters' do), ends the climb: the obstruction is on that
+  // daughter (the downstream node of its nearest link), whichever daughter the nearest node was on, and
+  // the other daughters are not at risk. Where the point lies beside or before the branch point, or
+  // nearest a smaller daughter, the climb goes on through it and every daughter is at risk.
+  for (int w = onLink;; w = forest_.parent[w])
+  {
+    if (const int on = PastBranchPoint(p, w); on >= 0)
+    {
+      node = on;
+      break;
+    }
+    if (w == node)
+      break;
+  }
   AtRisk a = Answer({node});
   a.distanceMm = distance;
   a.bifurcation = ReportBifurcationLesion(*this, node, a.volumeMm3);
   return a;
+}
+
+int TerritoryIndex::PastBranchPoint(const Vec3& p, int b) const
+{
+  if (ChildCount(b) < 2)
+    return -1;
+  // Each daughter's chain from b, as far as the point is from b and one radius more, to its next branch point.
+  const double reach = Distance(p, forest_.position[b]) + forest_.radius[b];
+  double best = Distance(p, forest_.position[b]);
+  int on = -1, onDaughter = -1, main = Child(b, 0);
+  for (int k = 0; k < ChildCount(b); ++k)
+  {
+    const int c = Child(b, k);
+    if (subtreeVolume_[c] > subtreeVolume_[main])
+      main = c;
+    double along = 0.0;
+    for (int u = b, v = c;; u = v, v = Child(v, 0))
+    {
+      const Vec3 &a = forest_.position[u], ab = forest_.position[v] - a;
+      const double length2 = Dot(ab, ab);
+      const double t = length2 > 0.0 ? std::clamp(Dot(p - a, ab) / length2, 0.0, 1.0) : 1.0;
+      if (const double d = Distance(p, a + t * ab); t > 0.0 && d < best)
+        best = d, on = v, onDaughter = c;
+      along += std::sqrt(length2);
+      if (along >= reach || ChildCount(v) != 1)
+        break;
+    }
+  }
+  // Only onto the daughter that supplies the most myocardium: near the junction a side branch's first
+  // nodes lie along the parent's axis (its merged lumen), so a point on the parent may lie nearest them.
+  return onDaughter == main ? on : -1;
 }
 
 AtRisk TerritoryIndex::Union(const std::vector<AtRisk>& single) const

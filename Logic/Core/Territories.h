@@ -53,12 +53,13 @@ public:
   /// The obstruction at p: its nearest axis node and everything distal to it; where a link (node to
   /// parent) longer than its node's radius passes nearer than every near node, that link's downstream
   /// node (sparse nodes, as on a re-routed continuation, beside a sibling branch's dense ones). Where
-  /// nodes upstream of it on its own path are nearly as near (within half its radius: close to a junction,
-  /// where a side branch's first nodes hug the parent's axis), the most proximal of them is taken, so
-  /// moving the point downstream never puts more at risk; a node on a sibling branch (a side branch's
-  /// first nodes, near a point on the parent past the branch point) is never taken instead. Throws
-  /// Error when p is more than `maxDistance` mm from every artery wall (distance to the nearest node
-  /// less its radius).
+  /// nodes upstream of it on its own path are nearly as near (within half its radius), the most proximal
+  /// of them is taken, so moving the point downstream along a branch never puts more at risk; but not up
+  /// through a branch point the point lies past on the daughter that supplies the most myocardium (its
+  /// first links pass nearest the point, whichever daughter the nearest node is on): only that daughter
+  /// is at risk then. A side branch's first nodes lie along the parent's axis near the junction, so a
+  /// point nearest them climbs through the branch point as before. Throws Error when p
+  /// is more than `maxDistance` mm from every artery wall (distance to the nearest node less its radius).
   AtRisk Query(const Vec3& p, double maxDistance = 5.0) const;
   /// The union of several obstructions' subtrees.
   AtRisk Union(const std::vector<AtRisk>& single) const;
@@ -83,6 +84,10 @@ public:
 
 private:
   AtRisk Answer(const std::vector<int>& nodes) const;
+  /// Where node b is a branch point and p lies past it on the daughter that supplies the most myocardium
+  /// (a link of that daughter's first part, as far along as p is from b and one radius more, passes
+  /// nearer p than b and the other daughters' do), the downstream node of the nearest such link; else -1.
+  int PastBranchPoint(const Vec3& p, int b) const;
 
   AxisForest forest_;
   std::vector<double> subtreeVolume_;

@@ -155,3 +155,75 @@ TEST(BifurcationLesion, APointOnASparseLinkOfTheParentStaysOnTheParent)
   for (int k = first; k < first + 20; ++k)
     EXPECT_FALSE(index.Below(q.nodes[0], k)) << "side branch node " << k;
 }
+
+TEST(BifurcationLesion, TheTieStopsAtABranchPointThePointLiesPast)
+{
+  // A parent 0-40 along x, 0.25 mm apart (radius 1.5 mm: a tie of 0.75 mm), and a side branch leaving
+  // node 20 (x = 5) at 30 degrees, its nodes 41-52 0.25 mm apart; every node holds 1 mm^3, so the
+  // parent's daughter (21-40) supplies more than the side branch.
+  AxisForest f;
+  for (int i = 0; i <= 40; ++i)
+  {
+    f.position.push_back({0.25 * i, 0, 0});
+    f.parent.push_back(i - 1);
+    f.segment.push_back(i <= 20 ? 0 : 1);
+  }
+  const double a = 30.0 * M_PI / 180.0;
+  for (int k = 1; k <= 12; ++k)
+  {
+    f.position.push_back({5.0 + 0.25 * k * std::cos(a), 0.25 * k * std::sin(a), 0});
+    f.parent.push_back(k == 1 ? 20 : 40 + k - 1);
+    f.segment.push_back(2);
+  }
+  const TerritoryIndex index = Index(f, 1.5, {20, 40, 52});
+  // 0.5 mm past the branch point on the parent (at node 22): nodes 19-21 lie within the tie, but the point
+  // lies past node 20 on the larger daughter, so the side branch is not at risk: the parent's nodes 22-40 are.
+  const AtRisk past = index.Query({5.5, 0.0, 0.0});
+  EXPECT_EQ(past.nodes, std::vector<int>{22});
+  EXPECT_DOUBLE_EQ(past.volumeMm3, 19.0);
+  EXPECT_TRUE(past.bifurcation.lesion);
+  EXPECT_DOUBLE_EQ(past.bifurcation.withSideBranchMm3, 31.0);
+  // 0.5 mm along the side branch (at node 42), the smaller daughter: the tie climbs through the branch
+  // point as before (to node 19), and both daughters are at risk.
+  const AtRisk side = index.Query(index.Forest().position[42]);
+  EXPECT_EQ(side.nodes, std::vector<int>{19});
+  EXPECT_DOUBLE_EQ(side.volumeMm3, 34.0);
+  // 0.25 mm before the branch point the tie goes up as before (to x = 4.0, 0.75 mm up): both daughters.
+  const AtRisk before = index.Query({4.75, 0.0, 0.0});
+  EXPECT_EQ(before.nodes, std::vector<int>{16});
+  EXPECT_DOUBLE_EQ(before.volumeMm3, 37.0);
+  // At the branch point itself, both.
+  const AtRisk at = index.Query({5.0, 0.0, 0.0});
+  EXPECT_DOUBLE_EQ(at.volumeMm3, 36.0);
+}
+
+TEST(BifurcationLesion, APointPastABranchPointGoesToTheDaughterItLiesOn)
+{
+  // As at varied seed 15's OM1 (34 degrees) and 180's AM1b: the parent 0-20 along x, 0.25 mm apart,
+  // then re-routed past the branch point (node 20, x = 5) with 1 mm links (nodes 21-45, x = 6-30;
+  // radius 1.5 mm), and a side branch leaving node 20 at 30 degrees, its nodes 46-65 0.25 mm apart. The
+  // point (5.5, 0.05, 0), on the parent 0.5 mm past the branch point, is nearest the side branch's node
+  // 47 (0.21 mm): the climb from there stops at the branch point, and the parent's link that passes
+  // 0.05 mm from the point takes it. Before, the tie took it up through the branch point and the side
+  // branch was at risk too.
+  AxisForest f;
+  for (int i = 0; i <= 45; ++i)
+  {
+    f.position.push_back({i <= 20 ? 0.25 * i : 5.0 + (i - 20), 0, 0});
+    f.parent.push_back(i - 1);
+    f.segment.push_back(i <= 20 ? 0 : 1);
+  }
+  const double a = 30.0 * M_PI / 180.0;
+  for (int k = 1; k <= 20; ++k)
+  {
+    f.position.push_back({5.0 + 0.25 * k * std::cos(a), 0.25 * k * std::sin(a), 0});
+    f.parent.push_back(k == 1 ? 20 : 45 + k - 1);
+    f.segment.push_back(2);
+  }
+  const TerritoryIndex index = Index(f, 1.5, {20, 45, 65});
+  const AtRisk q = index.Query({5.5, 0.05, 0.0});
+  EXPECT_EQ(q.nodes, std::vector<int>{21});
+  EXPECT_DOUBLE_EQ(q.volumeMm3, 25.0); // the parent's nodes 21-45
+  for (int k = 46; k <= 65; ++k)
+    EXPECT_FALSE(index.Below(q.nodes[0], k)) << "side branch node " << k;
+}
