@@ -44,6 +44,28 @@ TerritoryIndex Forest()
   return Index(f, 1.0, {5, 10, 15});
 }
 
+/// A parent along x, node i at x[i] (its parent i - 1), and a straight side branch of `sideNodes` nodes
+/// 0.25 mm apart leaving node `from` at `degrees`, numbered after the parent's. Segments: 0 (the parent
+/// up to `from`), 1 (the parent's rest), 2 (the side branch).
+AxisForest StraightY(const std::vector<double>& x, int from, double degrees, int sideNodes)
+{
+  AxisForest f;
+  for (int i = 0; i < int(x.size()); ++i)
+  {
+    f.position.push_back({x[i], 0, 0});
+    f.parent.push_back(i - 1);
+    f.segment.push_back(i <= from ? 0 : 1);
+  }
+  const double a = degrees * M_PI / 180.0;
+  for (int k = 1; k <= sideNodes; ++k)
+  {
+    f.position.push_back({x[from] + 0.25 * k * std::cos(a), 0.25 * k * std::sin(a), 0});
+    f.parent.push_back(k == 1 ? from : int(x.size()) + k - 2);
+    f.segment.push_back(2);
+  }
+  return f;
+}
+
 } // namespace
 
 TEST(BifurcationLesion, UpstreamOfABranchPointWithAndWithoutTheSideBranch)
@@ -161,20 +183,10 @@ TEST(BifurcationLesion, TheTieStopsAtABranchPointThePointLiesPast)
   // A parent 0-40 along x, 0.25 mm apart (radius 1.5 mm: a tie of 0.75 mm), and a side branch leaving
   // node 20 (x = 5) at 30 degrees, its nodes 41-52 0.25 mm apart; every node holds 1 mm^3, so the
   // parent's daughter (21-40) supplies more than the side branch.
-  AxisForest f;
+  std::vector<double> x;
   for (int i = 0; i <= 40; ++i)
-  {
-    f.position.push_back({0.25 * i, 0, 0});
-    f.parent.push_back(i - 1);
-    f.segment.push_back(i <= 20 ? 0 : 1);
-  }
-  const double a = 30.0 * M_PI / 180.0;
-  for (int k = 1; k <= 12; ++k)
-  {
-    f.position.push_back({5.0 + 0.25 * k * std::cos(a), 0.25 * k * std::sin(a), 0});
-    f.parent.push_back(k == 1 ? 20 : 40 + k - 1);
-    f.segment.push_back(2);
-  }
+    x.push_back(0.25 * i);
+  const AxisForest f = StraightY(x, 20, 30.0, 12);
   const TerritoryIndex index = Index(f, 1.5, {20, 40, 52});
   // 0.5 mm past the branch point on the parent (at node 22): nodes 19-21 lie within the tie, but the point
   // lies past node 20 on the larger daughter, so the side branch is not at risk: the parent's nodes 22-40 are.
@@ -206,20 +218,10 @@ TEST(BifurcationLesion, APointPastABranchPointGoesToTheDaughterItLiesOn)
   // 47 (0.21 mm): the climb from there stops at the branch point, and the parent's link that passes
   // 0.05 mm from the point takes it. Before, the tie took it up through the branch point and the side
   // branch was at risk too.
-  AxisForest f;
+  std::vector<double> x;
   for (int i = 0; i <= 45; ++i)
-  {
-    f.position.push_back({i <= 20 ? 0.25 * i : 5.0 + (i - 20), 0, 0});
-    f.parent.push_back(i - 1);
-    f.segment.push_back(i <= 20 ? 0 : 1);
-  }
-  const double a = 30.0 * M_PI / 180.0;
-  for (int k = 1; k <= 20; ++k)
-  {
-    f.position.push_back({5.0 + 0.25 * k * std::cos(a), 0.25 * k * std::sin(a), 0});
-    f.parent.push_back(k == 1 ? 20 : 45 + k - 1);
-    f.segment.push_back(2);
-  }
+    x.push_back(i <= 20 ? 0.25 * i : 5.0 + (i - 20));
+  const AxisForest f = StraightY(x, 20, 30.0, 20);
   const TerritoryIndex index = Index(f, 1.5, {20, 45, 65});
   const AtRisk q = index.Query({5.5, 0.05, 0.0});
   EXPECT_EQ(q.nodes, std::vector<int>{21});

@@ -597,7 +597,7 @@ INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryLoop, ::testing::Values("varied-seed
 // labelled the LAD's continuation, the medial branch point 5 mm along D2 and the LAD's take-off met 4 mm
 // along it, so an obstruction 2 mm downstream of D2's take-off put 98 % of D2 at risk, until the
 // daughters' own axes decided which goes on (StraightOwnAxis).
-// Varied seeds 65 and 180 (held out until then): an obstruction on the parent 0.8 mm (65's LCX, past
+// Varied seeds 65 and 180 (the rule chosen looking at 180): an obstruction on the parent 0.8 mm (65's LCX, past
 // OM1b's branch point, itself 1.2 mm downstream of the truth's) and 0.4 mm (180's RCA, past AM1b's)
 // downstream of a branch point, within the query's tie of half a radius, put the side branch at risk
 // too (98.6 % of OM1b; the RCA's volume +10.9 %), until the tie stopped at a branch point the point lies
