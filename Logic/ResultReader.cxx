@@ -155,6 +155,20 @@ SavedResult ReadSavedResult(const std::string& dir)
     }
     f.segmentEnd[s] = int(lines.id[lines.offset[c + 1] - 1]);
   }
+  // Every node's path up must reach a root: segments that close a loop are no centerline (the query
+  // would answer from a tree that is not there). Each node is walked once: 1 on the walk, 2 done.
+  std::vector<char> state(n, 0);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    std::vector<int> walk;
+    int v = int(i);
+    for (; v >= 0 && state[v] == 0; v = f.parent[v])
+      state[v] = 1, walk.push_back(v);
+    if (v >= 0 && state[v] == 1)
+      throw Error(clFile + ": its segments close a loop at point " + std::to_string(v) + " (not a medialabc centerline)");
+    for (int w : walk)
+      state[w] = 2;
+  }
 
   vtkNew<vtkXMLUnstructuredGridReader> lvReader;
   ReadXmlFile(lvReader, lvFile, "tetrahedral mesh");

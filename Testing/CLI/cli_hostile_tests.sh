@@ -147,7 +147,7 @@ expect_error big-attribute "more than 1 MB" -- "$bin" run --from-scene bigattr -
 expect_error huge-scene "larger than 64 MB" -- "$bin" run --from-scene hugescene --out o
 
 # --- Silently wrong answers ----------------------------------------------------------------------
-cp -r heart heart-nan-lv; cp -r heart heart-nan-radius
+cp -r heart heart-nan-lv; cp -r heart heart-nan-radius; cp -r heart heart-loop
 /usr/bin/python3 - <<'PY'
 import math, vtk
 r = vtk.vtkXMLUnstructuredGridReader(); r.SetFileName("heart-nan-lv/lv_territories.vtu"); r.Update()
@@ -156,9 +156,20 @@ w = vtk.vtkXMLUnstructuredGridWriter(); w.SetFileName("heart-nan-lv/lv_territori
 r = vtk.vtkXMLPolyDataReader(); r.SetFileName("heart-nan-radius/centerline.vtp"); r.Update()
 c = r.GetOutput(); c.GetPointData().GetArray("Radius").SetTuple1(3, math.nan)
 w = vtk.vtkXMLPolyDataWriter(); w.SetFileName("heart-nan-radius/centerline.vtp"); w.SetInputData(c); w.Write()
+# A segment back from the first segment's second point to its first (the root): a loop.
+r = vtk.vtkXMLPolyDataReader(); r.SetFileName("heart-loop/centerline.vtp"); r.Update()
+c = r.GetOutput(); ids = vtk.vtkIdList(); c.GetLines().GetCellAtId(0, ids)
+lines = vtk.vtkCellArray(); lines.DeepCopy(c.GetLines())
+lines.InsertNextCell(2); lines.InsertCellPoint(ids.GetId(1)); lines.InsertCellPoint(ids.GetId(0))
+c.SetLines(lines)
+for k in range(c.GetCellData().GetNumberOfArrays()):
+    a = c.GetCellData().GetArray(k); a.InsertNextTuple(a.GetTuple(0))
+seg = c.GetCellData().GetArray("SegmentId"); seg.SetTuple1(seg.GetNumberOfTuples() - 1, seg.GetNumberOfTuples() - 1)
+w = vtk.vtkXMLPolyDataWriter(); w.SetFileName("heart-loop/centerline.vtp"); w.SetInputData(c); w.Write()
 PY
 expect_error nan-lv-points "must be finite" -- "$bin" query --result heart-nan-lv --obstruction "$lad"
 expect_error nan-radius "Radius" -- "$bin" query --result heart-nan-radius --obstruction "$lad"
+expect_error centerline-loop "close a loop" -- "$bin" query --result heart-loop --obstruction "$lad"
 
 # --- The phantom and remesh tools' outputs ------------------------------------------------------
 phantom_bin=$bindir/medialabc-phantom; remesh_bin=$bindir/medialabc-remesh
