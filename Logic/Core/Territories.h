@@ -58,8 +58,8 @@ public:
   /// through a branch point the point lies past on the daughter that supplies the most myocardium (its
   /// first links pass nearest the point, whichever daughter the nearest node is on): only that daughter
   /// is at risk then. A side branch's first nodes lie along the parent's axis near the junction, so a
-  /// point nearest them climbs through the branch point as before. Throws Error when p
-  /// is more than `maxDistance` mm from every artery wall (distance to the nearest node less its radius).
+  /// point nearest them climbs through the branch point as before. Throws Error when p is more than
+  /// `maxDistance` mm from every artery wall (distance to the nearest node less its radius).
   AtRisk Query(const Vec3& p, double maxDistance = 5.0) const;
   /// The union of several obstructions' subtrees.
   AtRisk Union(const std::vector<AtRisk>& single) const;
