@@ -278,26 +278,15 @@ bool TangentAtStart(const std::vector<Vec3>& points, double from, double to, Vec
   return true;
 }
 
-/// Closest approach of the ray m + t u (t >= 0) to a polyline: the point of the polyline, the distance, and
-/// the path index nearest to that point.
-struct Approach
-{
-  Vec3 point{};
-  double distance = std::numeric_limits<double>::infinity();
-  int index = -1;
-};
-
 constexpr double kAlong = 0.966; // cos 15 degrees: a ray within 15 degrees of a segment runs along it
 
-/// Closest approach of the ray m + t u (t >= 0, u a unit vector) to the polyline through `path`. Given
-/// `prefer`: of the segments the ray runs along (within 15 degrees) and comes within `slack` of the
-/// closest approach to, the point nearest `prefer` (a ray along the path comes about as close to many
-/// of its points).
+} // namespace
+
 Approach RayToPath(const Vec3& m, const Vec3& u, const std::vector<int>& path, const std::vector<Vec3>& position,
-                   const Vec3* prefer = nullptr, double slack = 0.0)
+                   const Vec3* prefer, double slack)
 {
   // Minimise |m + t u - (a + s (b - a))| over t >= 0, s in [0, 1] for the segment from path[k].
-  const auto toSegment = [&](std::size_t k) {
+  const auto toSegment = [&](std::size_t k, double* along = nullptr) {
     const Vec3 &a = position[path[k]], &b = position[path[k + 1]];
     const Vec3 v = b - a, w = m - a;
     const double vv = Dot(v, v), uv = Dot(u, v), uw = Dot(u, w), vw = Dot(v, w);
@@ -306,26 +295,62 @@ Approach RayToPath(const Vec3& m, const Vec3& u, const std::vector<int>& path, c
     double t = std::max(0.0, Dot(u, a + s * v - m));
     s = vv > 0.0 ? std::clamp(Dot(m + t * u - a, v) / vv, 0.0, 1.0) : 0.0;
     t = std::max(0.0, Dot(u, a + s * v - m));
+    if (along)
+      *along = t;
     const Vec3 onPath = a + s * v;
     return Approach{onPath, Distance(m + t * u, onPath), int(s < 0.5 ? k : k + 1)};
   };
-  Approach best;
-  for (std::size_t k = 0; k + 1 < path.size(); ++k)
-    if (const Approach a = toSegment(k); a.distance < best.distance)
-      best = a;
+  if (path.size() < 2)
+    return {};
+  std::vector<Approach> approach(path.size() - 1);
+  std::vector<double> along(approach.size());
+  std::size_t closest = 0;
+  for (std::size_t k = 0; k < approach.size(); ++k)
+    if (approach[k] = toSegment(k, &along[k]); approach[k].distance < approach[closest].distance)
+      closest = k;
+  Approach best = approach[closest];
   if (!prefer)
+  {
+    // A local closest approach of its own (between it and the closest, the distance rises by more than the
+    // slack above its own) where the ray crosses the path (its chord over 1 mm either side, not within
+    // 15 degrees of the ray's direction): not a wiggle of a path the ray runs nearly along.
+    const auto crosses = [&](std::size_t k) {
+      std::size_t from = k, to = k + 1;
+      for (double arc = 0.0; from > 0 && arc < 1.0; --from)
+        arc += Distance(position[path[from]], position[path[from - 1]]);
+      for (double arc = 0.0; to + 1 < path.size() && arc < 1.0; ++to)
+        arc += Distance(position[path[to]], position[path[to + 1]]);
+      const Vec3 chord = position[path[to]] - position[path[from]];
+      return std::abs(Dot(u, chord)) < kAlong * Norm(chord);
+    };
+    double farthest = along[closest];
+    for (std::size_t k = 0; k < approach.size(); ++k)
+    {
+      const double d = approach[k].distance;
+      if (!(along[k] > farthest && d <= approach[closest].distance + slack) || (k > 0 && d > approach[k - 1].distance) ||
+          (k + 1 < approach.size() && d > approach[k + 1].distance))
+        continue;
+      double rise = 0.0;
+      for (std::size_t q = std::min(k, closest); q <= std::max(k, closest); ++q)
+        rise = std::max(rise, approach[q].distance - d);
+      if (rise > slack && crosses(k))
+        farthest = along[k], best = approach[k];
+    }
     return best;
-  const double closest = best.distance;
-  for (std::size_t k = 0; k + 1 < path.size(); ++k)
+  }
+  const double nearest = best.distance;
+  for (std::size_t k = 0; k < approach.size(); ++k)
   {
     const Vec3 v = position[path[k + 1]] - position[path[k]];
-    if (const Approach a = toSegment(k); Dot(v, v) > 0.0 && std::abs(Dot(u, v)) >= kAlong * Norm(v) &&
-                                         a.distance <= closest + slack &&
+    if (const Approach& a = approach[k]; Dot(v, v) > 0.0 && std::abs(Dot(u, v)) >= kAlong * Norm(v) &&
+                                         a.distance <= nearest + slack &&
                                          Distance(a.point, *prefer) < Distance(best.point, *prefer))
       best = a;
   }
   return best;
 }
+
+namespace {
 
 /// The parent's axis as the take-off is sought on it: reference[0, searchEnd) without its nodes near
 /// `centre` (within `zone` mm) whose radius dips below `dip` times the path's median radius (of its nodes
@@ -581,7 +606,7 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
     if (TangentAtParting(side, part, options.tangentFromRadii * sideRadius, options.tangentToRadii * sideRadius, position,
                          point, back))
     {
-      const Approach at = RayToPath(point, back, onParent, position);
+      const Approach at = RayToPath(point, back, onParent, position, nullptr, 0.1 * sideRadius);
       if (at.index >= 0 && at.distance <= radius[onParent[at.index]])
         meet = at; // else the line's take-off stands
       std::vector<Vec3> parentLine;
@@ -593,7 +618,7 @@ bool Reroute(const std::vector<int>& side, double sideRadius, const std::vector<
         traced.push_back(position[side[k]]);
       if (!lobe.empty() &&
           TangentAtStart(traced, options.tangentFromRadii * sideRadius, options.tangentToRadii * sideRadius, point, back))
-        if (const Approach tangent = RayToPath(point, back, onParent, position);
+        if (const Approach tangent = RayToPath(point, back, onParent, position, nullptr, 0.1 * sideRadius);
             tangent.index >= 0 && tangent.distance <= radius[onParent[tangent.index]])
           meet = tangent, waypoints.assign(lobe.rbegin(), lobe.rend());
     }

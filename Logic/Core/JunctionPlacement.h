@@ -11,6 +11,9 @@
 #include "SurfaceQuery.h"
 #include "Types.h"
 
+#include <limits>
+#include <vector>
+
 namespace medialabc {
 
 struct JunctionOptions
@@ -121,5 +124,29 @@ PlacedJunctions PlaceJunctions(const Tree& axis, const std::vector<Vec3>& positi
 /// there. Used by PlaceJunctions for every side branch.
 bool TangentAtParting(const std::vector<int>& chain, std::size_t part, double from, double to,
                       const std::vector<Vec3>& position, Vec3& point, Vec3& back);
+
+/// Closest approach of the ray m + t u (t >= 0) to a polyline: the point of the polyline, the distance, and
+/// the path index nearest to that point (index -1: none, fewer than two nodes).
+struct Approach
+{
+  Vec3 point{};
+  double distance = std::numeric_limits<double>::infinity();
+  int index = -1;
+};
+
+/// Closest approach of the ray m + t u (t >= 0, u a unit vector) to the polyline through `path`. Given
+/// `prefer`: of the segments the ray runs along (within 15 degrees) and comes within `slack` of the
+/// closest approach to, the point nearest `prefer` (a ray along the path comes about as close to many
+/// of its points). Else, of the path's local closest approaches within `slack` of the closest that are
+/// basins of their own (the distance rises by more than `slack` between) where the ray crosses the path
+/// (the path's chord over 1 mm either side more than 15 degrees off the ray), the one farthest back along
+/// the ray: downstream of a take-off the parent's medial axis may bend toward the
+/// side branch's mouth beyond the zone bridged as a detour, and a side branch's axis traced back passes
+/// about as near that bend as it passes the parent's axis at the take-off, farther back (varied seed
+/// 287's OM2, 18 degrees: 0.259 mm from the bend 3 mm downstream, 0.285 mm from the axis 0.2 mm from
+/// the true take-off). Used by PlaceJunctions for every take-off, with a slack of a tenth of the side
+/// branch's radius.
+Approach RayToPath(const Vec3& m, const Vec3& u, const std::vector<int>& path, const std::vector<Vec3>& position,
+                   const Vec3* prefer = nullptr, double slack = 0.0);
 
 } // namespace medialabc

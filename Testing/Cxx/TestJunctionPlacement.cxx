@@ -182,6 +182,58 @@ TEST(JunctionTangentAtParting, OnACircleArc)
   EXPECT_FALSE(TangentAtParting(chain, 76, 0.5, 6.0, position, point, back));
 }
 
+// A take-off met on a parent's axis that bends toward the side branch's mouth downstream (`RayToPath`,
+// answer known): the parent along x, bending 1.35 mm toward the side branch and 0.285 mm up around x = 5;
+// the side branch's axis at 18 degrees, traced back from x = 7, passing 0.285 mm above the true take-off at
+// the origin and about 0.26 mm from the bend. The closest approach alone is the bend, 5 mm downstream;
+// within a slack of 0.1 mm (a tenth of a 1 mm side radius) the approach farthest back is the take-off.
+// Past the slack (the take-off 0.6 mm off) the closest stands.
+TEST(JunctionRayToPath, TheApproachFarthestBackWithinTheSlack)
+{
+  const double a = 18.0 * M_PI / 180.0;
+  std::vector<Vec3> position;
+  std::vector<int> path;
+  for (int k = 0; k <= 300; ++k) // x from -10 to 20 mm, 0.1 mm apart
+  {
+    const double x = -10.0 + 0.1 * k, bend = std::exp(-(x - 5.0) * (x - 5.0) / 0.36);
+    position.push_back({x, 1.35 * bend, 0.285 * bend});
+    path.push_back(k);
+  }
+  const Vec3 back{-std::cos(a), -std::sin(a), 0.0};
+  const auto from = [&](double above) { return Vec3{7.0, 7.0 * std::tan(a), above}; };
+  const Approach closest = RayToPath(from(0.285), back, path, position);
+  EXPECT_GT(closest.point[0], 4.0);
+  EXPECT_LT(closest.distance, 0.27);
+  const Approach farthest = RayToPath(from(0.285), back, path, position, nullptr, 0.1);
+  EXPECT_LT(Norm(farthest.point), 0.1);
+  EXPECT_NEAR(farthest.distance, 0.285, 0.005);
+  EXPECT_EQ(farthest.index, 100); // the node at the origin
+  const Approach offTheAxis = RayToPath(from(0.6), back, path, position, nullptr, 0.1);
+  EXPECT_GT(offTheAxis.point[0], 4.0);
+  std::cout << "closest " << closest.distance << " mm at x = " << closest.point[0] << "; farthest back within 0.1 mm "
+            << farthest.distance << " mm at x = " << farthest.point[0] << std::endl;
+}
+
+// A ray that runs nearly along the parent's axis (3 degrees off) over a path that wiggles 0.15 mm: the crests
+// 2 mm apart are local closest approaches, each with a rise above the slack between, the one at x = 3 within
+// the slack of the closest (x = 5). The ray does not cross the path there: the closest stands.
+TEST(JunctionRayToPath, TheClosestWhereTheRayRunsAlongThePath)
+{
+  const double a = 3.0 * M_PI / 180.0;
+  std::vector<Vec3> position;
+  std::vector<int> path;
+  for (int k = 0; k <= 300; ++k)
+  {
+    const double x = -10.0 + 0.1 * k;
+    position.push_back({x, 0.0, 0.15 * std::cos(M_PI * (x - 5.0))});
+    path.push_back(k);
+  }
+  const Vec3 from{9.0, 4.0 * std::tan(a), 0.2}, back{-std::cos(a), -std::sin(a), 0.0};
+  const Approach closest = RayToPath(from, back, path, position, nullptr, 0.1);
+  EXPECT_NEAR(closest.point[0], 5.0, 0.05);
+  EXPECT_NEAR(closest.distance, 0.05, 0.005);
+}
+
 namespace {
 
 /// A Y whose side branch is wide (0.65-0.76 of the parent's radius), as a diagonal or a marginal off a
