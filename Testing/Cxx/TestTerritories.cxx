@@ -602,10 +602,14 @@ INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryLoop, ::testing::Values("varied-seed
 // downstream of a branch point, within the query's tie of half a radius, put the side branch at risk
 // too (98.6 % of OM1b; the RCA's volume +10.9 %), until the tie stopped at a branch point the point lies
 // past on the daughter that supplies the most myocardium.
+// Varied seed 287 (held out until then): OM2 (18 degrees, 0.58 mm off a 0.97 mm LCX), its take-off met where
+// the LCX's medial axis bends toward OM2's mouth 3 mm downstream, just outside the detour bridged, so an
+// obstruction 2 mm downstream of the true take-off put 98.3 % of OM2 at risk, until the take-off was the ray's
+// basin farthest back where it crosses the parent's axis (RayToPath).
 INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryAtRisk,
                          ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed6", "varied-seed7",
                                            "varied-seed8", "varied-seed9", "varied-seed10", "varied-seed23",
                                            "varied-seed27", "varied-seed65", "varied-seed136", "varied-seed142",
                                            "varied-seed143", "varied-seed153", "varied-seed180", "varied-seed184",
-                                           "varied-seed185"),
+                                           "varied-seed185", "varied-seed287"),
                          TestName);
