@@ -140,12 +140,11 @@ struct Approach
 /// of its points). Else, of the path's local closest approaches within `slack` of the closest that are
 /// basins of their own (the distance rises by more than `slack` between) where the ray crosses the path
 /// (the path's chord over 1 mm either side more than 15 degrees off the ray), the one farthest back along
-/// the ray: downstream of a take-off the parent's medial axis may bend toward the
-/// side branch's mouth beyond the zone bridged as a detour, and a side branch's axis traced back passes
-/// about as near that bend as it passes the parent's axis at the take-off, farther back (varied seed
-/// 287's OM2, 18 degrees: 0.259 mm from the bend 3 mm downstream, 0.285 mm from the axis 0.2 mm from
-/// the true take-off). Used by PlaceJunctions for every take-off, with a slack of a tenth of the side
-/// branch's radius.
+/// the ray: downstream of a take-off the parent's medial axis may bend toward the side branch's mouth
+/// beyond the zone bridged as a detour, and a side branch's axis traced back passes about as near that
+/// bend as it passes the parent's axis at the take-off, farther back (varied seed 287's OM2, 18 degrees:
+/// 0.259 mm from the bend 3 mm downstream, 0.285 mm from the axis 0.2 mm from the true take-off). Used by
+/// PlaceJunctions for every take-off, with a slack of a tenth of the side branch's radius.
 Approach RayToPath(const Vec3& m, const Vec3& u, const std::vector<int>& path, const std::vector<Vec3>& position,
                    const Vec3* prefer = nullptr, double slack = 0.0);
 
