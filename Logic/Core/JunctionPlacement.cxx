@@ -856,6 +856,7 @@ void PlaceAt(int j, const Tree& axis, const Children& children, const std::vecto
   const std::size_t firstMove = out.moves.size();
   int widestMove = -1; // the move of the widest side branch moved at j (index in out.moves)
   double widestMoved = 0.0;
+  bool unparted = false; // a side branch that reaches a branch point before it can be fitted past its parting
   for (const int* c = children.begin(j); c != children.end(j); ++c)
   {
     if (*c == main)
@@ -867,6 +868,8 @@ void PlaceAt(int j, const Tree& axis, const Children& children, const std::vecto
     if (parent.size() < 3)
       continue;
     const double sideRadius = MedianRadius(side, position, radius, options.sideRadiusReachMm);
+    unparted = unparted ||
+               (children.Count(side.back()) > 1 && !FitOwnAxis(side, sideRadius, parent, position, radius, options));
     if (Reroute(side, sideRadius, parent, parent.size(), position, radius, children, surface, tets, options, j, out, true) &&
         sideRadius > widestMoved)
       widestMoved = sideRadius, widestMove = int(out.moves.size()) - 1;
@@ -879,15 +882,17 @@ void PlaceAt(int j, const Tree& axis, const Children& children, const std::vecto
   for (std::size_t m = firstMove; m < out.moves.size(); ++m)
     stayed = stayed && out.moves[m].newBranchPoint == j;
   double straightSide = -1.0;
-  bool stub = false; // a side branch that branches again before it could be fitted
+  bool stub = unparted; // a side branch that branches again before it could be fitted
   for (const int* c = children.begin(j); c != children.end(j); ++c)
     if (*c != main)
     {
       straightSide = std::max(straightSide, ChordCosine(j, *c, axis, children, position, radius[j]));
       stub = stub || IsStub(*c, children, position, options);
     }
-  // Or the side branch is a stub that branches at once while the continuation is an unbranched end: the
-  // stub is the parent going on to its next branch point (varied seed 27's RCA, through AM1b's mouth).
+  // Or the side branch is a stub that branches at once, or before it parts from the parent's lumen, while
+  // the continuation is an unbranched end: the stub is the parent going on to its next branch point (varied
+  // seed 27's RCA, through AM1b's mouth; seed 272's LAD, 2.0 mm through D2's, and seed 307's RCA, 2.8 mm
+  // through AM1's, D2 and AM1 taken to continue it).
   const bool stubbed = stub && std::isfinite(EndLength(main, children, position));
   if (stayed && (stubbed || (straightSide > std::cos(options.straightDegrees * M_PI / 180.0) &&
                              ChordCosine(j, main, axis, children, position, radius[j]) <

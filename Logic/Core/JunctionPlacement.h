@@ -77,8 +77,9 @@ struct PlacedJunctions
 /// child chain is a side branch. Where
 /// no side branch moved, one goes straight on (`straightDegrees`) and the continuation turns off
 /// (`turningDegrees`), or the side branch is a stub reaching a further branch point within `minFitMm` (too
-/// short to fit) while the continuation is an unbranched end, the widths misled: the continuation is sought
-/// as a side branch instead, its parent's axis going down the other one.
+/// short to fit) or before it can be fitted past its parting (still in the parent's lumen) while the
+/// continuation is an unbranched end, the widths misled: the continuation is sought as a side branch
+/// instead, its parent's axis going down the other one.
 /// Its parting is its first node where a ball of the side branch's radius (the median of its nodes'
 /// wall distances over `sideRadiusReachMm`) is clear of the parent's inscribed ball; a line fitted (least squares) to its nodes over the next
 /// `fitRadii` radii is followed back to its closest approach to the parent's axis, the take-off (the parent's axis

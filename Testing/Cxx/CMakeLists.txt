@@ -40,9 +40,9 @@ endforeach()
 # Varied anatomy (side branches at 15-70 degrees, pairs, Murray's law): seeds 1-10 here (README, issue 13:
 # which checks run on which), 1-60 measured by scripts/bifurcation_accuracy.py; seed 23 too, whose AM1b lost
 # its take-off to AM1's re-routed continuation until `junction` took the node on the new route, and seeds 30
-# and 47 (TestTerritories.cxx, AllChecksPhantoms), 27, 65, 136, 142, 143, 153, 180, 184, 185 and 287 (TerritoryAtRisk) and 120
+# and 47 (TestTerritories.cxx, AllChecksPhantoms), 27, 65, 136, 142, 143, 153, 180, 184, 185, 272, 287 and 307 (TerritoryAtRisk) and 120
 # (TerritoryLoop: a handle).
-foreach(seed 1 2 3 4 5 6 7 8 9 10 23 27 30 47 65 120 136 142 143 153 180 184 185 287)
+foreach(seed 1 2 3 4 5 6 7 8 9 10 23 27 30 47 65 120 136 142 143 153 180 184 185 272 287 307)
   add_test(NAME phantom.make.varied-seed${seed}
            COMMAND medialabc-phantom --force --seed ${seed} --anatomy varied --out ${PHANTOM_DIR}/varied-seed${seed})
   set_tests_properties(phantom.make.varied-seed${seed} PROPERTIES FIXTURES_SETUP phantoms LABELS "phantom")

@@ -606,10 +606,15 @@ INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryLoop, ::testing::Values("varied-seed
 // the LCX's medial axis bends toward OM2's mouth 3 mm downstream, just outside the detour bridged, so an
 // obstruction 2 mm downstream of the true take-off put 98.3 % of OM2 at risk, until the take-off was the ray's
 // basin farthest back where it crosses the parent's axis (RayToPath).
+// Varied seeds 272 and 307 (held out until then): the parent's medial axis runs 4.3 mm into D2's mouth (23 degrees,
+// 0.70 mm off a 1.22 mm LAD, D2b 3.7 mm on) and 3.2 mm into AM1's (30 degrees, 1.28 mm off a 1.52 mm RCA, AM1b 2.7 mm
+// on), the parent going on by a 2.0 and a 2.8 mm stub to the next branch point, so D2 and AM1 were taken to
+// continue it and their take-offs stayed 4 and 2.5 mm downstream (99.0 and 99.5 % at risk downstream), until
+// a side branch that reaches a branch point still inside the parent's lumen counted as a stub.
 INSTANTIATE_TEST_SUITE_P(Phantoms, TerritoryAtRisk,
                          ::testing::Values("varied-seed3", "varied-seed4", "varied-seed5", "varied-seed6", "varied-seed7",
                                            "varied-seed8", "varied-seed9", "varied-seed10", "varied-seed23",
                                            "varied-seed27", "varied-seed65", "varied-seed136", "varied-seed142",
                                            "varied-seed143", "varied-seed153", "varied-seed180", "varied-seed184",
-                                           "varied-seed185", "varied-seed287"),
+                                           "varied-seed185", "varied-seed272", "varied-seed287", "varied-seed307"),
                          TestName);
