@@ -323,17 +323,18 @@ Approach RayToPath(const Vec3& m, const Vec3& u, const std::vector<int>& path, c
       const Vec3 chord = position[path[to]] - position[path[from]];
       return std::abs(Dot(u, chord)) < kAlong * Norm(chord);
     };
+    std::vector<double> highest(approach.size()); // the largest distance between each segment and the closest
+    highest[closest] = approach[closest].distance;
+    for (std::size_t k = closest; k-- > 0;)
+      highest[k] = std::max(highest[k + 1], approach[k].distance);
+    for (std::size_t k = closest + 1; k < approach.size(); ++k)
+      highest[k] = std::max(highest[k - 1], approach[k].distance);
     double farthest = along[closest];
     for (std::size_t k = 0; k < approach.size(); ++k)
     {
       const double d = approach[k].distance;
-      if (!(along[k] > farthest && d <= approach[closest].distance + slack) || (k > 0 && d > approach[k - 1].distance) ||
-          (k + 1 < approach.size() && d > approach[k + 1].distance))
-        continue;
-      double rise = 0.0;
-      for (std::size_t q = std::min(k, closest); q <= std::max(k, closest); ++q)
-        rise = std::max(rise, approach[q].distance - d);
-      if (rise > slack && crosses(k))
+      if (along[k] > farthest && d <= approach[closest].distance + slack && (k == 0 || d <= approach[k - 1].distance) &&
+          (k + 1 == approach.size() || d <= approach[k + 1].distance) && highest[k] - d > slack && crosses(k))
         farthest = along[k], best = approach[k];
     }
     return best;
