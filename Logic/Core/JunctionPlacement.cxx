@@ -869,10 +869,10 @@ void PlaceAt(int j, const Tree& axis, const Children& children, const std::vecto
     if (parent.size() < 3)
       continue;
     const double sideRadius = MedianRadius(side, position, radius, options.sideRadiusReachMm);
-    unparted = unparted ||
-               (children.Count(side.back()) > 1 && !FitOwnAxis(side, sideRadius, parent, position, radius, options));
-    if (Reroute(side, sideRadius, parent, parent.size(), position, radius, children, surface, tets, options, j, out, true) &&
-        sideRadius > widestMoved)
+    if (!Reroute(side, sideRadius, parent, parent.size(), position, radius, children, surface, tets, options, j, out, true))
+      unparted = unparted ||
+                 (children.Count(side.back()) > 1 && !FitOwnAxis(side, sideRadius, parent, position, radius, options));
+    else if (sideRadius > widestMoved)
       widestMoved = sideRadius, widestMove = int(out.moves.size()) - 1;
   }
   // The continuation by width turns off at a wide angle while a side branch goes straight on, and no
